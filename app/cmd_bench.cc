@@ -1,0 +1,118 @@
+// xstiff bench: the stiffness plugin's cost as a ratio against a bare MuJoCo step measured in
+// the same run (interleaved blocks, median of repeats: single timings swing ±30 % here).
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.h"
+#include "common/errors.h"
+#include "model/model.h"
+#include "report/scenario_run.h"
+#include "stiffness/stiffness_builder.h"
+
+namespace xstiff::cli {
+namespace {
+
+struct Config {
+  std::string name;
+  StiffnessSpec spec;  // law "bare" = no callback installed at all
+};
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Seconds per step for `steps` RK4 steps from a state that keeps moving.
+double TimeSteps(const mjModel* m, mjData* d, const PassiveForceSet* forces, int steps) {
+  mj_resetData(m, d);
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 1.0;
+  const auto start = std::chrono::steady_clock::now();
+  if (forces) {
+    ScopedPassiveBinding bind(*forces);
+    for (int s = 0; s < steps; ++s) mj_step(m, d);
+  } else {
+    for (int s = 0; s < steps; ++s) mj_step(m, d);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+}
+
+void BenchModel(const std::string& path, int steps, int repeats) {
+  ModelPtr m = LoadModel(path);
+  m->opt.integrator = mjINT_RK4;
+  DataPtr d = MakeData(m.get());
+  std::vector<Config> configs(4);
+  configs[0].name = "bare RK4 step";
+  configs[0].spec.law = "bare";
+  configs[1].name = "diagonal";
+  configs[1].spec.law = "diagonal";
+  configs[1].spec.k = {50};
+  configs[2].name = "scaled_inertia fixed";
+  configs[2].spec.law = "scaled_inertia";
+  configs[2].spec.lambda = 50;
+  configs[3] = configs[2];
+  configs[3].name = "scaled_inertia configuration";
+  configs[3].spec.mode = "configuration";
+
+  std::vector<std::unique_ptr<PassiveForceSet>> sets;
+  const std::vector<double> q0(m->qpos0, m->qpos0 + m->nq);
+  for (const Config& c : configs) {
+    if (c.spec.law == "bare") {
+      sets.push_back(nullptr);
+      continue;
+    }
+    auto set = std::make_unique<PassiveForceSet>(m.get(), d.get());
+    set->Push(MakeSpringForce(m.get(), BuildStiffness(m.get(), c.spec, q0)));
+    sets.push_back(std::move(set));
+  }
+  InstallPassiveCallback();
+  std::vector<std::vector<double>> times(configs.size());
+  for (int r = 0; r < repeats; ++r) {
+    for (size_t c = 0; c < configs.size(); ++c) {
+      // the bare step runs with no callback at all, as MuJoCo does without xstiff
+      const mjfGeneric installed = mjcb_passive;
+      if (!sets[c]) mjcb_passive = nullptr;
+      times[c].push_back(TimeSteps(m.get(), d.get(), sets[c].get(), steps));
+      mjcb_passive = installed;
+    }
+  }
+  const double bare = Median(times[0]);
+  std::cout << path << " (nv = " << m->nv << "), " << steps << " steps x " << repeats << " repeats, median\n";
+  for (size_t c = 0; c < configs.size(); ++c) {
+    const double t = Median(times[c]);
+    std::cout << "  " << std::left << std::setw(30) << configs[c].name << std::right << std::fixed
+              << std::setprecision(3) << std::setw(8) << t * 1e6 << " us/step   x" << std::setprecision(3)
+              << t / bare << "\n"
+              << std::defaultfloat;
+  }
+}
+
+}  // namespace
+
+Command AddBench(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "time the stiffness plugin against a bare MuJoCo RK4 step, and a CLI run");
+  auto models = std::make_shared<std::vector<std::string>>(
+      std::vector<std::string>{"models/double_pendulum.xml", "models/seven_dof_arm.xml"});
+  auto steps = std::make_shared<int>(20000);
+  auto repeats = std::make_shared<int>(15);
+  auto scenario = std::make_shared<std::string>("scenarios/fig02_free_oscillation.yaml");
+  cmd->add_option("--model", *models, "models to step");
+  cmd->add_option("--steps", *steps, "steps per timing block")->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", *repeats, "interleaved repeats")->check(CLI::PositiveNumber);
+  cmd->add_option("--scenario", *scenario, "scenario timed end to end (run + metrics + CSV text)");
+  return [=] {
+    for (const std::string& model : *models) BenchModel(model, *steps, *repeats);
+    const ScenarioFile file = LoadScenarioFile(*scenario);
+    for (const Scenario& s : file.variants) {
+      const VariantOutcome o = RunVariant(s);
+      std::cout << "run " << file.name << "/" << s.variant << ": " << s.duration << " s simulated at "
+                << 1 / s.timestep << " Hz in " << std::fixed << std::setprecision(3) << o.wall_seconds
+                << " s wall (simulation + metrics)\n"
+                << std::defaultfloat;
+    }
+    return 0;
+  };
+}
+
+}  // namespace xstiff::cli

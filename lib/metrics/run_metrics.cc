@@ -1,0 +1,63 @@
+#include "metrics/run_metrics.h"
+
+#include <cmath>
+
+#include "metrics/directedness.h"
+#include "metrics/orbit_closure.h"
+#include "metrics/single_frequency.h"
+
+namespace xstiff {
+
+std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
+  std::vector<std::string> names;
+  for (const std::string& j : joints) names.push_back("fit:" + j);
+  for (const std::string& j : joints) names.push_back("omega:" + j);
+  for (const char* name : {"fit_min", "freq_spread", "directedness_q", "directedness_ee", "orbit_closure",
+                           "energy_drift"}) {
+    names.push_back(name);
+  }
+  return names;
+}
+
+MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
+  MetricValues values;
+  if (full.rows() < 2) return values;
+  const double dt = full.at(1, 0) - full.at(0, 0);
+  const size_t first = static_cast<size_t>(std::lround(in.skip / dt));
+  const Recording rec = full.Tail(first);
+  if (rec.rows() < 8) return values;  // too short to say anything; expectations then fail as missing
+
+  // single-frequency fit of each joint's velocity (docs/metrics.md: velocities, not positions,
+  // reveal a fast mode that carries little displacement)
+  std::vector<SinusoidFit> fits;
+  double fit_min = 1;
+  for (const std::string& j : in.joints) {
+    const SinusoidFit fit = FitSingleSinusoid(rec.Column("qd:" + j), dt);
+    values["fit:" + j] = fit.fit;
+    values["omega:" + j] = fit.omega;
+    fit_min = std::min(fit_min, fit.fit);
+    fits.push_back(fit);
+  }
+  values["fit_min"] = fit_min;
+  values["freq_spread"] = FrequencySpread(fits);
+
+  std::vector<std::string> q_names, phase_names;
+  for (const std::string& j : in.joints) q_names.push_back("q:" + j);
+  if (q_names.size() >= 2) values["directedness_q"] = Directedness(rec.Columns(q_names));
+  values["directedness_ee"] = Directedness(rec.Columns({"ee:x", "ee:y", "ee:z"}));
+
+  if (in.omega_nominal > 0) {
+    // phase space (q, q̇/ω): both in rad, so a harmonic orbit at ω is a circle
+    Eigen::MatrixXd phase(rec.rows(), 2 * in.joints.size());
+    for (size_t i = 0; i < in.joints.size(); ++i) {
+      phase.col(2 * i) = rec.Column("q:" + in.joints[i]);
+      phase.col(2 * i + 1) = rec.Column("qd:" + in.joints[i]) / in.omega_nominal;
+    }
+    const double period = 2 * M_PI / in.omega_nominal;
+    if (period < (rec.rows() - 1) * dt) values["orbit_closure"] = OrbitClosure(phase, dt, period);
+  }
+  values["energy_drift"] = RelativeDrift(rec.Column("E:total"));
+  return values;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,28 @@
+#include "report/provenance.h"
+
+#include <mujoco/mujoco.h>
+
+namespace xstiff {
+
+std::string CpuArchitecture() {
+#if defined(__x86_64__)
+  return "x86_64";
+#elif defined(__aarch64__)
+  return "aarch64";
+#else
+  return "unknown";
+#endif
+}
+
+nlohmann::ordered_json Provenance(const Scenario& s) {
+  nlohmann::ordered_json p;
+  p["xstiff_version"] = XSTIFF_VERSION;
+  p["mujoco_version"] = mj_versionString();
+  p["cpu_architecture"] = CpuArchitecture();
+  p["scenario_file"] = s.source_file;
+  p["scenario_hash"] = s.source_hash;
+  p["resolved_scenario"] = ResolvedScenarioYaml(s);
+  return p;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,79 @@
+// A scenario: one plain struct with in-class defaults and units, parsed and validated in one
+// place (scenario_loader.cc). One YAML file holds a base and named variants; each variant
+// resolves to a complete Scenario. Nothing downstream touches YAML.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stiffness/stiffness_spec.h"
+
+namespace xstiff {
+
+enum class Integrator { kEuler, kRK4, kImplicit };
+
+struct InitialState {
+  std::vector<double> q;   // rad, one per model joint, model order (default: model's qpos0)
+  std::vector<double> qd;  // rad/s, one per model joint (default: 0)
+};
+
+struct RecordSpec {
+  double rate = 1000;      // Hz of simulated time; must divide 1/timestep into whole steps
+  std::string site = "ee"; // site recorded as ee:x, ee:y, ee:z
+};
+
+struct MetricsSpec {
+  double omega_nominal = 0;  // rad/s for orbit closure; 0 = √lambda of the stiffness law (or √k)
+  double skip = 0;           // s of the start left out of the metrics
+};
+
+struct Expectation {
+  std::string metric;          // a name from docs/metrics.md
+  std::optional<double> min;   // inclusive
+  std::optional<double> max;   // inclusive
+  std::string location;        // file:line of the expectation, for reports
+};
+
+struct Scenario {
+  std::string name;            // file stem unless `name:` is given
+  std::string variant = "default";
+  std::string description;
+  std::string source_file;     // the YAML file
+  std::string source_hash;     // FNV-1a 64 of the file's bytes, hex
+
+  std::string model;           // MJCF path, resolved relative to the scenario file
+  double duration = 10;        // s
+  double timestep = 0.001;     // s
+  Integrator integrator = Integrator::kRK4;
+  bool gravity = true;         // false: model gravity set to zero
+  bool cancel_bias = false;    // true: Coriolis/centrifugal terms cancelled (Eq. 1)
+  std::vector<double> damping; // N·m·s/rad per joint (one value = all); empty = model's own
+
+  InitialState initial;
+  StiffnessSpec stiffness;
+  RecordSpec record;
+  MetricsSpec metrics;
+  std::vector<Expectation> expect;
+};
+
+struct ScenarioFile {
+  std::string path;
+  std::string name;
+  std::string hash;
+  std::vector<Scenario> variants;  // in file order; one "default" if the file has none
+};
+
+// Parses, validates against the model, and resolves every variant. Throws InputError with
+// file:line:column, the key path and what was expected.
+ScenarioFile LoadScenarioFile(const std::string& path);
+
+// The scenario with every default written out, as YAML (saved beside every run's output).
+std::string ResolvedScenarioYaml(const Scenario& s);
+
+const char* IntegratorName(Integrator integrator);
+
+// FNV-1a 64-bit of a byte string, 16 hex digits (identifies inputs; not cryptographic).
+std::string HashHex(const std::string& bytes);
+
+}  // namespace xstiff

@@ -1,0 +1,313 @@
+// Parses a scenario file, merges each variant over the base, and validates the result against
+// the model: the one place where YAML becomes a Scenario.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "common/errors.h"
+#include "metrics/run_metrics.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_model.h"
+#include "scenario/yaml_reader.h"
+#include "stiffness/law_registry.h"
+#include "stiffness/stiffness_builder.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kVariantKeys = {"description", "model",   "duration", "timestep", "integrator",
+                                               "gravity",     "cancel_bias", "damping", "initial", "stiffness",
+                                               "record",      "metrics", "expect"};
+const std::vector<std::string> kStiffnessCommonKeys = {"law", "joints", "q_ref", "allow_indefinite"};
+constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
+
+std::vector<std::string> TopKeys() {
+  std::vector<std::string> keys = {"name", "variants"};
+  keys.insert(keys.end(), kVariantKeys.begin(), kVariantKeys.end());
+  return keys;
+}
+
+// Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
+// mapping whole: a different law has different keys. Nodes are shared, not cloned, so every
+// value keeps its line and column.
+YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap() || over["law"]) return over;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& item : base) {
+    const std::string key = item.first.Scalar();
+    out[key] = over[key] ? Merge(item.second, over[key]) : item.second;
+  }
+  for (const auto& item : over) {
+    if (!base[item.first.Scalar()]) out[item.first.Scalar()] = item.second;
+  }
+  return out;
+}
+
+class ScenarioParser {
+ public:
+  ScenarioParser(const YamlReader& r, std::string dir) : r_(r), dir_(std::move(dir)) {}
+
+  Scenario Parse(const YAML::Node& doc, Scenario s) {
+    const std::string suffix = s.variant == "default" ? "" : " (variant " + s.variant + ")";
+    label_ = suffix;
+    r_.RejectUnknownKeys(doc, "", kVariantKeys);
+    if (doc["description"]) s.description = r_.String(doc["description"], Path("description"));
+
+    if (!doc["model"]) r_.Fail(doc, Path("model"), "missing required key: the MJCF model file");
+    const std::string model = r_.String(doc["model"], Path("model"));
+    s.model = fs::path(model).is_absolute() ? model : (fs::path(dir_) / model).lexically_normal().string();
+
+    if (doc["duration"]) s.duration = r_.PositiveNumber(doc["duration"], Path("duration"));
+    if (doc["timestep"]) s.timestep = r_.PositiveNumber(doc["timestep"], Path("timestep"));
+    if (s.timestep > s.duration) r_.Fail(doc["timestep"], Path("timestep"), "timestep is longer than the duration");
+    if (s.duration / s.timestep > kMaxSteps) {
+      r_.Fail(doc["timestep"] ? doc["timestep"] : doc, Path("timestep"),
+              "duration / timestep exceeds " + std::to_string(static_cast<long>(kMaxSteps)) + " steps");
+    }
+    if (doc["integrator"]) {
+      const std::string name = r_.Choice(doc["integrator"], Path("integrator"), {"RK4", "Euler", "implicit"});
+      s.integrator = name == "RK4" ? Integrator::kRK4 : name == "Euler" ? Integrator::kEuler : Integrator::kImplicit;
+    }
+    if (doc["gravity"]) s.gravity = r_.Bool(doc["gravity"], Path("gravity"));
+    if (doc["cancel_bias"]) s.cancel_bias = r_.Bool(doc["cancel_bias"], Path("cancel_bias"));
+    if (doc["damping"]) {
+      s.damping = r_.Numbers(doc["damping"], Path("damping"));
+      for (double c : s.damping) {
+        if (c < 0) r_.Fail(doc["damping"], Path("damping"), "expected damping >= 0 (N·m·s/rad)");
+      }
+    }
+
+    ModelPtr m = WithLocation(doc["model"], Path("model"), [&] { return PrepareModel(s); });
+    const std::vector<ScalarJoint> joints = WithLocation(doc["model"], Path("model"), [&] { return ScalarJoints(m.get()); });
+    std::vector<std::string> names;
+    for (const ScalarJoint& j : joints) names.push_back(j.name);
+
+    ParseInitial(doc["initial"], m.get(), names, s);
+    ParseRecord(doc["record"], m.get(), s);
+    ParseStiffness(doc["stiffness"], m.get(), names, s);
+    if (doc["metrics"]) ParseMetrics(doc["metrics"], s);
+    if (doc["expect"]) ParseExpectations(doc["expect"], names, s);
+    return s;
+  }
+
+ private:
+  std::string Path(const std::string& key) const { return key + label_; }
+
+  template <typename F>
+  auto WithLocation(const YAML::Node& node, const std::string& path, F&& f) -> decltype(f()) {
+    try {
+      return f();
+    } catch (const InputError& e) {
+      r_.Fail(node, path, e.what());
+    }
+  }
+
+  void ParseInitial(const YAML::Node& node, const mjModel* m, const std::vector<std::string>& names, Scenario& s) {
+    s.initial.q.assign(m->qpos0, m->qpos0 + m->nq);
+    s.initial.qd.assign(m->nv, 0.0);
+    if (!node) return;
+    r_.RejectUnknownKeys(node, Path("initial"), {"q", "qd"});
+    if (node["q"]) s.initial.q = r_.JointValues(node["q"], Path("initial.q"), names, s.initial.q);
+    if (node["qd"]) s.initial.qd = r_.JointValues(node["qd"], Path("initial.qd"), names, s.initial.qd);
+  }
+
+  void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) {
+    if (node) {
+      r_.RejectUnknownKeys(node, Path("record"), {"rate", "site"});
+      if (node["rate"]) s.record.rate = r_.PositiveNumber(node["rate"], Path("record.rate"));
+      if (node["site"]) s.record.site = r_.String(node["site"], Path("record.site"));
+    }
+    const double steps = 1.0 / (s.record.rate * s.timestep);
+    if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      std::ostringstream msg;
+      msg << "the sampling interval 1/rate = " << 1.0 / s.record.rate << " s must be a whole number of timesteps ("
+          << s.timestep << " s)";
+      r_.Fail(node && node["rate"] ? node["rate"] : (node ? node : YAML::Node()), Path("record.rate"), msg.str());
+    }
+    WithLocation(node && node["site"] ? node["site"] : YAML::Node(), Path("record.site"),
+                 [&] { return RequireSite(m, s.record.site); });
+  }
+
+  void ParseStiffness(const YAML::Node& node, const mjModel* m, const std::vector<std::string>& names, Scenario& s) {
+    if (!node) r_.Fail(YAML::Node(), Path("stiffness"), "missing required key (use law: none for no spring)");
+    r_.RequireMap(node, Path("stiffness"));
+    if (!node["law"]) r_.Fail(node, Path("stiffness.law"), "missing required key; expected " + LawNames());
+    StiffnessSpec& spec = s.stiffness;
+    spec.law = r_.String(node["law"], Path("stiffness.law"));
+    const LawEntry* entry = FindLaw(spec.law);
+    if (!entry) r_.Fail(node["law"], Path("stiffness.law"), "unknown law '" + spec.law + "'; expected " + LawNames());
+    std::vector<std::string> allowed = kStiffnessCommonKeys;
+    allowed.insert(allowed.end(), entry->keys.begin(), entry->keys.end());
+    r_.RejectUnknownKeys(node, Path("stiffness"), allowed);
+
+    std::vector<std::string> law_joints = names;
+    if (node["joints"]) {
+      spec.joints = r_.Strings(node["joints"], Path("stiffness.joints"));
+      for (size_t i = 0; i < spec.joints.size(); ++i) {
+        if (std::find(names.begin(), names.end(), spec.joints[i]) == names.end()) {
+          r_.Fail(node["joints"][i], Path("stiffness.joints"),
+                  "unknown joint '" + spec.joints[i] + "'; expected one of: " + Join(names, ", "));
+        }
+      }
+      law_joints = spec.joints;
+    }
+    if (node["q_ref"]) {
+      std::vector<double> defaults;
+      for (const std::string& j : law_joints) {
+        defaults.push_back(s.initial.q[std::find(names.begin(), names.end(), j) - names.begin()]);
+      }
+      spec.q_ref = r_.JointValues(node["q_ref"], Path("stiffness.q_ref"), law_joints, defaults);
+    }
+    if (node["allow_indefinite"]) spec.allow_indefinite = r_.Bool(node["allow_indefinite"], Path("stiffness.allow_indefinite"));
+    if (node["k"]) {
+      spec.k = node["k"].IsMap() ? r_.JointValues(node["k"], Path("stiffness.k"), law_joints,
+                                                  std::vector<double>(law_joints.size(), 0.0))
+                                 : r_.Numbers(node["k"], Path("stiffness.k"));
+    }
+    if (spec.law == "diagonal" && !node["k"]) r_.Fail(node, Path("stiffness.k"), "missing required key for law diagonal (N·m/rad)");
+    if (node["lambda"]) spec.lambda = r_.PositiveNumber(node["lambda"], Path("stiffness.lambda"));
+    if (spec.law == "scaled_inertia" && !node["lambda"]) r_.Fail(node, Path("stiffness.lambda"), "missing required key for law scaled_inertia (1/s²)");
+    if (node["mode"]) spec.mode = r_.Choice(node["mode"], Path("stiffness.mode"), {"fixed", "configuration"});
+    if (node["gravity_aware"]) spec.gravity_aware = r_.Bool(node["gravity_aware"], Path("stiffness.gravity_aware"));
+    if (node["K"]) {
+      const YAML::Node& rows = node["K"];
+      if (!rows.IsSequence()) r_.Fail(rows, Path("stiffness.K"), "expected a list of rows");
+      for (size_t i = 0; i < rows.size(); ++i) {
+        if (!rows[i].IsSequence()) r_.Fail(rows[i], Path("stiffness.K"), "expected each row to be a list of numbers");
+        spec.matrix.push_back(r_.Numbers(rows[i], Path("stiffness.K[" + std::to_string(i) + "]")));
+      }
+    }
+    if (spec.law == "matrix" && !node["K"]) r_.Fail(node, Path("stiffness.K"), "missing required key for law matrix");
+
+    // build once here so that a bad K fails at load, before any output exists
+    BuiltStiffness built = WithLocation(node, Path("stiffness"), [&] { return BuildStiffness(m, spec, s.initial.q); });
+    if (s.metrics.omega_nominal == 0) s.metrics.omega_nominal = built.omega_nominal;
+  }
+
+  void ParseMetrics(const YAML::Node& node, Scenario& s) {
+    r_.RejectUnknownKeys(node, Path("metrics"), {"omega_nominal", "skip"});
+    if (node["omega_nominal"]) s.metrics.omega_nominal = r_.PositiveNumber(node["omega_nominal"], Path("metrics.omega_nominal"));
+    if (node["skip"]) s.metrics.skip = r_.NonNegativeNumber(node["skip"], Path("metrics.skip"));
+    if (s.metrics.skip >= s.duration) r_.Fail(node["skip"], Path("metrics.skip"), "must be shorter than the duration");
+  }
+
+  void ParseExpectations(const YAML::Node& node, const std::vector<std::string>& joints, Scenario& s) {
+    r_.RequireMap(node, Path("expect"));
+    const std::vector<std::string> known = MetricNames(joints);
+    for (const auto& item : node) {
+      const std::string metric = r_.String(item.first, Path("expect"));
+      const std::string path = Path("expect." + metric);
+      if (std::find(known.begin(), known.end(), metric) == known.end()) {
+        r_.Fail(item.first, path, "unknown metric; expected one of: " + Join(known, ", "));
+      }
+      r_.RejectUnknownKeys(item.second, path, {"min", "max"});
+      Expectation e;
+      e.metric = metric;
+      e.location = r_.Where(item.first);
+      if (item.second["min"]) e.min = r_.Number(item.second["min"], path + ".min");
+      if (item.second["max"]) e.max = r_.Number(item.second["max"], path + ".max");
+      if (!e.min && !e.max) r_.Fail(item.second, path, "expected min, max or both");
+      if (e.min && e.max && *e.min > *e.max) r_.Fail(item.second, path, "min is greater than max");
+      s.expect.push_back(e);
+    }
+  }
+
+  const YamlReader& r_;
+  std::string dir_;
+  std::string label_;
+};
+
+std::string ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the scenario file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+}  // namespace
+
+std::string HashHex(const std::string& bytes) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+const char* IntegratorName(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kEuler: return "Euler";
+    case Integrator::kRK4: return "RK4";
+    case Integrator::kImplicit: return "implicit";
+  }
+  return "?";
+}
+
+ScenarioFile LoadScenarioFile(const std::string& path) {
+  const std::string bytes = ReadFile(path);
+  YamlReader r(path);
+  YAML::Node root;
+  try {
+    root = YAML::Load(bytes);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(path + ": the scenario file is empty");
+  r.RejectUnknownKeys(root, "", TopKeys());
+
+  ScenarioFile file;
+  file.path = path;
+  file.hash = HashHex(bytes);
+  file.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
+  const std::regex safe_name("[A-Za-z0-9_.-]+");
+  if (!std::regex_match(file.name, safe_name)) {
+    r.Fail(root["name"], "name", "expected letters, digits, '_', '-' or '.' (it names the output folder)");
+  }
+
+  YAML::Node base(YAML::NodeType::Map);
+  for (const auto& item : root) {
+    const std::string key = item.first.Scalar();
+    if (key != "name" && key != "variants") base[key] = item.second;
+  }
+  ScenarioParser parser(r, fs::path(path).parent_path().string());
+  Scenario defaults;
+  defaults.name = file.name;
+  defaults.source_file = path;
+  defaults.source_hash = file.hash;
+
+  const YAML::Node variants = root["variants"];
+  if (!variants) {
+    file.variants.push_back(parser.Parse(base, defaults));
+    return file;
+  }
+  r.RequireMap(variants, "variants");
+  if (variants.size() == 0) r.Fail(variants, "variants", "expected at least one variant");
+  for (const auto& item : variants) {
+    Scenario s = defaults;
+    s.variant = r.String(item.first, "variants");
+    if (!std::regex_match(s.variant, safe_name)) {
+      r.Fail(item.first, "variants." + s.variant, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
+    }
+    if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + s.variant, kVariantKeys);
+    const YAML::Node merged = item.second.IsNull() ? base : Merge(base, item.second);
+    file.variants.push_back(parser.Parse(merged, s));
+  }
+  return file;
+}
+
+}  // namespace xstiff

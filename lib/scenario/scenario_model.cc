@@ -1,0 +1,28 @@
+#include "scenario/scenario_model.h"
+
+#include "common/errors.h"
+
+namespace xstiff {
+
+ModelPtr PrepareModel(const Scenario& s) {
+  ModelPtr m = LoadModel(s.model);
+  m->opt.timestep = s.timestep;
+  switch (s.integrator) {
+    case Integrator::kEuler: m->opt.integrator = mjINT_EULER; break;
+    case Integrator::kRK4: m->opt.integrator = mjINT_RK4; break;
+    case Integrator::kImplicit: m->opt.integrator = mjINT_IMPLICIT; break;
+  }
+  if (!s.gravity) mju_zero3(m->opt.gravity);
+  if (!s.damping.empty()) {
+    const std::vector<ScalarJoint> joints = ScalarJoints(m.get());
+    if (s.damping.size() != 1 && s.damping.size() != joints.size()) {
+      throw InputError("damping: expected one value or one per joint (" + std::to_string(joints.size()) + ")");
+    }
+    for (size_t i = 0; i < joints.size(); ++i) {
+      m->dof_damping[joints[i].dof_adr] = s.damping.size() == 1 ? s.damping[0] : s.damping[i];
+    }
+  }
+  return m;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,88 @@
+// The resolved scenario, every default written out, saved beside each run's output so a
+// result can always be traced to exactly what produced it.
+#include <yaml-cpp/yaml.h>
+
+#include "scenario/scenario.h"
+
+namespace xstiff {
+namespace {
+
+void Numbers(YAML::Emitter& out, const std::vector<double>& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double v : values) out << v;
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string ResolvedScenarioYaml(const Scenario& s) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << s.name;
+  out << YAML::Key << "variant" << YAML::Value << s.variant;
+  out << YAML::Key << "description" << YAML::Value << s.description;
+  out << YAML::Key << "source_file" << YAML::Value << s.source_file;
+  out << YAML::Key << "source_hash" << YAML::Value << s.source_hash;
+  out << YAML::Key << "model" << YAML::Value << s.model;
+  out << YAML::Key << "duration" << YAML::Value << s.duration;
+  out << YAML::Key << "timestep" << YAML::Value << s.timestep;
+  out << YAML::Key << "integrator" << YAML::Value << IntegratorName(s.integrator);
+  out << YAML::Key << "gravity" << YAML::Value << s.gravity;
+  out << YAML::Key << "cancel_bias" << YAML::Value << s.cancel_bias;
+  out << YAML::Key << "damping" << YAML::Value;
+  Numbers(out, s.damping);
+
+  out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "q" << YAML::Value;
+  Numbers(out, s.initial.q);
+  out << YAML::Key << "qd" << YAML::Value;
+  Numbers(out, s.initial.qd);
+  out << YAML::EndMap;
+
+  const StiffnessSpec& k = s.stiffness;
+  out << YAML::Key << "stiffness" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "law" << YAML::Value << k.law;
+  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << k.joints;
+  out << YAML::Key << "q_ref" << YAML::Value;
+  Numbers(out, k.q_ref);
+  out << YAML::Key << "allow_indefinite" << YAML::Value << k.allow_indefinite;
+  if (k.law == "diagonal") {
+    out << YAML::Key << "k" << YAML::Value;
+    Numbers(out, k.k);
+  }
+  if (k.law == "scaled_inertia") {
+    out << YAML::Key << "lambda" << YAML::Value << k.lambda;
+    out << YAML::Key << "mode" << YAML::Value << k.mode;
+    out << YAML::Key << "gravity_aware" << YAML::Value << k.gravity_aware;
+  }
+  if (k.law == "matrix") {
+    out << YAML::Key << "K" << YAML::Value << YAML::BeginSeq;
+    for (const auto& row : k.matrix) Numbers(out, row);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+
+  out << YAML::Key << "record" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rate" << YAML::Value << s.record.rate;
+  out << YAML::Key << "site" << YAML::Value << s.record.site;
+  out << YAML::EndMap;
+
+  out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "omega_nominal" << YAML::Value << s.metrics.omega_nominal;
+  out << YAML::Key << "skip" << YAML::Value << s.metrics.skip;
+  out << YAML::EndMap;
+
+  out << YAML::Key << "expect" << YAML::Value << YAML::BeginMap;
+  for (const Expectation& e : s.expect) {
+    out << YAML::Key << e.metric << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (e.min) out << YAML::Key << "min" << YAML::Value << *e.min;
+    if (e.max) out << YAML::Key << "max" << YAML::Value << *e.max;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace xstiff

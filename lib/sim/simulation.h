@@ -1,0 +1,66 @@
+// One scenario variant stepping in MuJoCo: the model as the scenario configures it, its data,
+// the passive forces (stiffness plugin, bias cancellation) bound around every step.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "record/recording.h"
+#include "scenario/scenario.h"
+#include "stiffness/passive_dispatch.h"
+#include "stiffness/spring_force.h"
+
+namespace xstiff {
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& s);  // throws InputError like the loader
+
+  void Step();           // one mj_step with this simulation's forces bound
+  void Forward();        // mj_forward with the forces bound
+  double time() const { return d_->time; }
+  const mjModel* model() const { return m_.get(); }
+  mjData* data() { return d_.get(); }
+  const SpringForce& spring() const { return *spring_; }
+  const std::vector<ScalarJoint>& joints() const { return joints_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // Energies at the current state; valid after UpdatePositionStage().
+  struct Energies {
+    double kinetic = 0;   // ½ q̇ᵀ M q̇, J
+    double spring = 0;    // ½ δᵀ K(q) δ, J (a potential only for constant K)
+    double gravity = 0;   // MuJoCo's potential energy, J
+  };
+  // Recomputes positions, site poses and M(q) for the current qpos (after a step these are
+  // left from the step's first stage).
+  void UpdatePositionStage();
+  Energies ComputeEnergies();
+
+  // Non-empty if the state is no longer finite or MuJoCo flagged a bad acceleration.
+  std::string DivergenceReason() const;
+
+ private:
+  ModelPtr m_;
+  DataPtr d_;
+  std::vector<ScalarJoint> joints_;
+  SpringForce* spring_ = nullptr;  // owned by forces_
+  std::unique_ptr<PassiveForceSet> forces_;
+  std::vector<std::string> warnings_;
+};
+
+struct RunResult {
+  Recording recording;
+  bool diverged = false;
+  double stop_time = 0;      // s, simulated time reached
+  std::string reason;        // why the run stopped early
+  std::vector<std::string> warnings;
+};
+
+// Recording columns: time, q:<joint>…, qd:<joint>…, ee:x|y|z, E:kin, E:spring, E:gravity, E:total.
+std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints);
+
+RunResult RunScenario(const Scenario& s);
+
+}  // namespace xstiff

@@ -1,0 +1,31 @@
+#include "stiffness/law_registry.h"
+
+namespace xstiff {
+
+const std::vector<LawEntry>& StiffnessLaws() {
+  static const std::vector<LawEntry> laws = {
+      NoStiffnessEntry(),
+      DiagonalEntry(),
+      ScaledInertiaEntry(),
+      MatrixEntry(),
+  };
+  return laws;
+}
+
+const LawEntry* FindLaw(const std::string& name) {
+  for (const LawEntry& entry : StiffnessLaws()) {
+    if (entry.name == name) return &entry;
+  }
+  return nullptr;
+}
+
+std::string LawNames() {
+  std::string names;
+  for (const LawEntry& entry : StiffnessLaws()) {
+    if (!names.empty()) names += " | ";
+    names += entry.name;
+  }
+  return names;
+}
+
+}  // namespace xstiff

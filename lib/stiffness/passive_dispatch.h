@@ -1,0 +1,58 @@
+// MuJoCo 2.2.2 has one process-wide mjcb_passive and no user-data argument, so xstiff installs
+// one callback that dispatches to the force set bound to the calling thread. Binding is a
+// thread-local pointer set around mj_step / mj_forward (ScopedPassiveBinding): no map look-up,
+// no lock, no allocation in the callback, and several models with different laws can step in
+// several threads at once. A set only acts on the (model, data) it was built for; for any
+// other model or data the callback adds nothing (STYLE.md: do nothing for a model that lacks
+// its parameters).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <vector>
+
+namespace xstiff {
+
+// A generalized force that is a function of the current stage's state. Add() runs at every
+// integrator stage and inside finite differences: it must only *add* into d->qfrc_passive.
+class PassiveForce {
+ public:
+  virtual ~PassiveForce() = default;
+  virtual void Add(const mjModel* m, mjData* d) = 0;
+};
+
+// The passive forces of one (model, data) pair.
+class PassiveForceSet {
+ public:
+  PassiveForceSet(const mjModel* m, const mjData* d) : m_(m), d_(d) {}
+  void Push(std::unique_ptr<PassiveForce> force) { forces_.push_back(std::move(force)); }
+  bool Owns(const mjModel* m, const mjData* d) const { return m == m_ && d == d_; }
+  void Apply(const mjModel* m, mjData* d) const {
+    for (const auto& force : forces_) force->Add(m, d);
+  }
+  bool empty() const { return forces_.empty(); }
+
+ private:
+  const mjModel* m_;
+  const mjData* d_;
+  std::vector<std::unique_ptr<PassiveForce>> forces_;
+};
+
+// Installs the dispatching mjcb_passive once per process (idempotent, thread-safe). A callback
+// installed before is kept and called first.
+void InstallPassiveCallback();
+
+// Binds a force set to the current thread for the guard's lifetime; nests.
+class ScopedPassiveBinding {
+ public:
+  explicit ScopedPassiveBinding(const PassiveForceSet& set);
+  ~ScopedPassiveBinding();
+  ScopedPassiveBinding(const ScopedPassiveBinding&) = delete;
+  ScopedPassiveBinding& operator=(const ScopedPassiveBinding&) = delete;
+
+ private:
+  const PassiveForceSet* previous_;
+};
+
+}  // namespace xstiff

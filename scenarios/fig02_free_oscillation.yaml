@@ -1,0 +1,78 @@
+# Fig. 2: the elastic double pendulum released from the equilibrium q = [0, 0] with
+# q̇ = [3, −2] rad/s, under Eq. (1) exactly: no gravity, Coriolis/centrifugal terms cancelled.
+# Claim: with K = λ·M(q) the phase plot is a closed ellipse (one resonance, ω = √λ); with a
+# diagonal K the motion has several frequencies and fills the phase space.
+# λ is not given for Fig. 2: 50 is the paper's optimal-control value.
+description: >-
+  Fig. 2 — free oscillation of the double pendulum from q = [0, 0], q̇ = [3, −2] rad/s under
+  Eq. (1) (no gravity, Coriolis cancelled), λ = 50: coupled K = λ·M(q) vs diagonal K = diag(λ).
+model: ../models/double_pendulum.xml
+duration: 10.0
+timestep: 0.001
+integrator: RK4
+gravity: false
+cancel_bias: true
+initial:
+  q: [0, 0]
+  qd: [3, -2]
+record:
+  rate: 1000
+
+variants:
+  # Eq. (1) with K = λ·M(q): q̈ = −λ(q − q0) exactly, so theory gives fit 1, spread 0 and
+  # closure 0; the bounds leave room only for RK4's ~1e-10 error and the fit's refinement.
+  coupled:
+    stiffness: {law: scaled_inertia, lambda: 50, mode: configuration}
+    expect:
+      fit_min: {min: 0.9999}
+      freq_spread: {max: 0.001}
+      orbit_closure: {max: 1.0e-4}
+  # diag(50) has modes at 5.63 and 36.1 rad/s (xstiff modes): spread ≈ 1.46. One common
+  # resonance would give ≈ 0, so 0.5 separates the two behaviours with a wide margin; a
+  # closed orbit would give closure ≈ 0, 0.3 is far from it.
+  uncoupled:
+    stiffness: {law: diagonal, k: 50}
+    expect:
+      freq_spread: {min: 0.5}
+      orbit_closure: {min: 0.3}
+      fit_min: {max: 0.95}
+  # Real dynamics, constant K = λ·M(q0) (Eq. 10), Coriolis present: the joints drift apart to
+  # ≈ 7.1 and 7.9 rad/s (spread ≈ 0.11). Still far closer to one resonance than the diagonal
+  # twin below (≈ 1.46): 0.25 is the bound between "nearly one" and "several".
+  coupled_fixed:
+    cancel_bias: false
+    stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
+    expect:
+      freq_spread: {max: 0.25}
+      energy_drift: {max: 1.0e-6}   # constant K is a potential: RK4 at 1 ms conserves energy (~1e-11)
+  uncoupled_coriolis:
+    cancel_bias: false
+    stiffness: {law: diagonal, k: 50}
+    expect:
+      freq_spread: {min: 0.5}
+      energy_drift: {max: 1.0e-6}
+  # λ = 10, the paper's hardware value: amplitudes near 1 rad make the Coriolis terms visible
+  coupled_lambda10:
+    stiffness: {law: scaled_inertia, lambda: 10, mode: configuration}
+    expect:
+      fit_min: {min: 0.9999}
+      freq_spread: {max: 0.001}
+      orbit_closure: {max: 1.0e-4}
+  uncoupled_lambda10:
+    stiffness: {law: diagonal, k: 10}
+    expect:
+      freq_spread: {min: 0.5}
+  # A finding, not the paper's claim: at amplitudes near 1 rad the Coriolis terms split the
+  # fixed-K resonance (≈ 3.17 vs 4.94 rad/s, spread ≈ 0.44). The bound asserts the split is
+  # real (a single resonance would give < 0.05) so a change that hides it is noticed.
+  coupled_fixed_lambda10:
+    cancel_bias: false
+    stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
+    expect:
+      freq_spread: {min: 0.2}
+      energy_drift: {max: 1.0e-6}
+  uncoupled_coriolis_lambda10:
+    cancel_bias: false
+    stiffness: {law: diagonal, k: 10}
+    expect:
+      freq_spread: {min: 0.5}

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Configures and builds xstiff into build/ (binary: build/bin/xstiff).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${XSTIFF_CMAKE_ARGS:-} > build.cmake.log 2>&1 || { cat build.cmake.log; exit 1; }
+rm -f build.cmake.log
+cmake --build build -j"$jobs"

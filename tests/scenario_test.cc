@@ -1,0 +1,129 @@
+// The scenario loader: variants, defaults, and errors that name file, line, column and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "common/errors.h"
+#include "scenario/scenario.h"
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+class ScenarioLoader : public ::testing::Test {
+ protected:
+  std::filesystem::path dir = test::TempDir("loader");
+  // Writes a scenario beside a model reference and loads it.
+  ScenarioFile Load(const std::string& yaml) {
+    const auto path = dir / "s.yaml";
+    test::WriteText(path, "model: " + test::SourcePath("models/double_pendulum.xml") + "\n" + yaml);
+    return LoadScenarioFile(path.string());
+  }
+  // The InputError message of loading yaml ("" if it loads).
+  std::string Error(const std::string& yaml) {
+    try {
+      Load(yaml);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(ScenarioLoader, VariantsMergeOverTheBaseAndALawReplacesTheWholeMapping) {
+  const ScenarioFile f = Load(R"(
+duration: 2
+gravity: false
+initial: {q: [0.1, 0.2], qd: {joint2: -1}}
+stiffness: {law: scaled_inertia, lambda: 50, mode: configuration}
+variants:
+  coupled: {}
+  uncoupled:
+    stiffness: {law: diagonal, k: [40, 60]}
+  slow:
+    duration: 1
+    stiffness: {lambda: 10}
+)");
+  ASSERT_EQ(f.variants.size(), 3u);
+  const Scenario& c = f.variants[0];
+  EXPECT_EQ(c.variant, "coupled");
+  EXPECT_EQ(c.duration, 2);
+  EXPECT_FALSE(c.gravity);
+  EXPECT_EQ(c.initial.q, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(c.initial.qd, (std::vector<double>{0, -1}));
+  EXPECT_EQ(c.stiffness.mode, "configuration");
+  EXPECT_NEAR(c.metrics.omega_nominal, std::sqrt(50), 1e-12);
+  const Scenario& u = f.variants[1];
+  EXPECT_EQ(u.stiffness.law, "diagonal");
+  EXPECT_EQ(u.stiffness.k, (std::vector<double>{40, 60}));
+  const Scenario& slow = f.variants[2];
+  EXPECT_EQ(slow.duration, 1);
+  EXPECT_EQ(slow.stiffness.lambda, 10);
+  EXPECT_EQ(slow.stiffness.mode, "configuration");  // merged, not replaced: no `law` given
+  EXPECT_EQ(f.name, "s");
+  EXPECT_EQ(f.hash.size(), 16u);
+}
+
+TEST_F(ScenarioLoader, ResolvedScenarioWritesEveryDefault) {
+  const ScenarioFile f = Load("stiffness: {law: diagonal, k: 50}\n");
+  const std::string yaml = ResolvedScenarioYaml(f.variants[0]);
+  for (const char* key : {"duration: 10", "timestep: 0.001", "integrator: RK4", "gravity: true", "cancel_bias: false",
+                          "rate: 1000", "site: ee", "law: diagonal"}) {
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << "\n" << yaml;
+  }
+}
+
+struct BadCase {
+  const char* yaml;
+  const char* message;  // regex the error must match
+};
+
+TEST_F(ScenarioLoader, BadInputNamesLineColumnKeyAndExpectation) {
+  // line numbers count the `model:` line the fixture writes first
+  const std::vector<BadCase> cases = {
+      {"stiffness: {law: diagonal, k: 50}\ndurtion: 3\n", R"(s\.yaml:3:1: durtion: unknown key; expected one of: .*duration)"},
+      {"duration: abc\nstiffness: {law: diagonal, k: 50}\n", R"(s\.yaml:2:11: duration: expected a number, got 'abc')"},
+      {"duration: -1\nstiffness: {law: diagonal, k: 50}\n", R"(2:11: duration: expected a positive number)"},
+      {"duration: .nan\nstiffness: {law: diagonal, k: 50}\n", R"(duration: expected a finite number)"},
+      {"gravity: yes please\nstiffness: {law: diagonal, k: 50}\n", R"(2:10: gravity: expected true or false)"},
+      {"stiffness: {law: springy}\n", R"(2:18: stiffness\.law: unknown law 'springy'; expected none \| diagonal)"},
+      {"stiffness: {law: diagonal, lambda: 5, k: 1}\n", R"(stiffness\.lambda: unknown key)"},
+      {"stiffness: {law: diagonal}\n", R"(stiffness\.k: missing required key)"},
+      {"stiffness: {law: matrix, K: [[1, 2], [2, 1]]}\n", R"(2:12: stiffness: stiffness matrix K is not positive definite)"},
+      {"stiffness: {law: matrix, K: [[1, 0], [0.5, 1]]}\n", R"(not symmetric)"},
+      {"initial: {q: {elbow: 1}}\nstiffness: {law: none}\n", R"(2:15: initial\.q\.elbow: unknown joint; expected one of: joint1, joint2)"},
+      {"initial: {q: [1, 2, 3]}\nstiffness: {law: none}\n", R"(initial\.q: expected 2 values \(joint1, joint2\), got 3)"},
+      {"stiffness: {law: diagonal, k: 5, joints: [joint1, wrist]}\n", R"(stiffness\.joints: unknown joint 'wrist')"},
+      {"timestep: 0.0015\nstiffness: {law: none}\n", R"(record\.rate: the sampling interval)"},
+      {"timestep: 20\nstiffness: {law: none}\n", R"(timestep: timestep is longer than the duration)"},
+      {"stiffness: {law: none}\nexpect: {wobble: {max: 1}}\n", R"(3:10: expect\.wobble: unknown metric)"},
+      {"stiffness: {law: none}\nvariants:\n  a:\n    stiffness: {law: diagonal, k: -5}\n",
+       R"(5:16: stiffness \(variant a\): stiffness matrix K is not positive definite)"},
+      {"stiffness: {law: none}\nrecord: {site: hand}\n", R"(record\.site: unknown site 'hand')"},
+      {"stiffness: [1, 2\n", R"(s\.yaml:\d+:\d+: YAML syntax error)"},
+      {"", R"(missing required key|stiffness)"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string error = Error(c.yaml);
+    EXPECT_TRUE(std::regex_search(error, std::regex(c.message))) << "yaml:\n" << c.yaml << "error: " << error;
+  }
+}
+
+TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {
+  const auto path = dir / "m.yaml";
+  test::WriteText(path, "model: nowhere.xml\nstiffness: {law: none}\n");
+  try {
+    LoadScenarioFile(path.string());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(m\.yaml:1:8: model: model file not found: .*nowhere\.xml)")))
+        << e.what();
+  }
+  test::WriteText(path, "");
+  EXPECT_THROW(LoadScenarioFile(path.string()), InputError);
+  EXPECT_THROW(LoadScenarioFile((dir / "absent.yaml").string()), InputError);
+}
+
+}  // namespace
+}  // namespace xstiff

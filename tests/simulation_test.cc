@@ -1,0 +1,146 @@
+// Physics of whole runs: harmonic motion under Eq. (1), modal frequencies, energy, threads.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "analysis/modes.h"
+#include "dynamics/rigid_body.h"
+#include "metrics/single_frequency.h"
+#include "sim/simulation.h"
+#include "stiffness/stiffness_builder.h"
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+Scenario PendulumScenario(const std::string& law, double lambda) {
+  Scenario s;
+  s.name = "test";
+  s.model = test::SourcePath("models/double_pendulum.xml");
+  s.duration = 5;
+  s.timestep = 0.001;
+  s.gravity = false;
+  s.initial.q = {0, 0};
+  s.initial.qd = {3, -2};
+  s.stiffness.law = law;
+  s.stiffness.lambda = lambda;
+  s.stiffness.k = {lambda};
+  return s;
+}
+
+// Coupled, configuration mode, bias cancelled, no gravity: q̈ = −λ(q − q0) for every joint, so
+// q(t) = q0 + q̇0/ω sin ωt with ω = √λ; after 10 periods the state returns to the start.
+TEST(Simulation, CoupledConfigurationModeIsHarmonicAtSqrtLambda) {
+  const double lambda = 50, omega = std::sqrt(lambda);
+  Scenario s = PendulumScenario("scaled_inertia", lambda);
+  s.stiffness.mode = "configuration";
+  s.cancel_bias = true;
+  const double period = 2 * M_PI / omega;
+  s.duration = 10 * period;
+  s.timestep = s.duration / std::round(s.duration / 0.001);  // 10 periods in whole 1 ms-ish steps
+  s.record.rate = 1 / s.timestep;
+  const RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.diverged) << r.reason;
+  double worst = 0;
+  const Eigen::VectorXd t = r.recording.Column("time");
+  for (int j = 0; j < 2; ++j) {
+    const std::string name = "joint" + std::to_string(j + 1);
+    const Eigen::VectorXd q = r.recording.Column("q:" + name);
+    for (int i = 0; i < t.size(); ++i) {
+      worst = std::max(worst, std::abs(q[i] - s.initial.qd[j] / omega * std::sin(omega * t[i])));
+    }
+    // closure after 10 periods, relative to the amplitude
+    const double amplitude = std::abs(s.initial.qd[j]) / omega;
+    EXPECT_LT(std::abs(q[q.size() - 1]) / amplitude, 1e-6) << name;
+    EXPECT_LT(std::abs(r.recording.Column("qd:" + name)[q.size() - 1] - s.initial.qd[j]) / std::abs(s.initial.qd[j]),
+              1e-6)
+        << name;
+  }
+  EXPECT_LT(worst, 1e-7);  // RK4 at ωh ≈ 0.007: global error ~1e-10, far inside
+}
+
+// Uncoupled, small amplitude: a start along mode i oscillates at ω_i of Eq. (3).
+TEST(Simulation, UncoupledModeFrequenciesMatchModalAnalysis) {
+  Scenario s = PendulumScenario("diagonal", 50);
+  s.duration = 10;
+  ModelPtr m = LoadModel(s.model);
+  const BuiltStiffness built = BuildStiffness(m.get(), s.stiffness, {0, 0});
+  const Modes modes = SolveModes(built.K_ref, built.M_ref);
+  EXPECT_GT(modes.omega[1] / modes.omega[0], 5);  // diag(50): ≈ 5.63 and 36.1 rad/s
+  for (int i = 0; i < 2; ++i) {
+    const double epsilon = 1e-3;  // rad/s: small-amplitude limit, Coriolis terms ~ε²
+    s.initial.qd = {epsilon * modes.zeta(0, i), epsilon * modes.zeta(1, i)};
+    const RunResult r = RunScenario(s);
+    ASSERT_FALSE(r.diverged);
+    const double dt = s.timestep;
+    for (const char* joint : {"qd:joint1", "qd:joint2"}) {
+      const Eigen::VectorXd v = r.recording.Column(joint);
+      if (v.cwiseAbs().maxCoeff() < 1e-9) continue;  // a node of this mode
+      const SinusoidFit fit = FitSingleSinusoid(v, dt);
+      EXPECT_NEAR(fit.omega / modes.omega[i], 1.0, 0.01) << "mode " << i << " " << joint;
+    }
+  }
+}
+
+// With a constant K (a true potential) and no damping, RK4 at 1 ms conserves total energy.
+TEST(Simulation, ConstantStiffnessConservesEnergyWithGravityAndCoriolis) {
+  Scenario s = PendulumScenario("scaled_inertia", 50);
+  s.gravity = true;
+  const RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.diverged);
+  const Eigen::VectorXd E = r.recording.Column("E:total");
+  const Eigen::VectorXd Ek = r.recording.Column("E:kin");
+  ModelPtr m = LoadModel(s.model);
+  DataPtr d = MakeData(m.get());
+  const Eigen::Vector2d qd0(3, -2);
+  EXPECT_NEAR(Ek[0], 0.5 * qd0.dot(MassMatrix(m.get(), d.get(), Eigen::Vector2d::Zero()) * qd0), 1e-12);
+  const double drift = (E.array() - E[0]).abs().maxCoeff() / std::abs(E[0]);
+  EXPECT_LT(drift, 1e-6);
+}
+
+// Different models and laws stepping at once in two threads give bit-identical recordings to
+// running them one after the other: the plugin dispatch is per thread and per (model, data).
+TEST(Simulation, TwoModelsInTwoThreadsMatchSequentialRunsBitForBit) {
+  Scenario a = PendulumScenario("scaled_inertia", 50);
+  a.stiffness.mode = "configuration";
+  a.cancel_bias = true;
+  Scenario b;
+  b.name = "arm";
+  b.model = test::SourcePath("models/seven_dof_arm.xml");
+  b.duration = 3;
+  b.initial.q.assign(7, 0.1);
+  b.initial.qd.assign(7, 0.5);
+  b.stiffness.law = "diagonal";
+  b.stiffness.k = {80};
+  const RunResult seq_a = RunScenario(a), seq_b = RunScenario(b);
+  RunResult par_a, par_b;
+  std::thread ta([&] { par_a = RunScenario(a); });
+  std::thread tb([&] { par_b = RunScenario(b); });
+  ta.join();
+  tb.join();
+  for (auto [seq, par] : {std::pair{&seq_a, &par_a}, std::pair{&seq_b, &par_b}}) {
+    ASSERT_EQ(seq->recording.rows(), par->recording.rows());
+    const size_t cols = seq->recording.columns().size();
+    for (size_t r = 0; r < seq->recording.rows(); ++r) {
+      for (size_t c = 0; c < cols; ++c) ASSERT_EQ(seq->recording.at(r, c), par->recording.at(r, c)) << r << "," << c;
+    }
+  }
+  // and the arm really did feel its spring (the dispatch did not drop it)
+  Scenario free_arm = b;
+  free_arm.stiffness.law = "none";
+  const RunResult none = RunScenario(free_arm);
+  EXPECT_NE(none.recording.at(none.recording.rows() - 1, 1), seq_b.recording.at(seq_b.recording.rows() - 1, 1));
+}
+
+TEST(Simulation, DivergenceIsReported) {
+  Scenario s = PendulumScenario("diagonal", 1e12);  // ωh ≈ 1000: explicit Euler blows up
+  s.integrator = Integrator::kEuler;
+  s.duration = 1;
+  const RunResult r = RunScenario(s);
+  EXPECT_TRUE(r.diverged);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_LT(r.stop_time, s.duration);
+}
+
+}  // namespace
+}  // namespace xstiff
