@@ -22,13 +22,20 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian installs ipopt.pc under /usr/lib/pkgconfig
+set(ENV{PKG_CONFIG_PATH} "/usr/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 # lib/: the library, one folder per concern; every .cc in it belongs to it.
 file(GLOB_RECURSE XSTIFF_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cc)
 add_library(xstiff STATIC ${XSTIFF_LIB_SOURCES})
 target_include_directories(xstiff PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(xstiff PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
-                      nlohmann_json::nlohmann_json Threads::Threads)
+                      nlohmann_json::nlohmann_json Threads::Threads
+                      PkgConfig::IPOPT PkgConfig::OSMESA PkgConfig::LIBPNG)
 target_compile_definitions(xstiff PUBLIC XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            XSTIFF_VERSION="${PROJECT_VERSION}")
 

@@ -1,6 +1,9 @@
 // xstiff bench: the stiffness plugin's cost as a ratio against a bare MuJoCo step measured in
 // the same run (interleaved blocks, median of repeats: single timings swing ±30 % here).
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -42,9 +45,11 @@ void BenchModel(const std::string& path, int steps, int repeats) {
   ModelPtr m = LoadModel(path);
   m->opt.integrator = mjINT_RK4;
   DataPtr d = MakeData(m.get());
-  std::vector<Config> configs(4);
+  std::vector<Config> configs(5);
   configs[0].name = "bare RK4 step";
   configs[0].spec.law = "bare";
+  configs[4].name = "none (dispatch only)";
+  configs[4].spec.law = "none";
   configs[1].name = "diagonal";
   configs[1].spec.law = "diagonal";
   configs[1].spec.k = {50};
@@ -77,13 +82,15 @@ void BenchModel(const std::string& path, int steps, int repeats) {
       mjcb_passive = installed;
     }
   }
-  const double bare = Median(times[0]);
-  std::cout << path << " (nv = " << m->nv << "), " << steps << " steps x " << repeats << " repeats, median\n";
+  std::cout << path << " (nv = " << m->nv << "), " << steps << " steps x " << repeats
+            << " interleaved repeats; ratio = median of per-repeat ratios to the bare step\n";
   for (size_t c = 0; c < configs.size(); ++c) {
-    const double t = Median(times[c]);
+    // paired ratios cancel load changes that span a repeat (other processes on 2 cores)
+    std::vector<double> ratios;
+    for (int r = 0; r < repeats; ++r) ratios.push_back(times[c][r] / times[0][r]);
     std::cout << "  " << std::left << std::setw(30) << configs[c].name << std::right << std::fixed
-              << std::setprecision(3) << std::setw(8) << t * 1e6 << " us/step   x" << std::setprecision(3)
-              << t / bare << "\n"
+              << std::setprecision(3) << std::setw(8) << Median(times[c]) * 1e6 << " us/step   x"
+              << std::setprecision(3) << Median(ratios) << "\n"
               << std::defaultfloat;
   }
 }
@@ -94,8 +101,8 @@ Command AddBench(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "time the stiffness plugin against a bare MuJoCo RK4 step, and a CLI run");
   auto models = std::make_shared<std::vector<std::string>>(
       std::vector<std::string>{"models/double_pendulum.xml", "models/seven_dof_arm.xml"});
-  auto steps = std::make_shared<int>(20000);
-  auto repeats = std::make_shared<int>(15);
+  auto steps = std::make_shared<int>(2000);
+  auto repeats = std::make_shared<int>(101);
   auto scenario = std::make_shared<std::string>("scenarios/fig02_free_oscillation.yaml");
   cmd->add_option("--model", *models, "models to step");
   cmd->add_option("--steps", *steps, "steps per timing block")->check(CLI::PositiveNumber);
@@ -104,13 +111,19 @@ Command AddBench(CLI::App& app) {
   return [=] {
     for (const std::string& model : *models) BenchModel(model, *steps, *repeats);
     const ScenarioFile file = LoadScenarioFile(*scenario);
+    const std::string out = (std::filesystem::temp_directory_path() / ("xstiff_bench_" + std::to_string(::getpid())))
+                                .string();
     for (const Scenario& s : file.variants) {
+      const auto start = std::chrono::steady_clock::now();
       const VariantOutcome o = RunVariant(s);
+      WriteVariantOutputs(out + "/" + s.variant, o);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << "run " << file.name << "/" << s.variant << ": " << s.duration << " s simulated at "
-                << 1 / s.timestep << " Hz in " << std::fixed << std::setprecision(3) << o.wall_seconds
-                << " s wall (simulation + metrics)\n"
+                << 1 / s.timestep << " Hz in " << std::fixed << std::setprecision(3) << wall
+                << " s wall (simulation, metrics, CSV and JSON written)\n"
                 << std::defaultfloat;
     }
+    std::filesystem::remove_all(out);
     return 0;
   };
 }

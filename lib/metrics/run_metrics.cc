@@ -25,7 +25,8 @@ MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
   const double dt = full.at(1, 0) - full.at(0, 0);
   const size_t first = static_cast<size_t>(std::lround(in.skip / dt));
   const Recording rec = full.Tail(first);
-  if (rec.rows() < 8) return values;  // too short to say anything; expectations then fail as missing
+  // too short to say anything (or nothing to fit): expectations on missing metrics then fail
+  if (rec.rows() < 8 || in.joints.empty()) return values;
 
   // single-frequency fit of each joint's velocity (docs/metrics.md: velocities, not positions,
   // reveal a fast mode that carries little displacement)
@@ -54,7 +55,10 @@ MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
       phase.col(2 * i + 1) = rec.Column("qd:" + in.joints[i]) / in.omega_nominal;
     }
     const double period = 2 * M_PI / in.omega_nominal;
-    if (period < (rec.rows() - 1) * dt) values["orbit_closure"] = OrbitClosure(phase, dt, period);
+    // OrbitClosure interpolates the shifted orbit with 4 points: it needs floor(P/dt) + 4 samples
+    if (static_cast<double>(rec.rows()) >= std::floor(period / dt) + 4) {
+      values["orbit_closure"] = OrbitClosure(phase, dt, period);
+    }
   }
   values["energy_drift"] = RelativeDrift(rec.Column("E:total"));
   return values;

@@ -82,6 +82,7 @@ VariantOutcome RunVariant(const Scenario& s) {
   in.omega_nominal = s.metrics.omega_nominal;
   in.skip = s.metrics.skip;
   if (!o.run.diverged) o.metrics = ComputeMetrics(o.run.recording, in);
+  for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
   o.checks = EvaluateExpectations(s.expect, o.metrics);
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;

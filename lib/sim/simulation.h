@@ -2,6 +2,7 @@
 // the passive forces (stiffness plugin, bias cancellation) bound around every step.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,9 @@ struct RunResult {
   double stop_time = 0;      // s, simulated time reached
   std::string reason;        // why the run stopped early
   std::vector<std::string> warnings;
+  // metrics only a kind of run can compute (solver status, throw speed, tracking error),
+  // merged into the run's metrics and checked by the same expectations
+  std::map<std::string, double> extra_metrics;
 };
 
 // Recording columns: time, q:<joint>…, qd:<joint>…, ee:x|y|z, E:kin, E:spring, E:gravity, E:total.
