@@ -1,51 +1,34 @@
-// xstiff run FILE... [--out DIR] [--variant NAME]: simulate and write CSV, metrics, comparison.
-#include <filesystem>
+// xstiff run FILE... [--out DIR] [--variant NAME] [--jobs N]: simulate and write CSV, metrics,
+// comparisons. xstiff check FILE...: the same, exit 0 only if every expectation holds.
 #include <iostream>
 
+#include "batch/batch_runner.h"
+#include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
-#include "report/scenario_run.h"
 
 namespace xstiff::cli {
 
-RunSummary RunScenarioFiles(const std::vector<std::string>& files, const std::optional<std::string>& out_dir,
-                      const std::string& only_variant) {
-  namespace fs = std::filesystem;
+std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant) {
   std::vector<ScenarioFile> loaded;
-  for (const std::string& path : files) loaded.push_back(LoadScenarioFile(path));
-  if (!only_variant.empty()) {
-    for (ScenarioFile& file : loaded) {
-      std::vector<Scenario> kept;
-      for (const Scenario& s : file.variants) {
-        if (s.variant == only_variant) kept.push_back(s);
-      }
-      if (kept.empty()) throw InputError(file.path + ": no variant named '" + only_variant + "'");
-      file.variants = kept;
-    }
-  }
-
-  RunSummary summary;
-  for (const ScenarioFile& file : loaded) {
-    std::vector<VariantOutcome> outcomes;
+  for (const std::string& path : ExpandScenarioPaths(paths)) loaded.push_back(LoadScenarioFile(path));
+  if (only_variant.empty()) return loaded;
+  for (ScenarioFile& file : loaded) {
+    std::vector<Scenario> kept;
     for (const Scenario& s : file.variants) {
-      outcomes.push_back(RunVariant(s));
-      for (const std::string& w : outcomes.back().run.warnings) {
-        std::cerr << "warning: " << file.name << "/" << s.variant << ": " << w << "\n";
-      }
+      if (s.variant == only_variant) kept.push_back(s);
     }
-    if (out_dir) {
-      const fs::path scenario_dir = fs::path(*out_dir) / file.name;
-      for (const VariantOutcome& o : outcomes) WriteVariantOutputs((scenario_dir / o.scenario.variant).string(), o);
-      WriteComparison(scenario_dir.string(), file, outcomes);
-    }
-    std::cout << ComparisonTable(file, outcomes) << std::flush;
-    for (const VariantOutcome& o : outcomes) {
-      ++summary.variants;
-      summary.failed += o.passed() ? 0 : 1;
-      summary.diverged += o.run.diverged ? 1 : 0;
-    }
+    if (kept.empty()) throw InputError(file.path + ": no variant named '" + only_variant + "'");
+    file.variants = kept;
   }
-  return summary;
+  return loaded;
+}
+
+BatchResult RunAndReport(const std::vector<ScenarioFile>& files, const BatchOptions& options) {
+  const BatchResult result = RunBatch(files, AllRuns(files), options);
+  for (size_t f = 0; f < files.size(); ++f) std::cout << ComparisonTable(files[f], result.files[f]);
+  std::cout << std::flush;
+  return result;
 }
 
 Command AddRun(CLI::App& app) {
@@ -53,15 +36,23 @@ Command AddRun(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("renders");
   auto variant = std::make_shared<std::string>();
-  cmd->add_option("files", *files, "scenario YAML files")->required();
+  auto jobs = std::make_shared<int>(0);
+  cmd->add_option("files", *files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", *out, "output folder (default renders/)");
   cmd->add_option("--variant", *variant, "run only this variant");
+  cmd->add_option("--jobs", *jobs, "worker threads (default: all cores); outputs do not depend on it")
+      ->check(CLI::NonNegativeNumber);
   return [=] {
-    const RunSummary summary = RunScenarioFiles(*files, *out, *variant);
+    BatchOptions options;
+    options.out_dir = *out;
+    options.jobs = *jobs;
+    const BatchResult result = RunAndReport(LoadScenarioFiles(*files, *variant), options);
     std::cout << "outputs in " << *out << "/\n";
-    // `run` reports expectations, `check` gates on them; a diverged run is a failed run
-    if (summary.diverged > 0) std::cerr << "error: " << summary.diverged << " run(s) diverged\n";
-    return summary.diverged > 0 ? 1 : 0;
+    // `run` reports expectations, `check` gates on them; a run that diverged or errored failed
+    int broken = 0;
+    for (const BatchRow& r : result.rows) broken += r.status == RunStatus::kDiverged || r.status == RunStatus::kError;
+    if (broken > 0) std::cerr << "error: " << broken << " run(s) diverged or failed to run\n";
+    return broken > 0 || result.interrupted ? 1 : 0;
   };
 }
 
@@ -69,14 +60,18 @@ Command AddCheck(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "run scenario files and exit 0 only if every expectation holds");
   auto files = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("files", *files, "scenario YAML files")->required();
+  auto jobs = std::make_shared<int>(0);
+  cmd->add_option("files", *files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", *out, "also write outputs to this folder");
+  cmd->add_option("--jobs", *jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   return [=] {
-    const RunSummary summary =
-        RunScenarioFiles(*files, out->empty() ? std::nullopt : std::optional<std::string>(*out), "");
-    std::cout << "check: " << summary.variants - summary.failed << " passed, " << summary.failed << " failed ("
-              << summary.diverged << " diverged)\n";
-    return summary.failed == 0 ? 0 : 1;
+    BatchOptions options;
+    if (!out->empty()) options.out_dir = *out;
+    options.jobs = *jobs;
+    const BatchResult result = RunAndReport(LoadScenarioFiles(*files, ""), options);
+    const int failed = result.Failed();
+    std::cout << "check: " << result.rows.size() - failed << " passed, " << failed << " failed\n";
+    return failed == 0 && !result.interrupted ? 0 : 1;
   };
 }
 

@@ -1,10 +1,14 @@
 // The xstiff CLI's verbs. Each registers its subcommand and options; main() dispatches.
-// Exit codes: 0 success, 1 a run failed (diverged, expectation failed, write error),
+// Exit codes: 0 success, 1 a run failed (diverged, expectation failed, write error, interrupted),
 // 2 bad input (usage, scenario, model).
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
 
 namespace xstiff::cli {
 
@@ -12,26 +16,13 @@ using Command = std::function<int()>;
 
 Command AddRun(CLI::App& app);
 Command AddCheck(CLI::App& app);
+Command AddBatch(CLI::App& app);
+Command AddMerge(CLI::App& app);
 Command AddModes(CLI::App& app);
 Command AddBench(CLI::App& app);
 
-}  // namespace xstiff::cli
-
-#include <optional>
-#include <string>
-#include <vector>
-
-namespace xstiff::cli {
-
-struct RunSummary {
-  int variants = 0;
-  int failed = 0;    // diverged or an expectation failed
-  int diverged = 0;
-};
-
-// Loads every file first (a bad file fails before anything is written), runs every variant,
-// writes outputs under out_dir if given, prints the comparison.
-RunSummary RunScenarioFiles(const std::vector<std::string>& files, const std::optional<std::string>& out_dir,
-                      const std::string& only_variant);
+// Every file (folders expanded) loaded before anything runs: a bad file fails with nothing
+// written. With only_variant, the other variants are dropped (InputError if a file lacks it).
+std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant);
 
 }  // namespace xstiff::cli

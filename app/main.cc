@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   };
   add(xstiff::cli::AddRun);
   add(xstiff::cli::AddCheck);
+  add(xstiff::cli::AddBatch);
+  add(xstiff::cli::AddMerge);
   add(xstiff::cli::AddModes);
   add(xstiff::cli::AddBench);
 

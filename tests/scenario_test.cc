@@ -110,6 +110,28 @@ TEST_F(ScenarioLoader, BadInputNamesLineColumnKeyAndExpectation) {
   }
 }
 
+TEST_F(ScenarioLoader, StiffnessDefaultsToTheModelsCustomFieldsAndTheScenarioWins) {
+  std::string xml = test::ReadText(test::SourcePath("models/double_pendulum.xml"));
+  const std::string custom = R"(<custom><text name="xstiff_law" data="scaled_inertia"/>
+    <numeric name="xstiff_lambda" data="25"/><text name="xstiff_mode" data="configuration"/></custom>
+  <worldbody>)";
+  xml.replace(xml.find("<worldbody>"), std::string("<worldbody>").size(), custom);
+  test::WriteText(dir / "custom.xml", xml);
+  test::WriteText(dir / "c.yaml", "model: custom.xml\n");
+  const Scenario from_model = LoadScenarioFile((dir / "c.yaml").string()).variants[0];
+  EXPECT_EQ(from_model.stiffness.law, "scaled_inertia");
+  EXPECT_EQ(from_model.stiffness.lambda, 25);
+  EXPECT_EQ(from_model.stiffness.mode, "configuration");
+  EXPECT_NEAR(from_model.metrics.omega_nominal, 5, 1e-12);
+  test::WriteText(dir / "c.yaml", "model: custom.xml\nstiffness: {law: diagonal, k: 7}\n");
+  EXPECT_EQ(LoadScenarioFile((dir / "c.yaml").string()).variants[0].stiffness.law, "diagonal");
+  // a bad custom law is an error that names the model's fields
+  xml.replace(xml.find("data=\"scaled_inertia\""), std::string("data=\"scaled_inertia\"").size(), "data=\"wobbly\"");
+  test::WriteText(dir / "custom.xml", xml);
+  test::WriteText(dir / "c.yaml", "model: custom.xml\n");
+  EXPECT_THROW(LoadScenarioFile((dir / "c.yaml").string()), InputError);
+}
+
 TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {
   const auto path = dir / "m.yaml";
   test::WriteText(path, "model: nowhere.xml\nstiffness: {law: none}\n");

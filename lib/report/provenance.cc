@@ -21,7 +21,9 @@ nlohmann::ordered_json Provenance(const Scenario& s) {
   p["cpu_architecture"] = CpuArchitecture();
   p["scenario_file"] = s.source_file;
   p["scenario_hash"] = s.source_hash;
-  p["resolved_scenario"] = ResolvedScenarioYaml(s);
+  const std::string resolved = ResolvedScenarioYaml(s);
+  p["resolved_hash"] = HashHex(resolved);  // `batch --resume` compares it
+  p["resolved_scenario"] = resolved;
   return p;
 }
 

@@ -15,6 +15,7 @@
 #include "scenario/scenario_model.h"
 #include "scenario/yaml_reader.h"
 #include "stiffness/law_registry.h"
+#include "stiffness/model_custom_stiffness.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff {
@@ -136,7 +137,19 @@ class ScenarioParser {
   }
 
   void ParseStiffness(const YAML::Node& node, const mjModel* m, const std::vector<std::string>& names, Scenario& s) {
-    if (!node) r_.Fail(YAML::Node(), Path("stiffness"), "missing required key (use law: none for no spring)");
+    if (!node) {
+      // the model's <custom> xstiff_* fields are the default (model_custom_stiffness.h)
+      const auto from_model = WithLocation(YAML::Node(), Path("stiffness"), [&] { return StiffnessFromModel(m); });
+      if (!from_model) {
+        r_.Fail(YAML::Node(), Path("stiffness"),
+                "missing required key (use law: none for no spring), and the model has no <custom> xstiff_law");
+      }
+      s.stiffness = *from_model;
+      const BuiltStiffness built = WithLocation(YAML::Node(), Path("stiffness") + " from the model's <custom> fields",
+                                                [&] { return BuildStiffness(m, s.stiffness, s.initial.q); });
+      if (s.metrics.omega_nominal == 0) s.metrics.omega_nominal = built.omega_nominal;
+      return;
+    }
     r_.RequireMap(node, Path("stiffness"));
     if (!node["law"]) r_.Fail(node, Path("stiffness.law"), "missing required key; expected " + LawNames());
     StiffnessSpec& spec = s.stiffness;

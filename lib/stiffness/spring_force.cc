@@ -13,18 +13,20 @@ SpringForce::SpringForce(const mjModel* m, std::vector<ScalarJoint> joints, std:
   full_M_.assign(static_cast<size_t>(m->nv) * m->nv, 0.0);
   q_.setZero(n);
   delta_.setZero(n);
-  tau_.setZero(n);
   M_.setZero(n, n);
   K_.setZero(n, n);
+  constant_ = law_->IsConstant();
+  needs_mass_matrix_ = law_->NeedsMassMatrix();
   // a constant K is evaluated once here, never in the callback
-  if (law_->IsConstant()) law_->Evaluate({q_, M_}, K_);
+  if (constant_) law_->Evaluate({q_, M_}, K_);
 }
 
 void SpringForce::Deflection(const mjData* d, Eigen::VectorXd& delta) const {
   const int n = static_cast<int>(joints_.size());
-  for (int i = 0; i < n; ++i) {
-    const double anchor = anchor_.act_adr.empty() ? anchor_.q_ref[i] : d->act[anchor_.act_adr[i]];
-    delta[i] = d->qpos[joints_[i].qpos_adr] - anchor;
+  if (anchor_.act_adr.empty()) {
+    for (int i = 0; i < n; ++i) delta[i] = d->qpos[joints_[i].qpos_adr] - anchor_.q_ref[i];
+  } else {
+    for (int i = 0; i < n; ++i) delta[i] = d->qpos[joints_[i].qpos_adr] - d->act[anchor_.act_adr[i]];
   }
 }
 
@@ -40,13 +42,18 @@ void SpringForce::MassBlock(const mjModel* m, const mjData* d, std::vector<mjtNu
 void SpringForce::Add(const mjModel* m, mjData* d) {
   const int n = static_cast<int>(joints_.size());
   Deflection(d, delta_);
-  if (!law_->IsConstant()) {
+  if (!constant_) {
     for (int i = 0; i < n; ++i) q_[i] = d->qpos[joints_[i].qpos_adr];
-    if (law_->NeedsMassMatrix()) MassBlock(m, d, full_M_, M_);
+    if (needs_mass_matrix_) MassBlock(m, d, full_M_, M_);
     law_->Evaluate({q_, M_}, K_);
   }
-  tau_.noalias() = K_ * delta_;
-  for (int i = 0; i < n; ++i) d->qfrc_passive[joints_[i].dof_adr] -= tau_[i];
+  // plain loops: for n ≤ 7 Eigen's dynamic-size GEMV dispatch costs more than the arithmetic
+  const double* K = K_.data();  // column-major (n x n)
+  for (int r = 0; r < n; ++r) {
+    double tau = 0;
+    for (int c = 0; c < n; ++c) tau += K[c * n + r] * delta_[c];
+    d->qfrc_passive[joints_[r].dof_adr] -= tau;
+  }
 }
 
 Eigen::MatrixXd SpringForce::Stiffness(const mjModel* m, const mjData* d) const {

@@ -42,9 +42,11 @@ class SpringForce : public PassiveForce {
   std::vector<ScalarJoint> joints_;
   std::unique_ptr<StiffnessLaw> law_;
   SpringAnchor anchor_;
+  bool constant_ = true;
+  bool needs_mass_matrix_ = false;
   // scratch, sized once
   std::vector<mjtNum> full_M_;  // (nv x nv)
-  Eigen::VectorXd q_, delta_, tau_;
+  Eigen::VectorXd q_, delta_;
   Eigen::MatrixXd M_, K_;
 };
 

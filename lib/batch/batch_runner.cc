@@ -1,0 +1,184 @@
+#include "batch/batch_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "batch/interrupt.h"
+#include "batch/progress.h"
+#include "record/atomic_file.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string VariantDir(const std::string& out, const Scenario& s) { return (fs::path(out) / s.name / s.variant).string(); }
+
+BatchRow RowFor(const VariantOutcome& o, double wall) {
+  BatchRow row{o.scenario.name, o.scenario.variant, RunStatus::kPassed, wall, ""};
+  if (o.run.diverged) {
+    row.status = RunStatus::kDiverged;
+    row.detail = "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
+  } else if (!o.passed()) {
+    row.status = RunStatus::kFailed;
+    for (const ExpectationResult& c : o.checks) {
+      if (!c.pass) row.detail += (row.detail.empty() ? "" : "; ") + DescribeBound(c.expectation);
+    }
+  }
+  return row;
+}
+
+}  // namespace
+
+const char* RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kPassed: return "passed";
+    case RunStatus::kFailed: return "failed";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kError: return "error";
+    case RunStatus::kSkipped: return "skipped";
+    case RunStatus::kNotRun: return "not run";
+  }
+  return "?";
+}
+
+int BatchResult::Failed() const {
+  return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const BatchRow& r) {
+    return r.status != RunStatus::kPassed && r.status != RunStatus::kSkipped;
+  }));
+}
+
+std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
+
+std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir, const Scenario& s) {
+  std::ifstream in(fs::path(variant_dir) / "metrics.json");
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s)) return std::nullopt;
+  if (!fs::exists(fs::path(variant_dir) / j.value("timeseries", "timeseries.csv"))) return std::nullopt;
+  VariantOutcome o;
+  o.scenario = s;
+  o.run.diverged = j.value("status", "") == "diverged";
+  o.run.reason = j.value("reason", "");
+  o.run.stop_time = j.value("stop_time", 0.0);
+  for (const auto& [name, value] : j["metrics"].items()) {
+    o.metrics[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  }
+  o.checks = EvaluateExpectations(s.expect, o.metrics);
+  return o;
+}
+
+BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
+                     const BatchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  BatchResult result;
+  result.rows.resize(runs.size());
+  std::vector<std::optional<VariantOutcome>> outcomes(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+    result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, ""};
+  }
+
+  Progress progress(runs.size(), options.live_progress);
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (;;) {
+      if (Interrupted()) return;
+      const size_t i = next++;
+      if (i >= runs.size()) return;
+      const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+      const auto t0 = std::chrono::steady_clock::now();
+      BatchRow& row = result.rows[i];
+      try {
+        if (options.resume && options.out_dir) {
+          if (auto recorded = LoadRecordedOutcome(VariantDir(*options.out_dir, s), s)) {
+            row = RowFor(*recorded, 0);
+            row.status = RunStatus::kSkipped;
+            row.detail = "complete outputs exist";
+            outcomes[i] = std::move(recorded);
+            progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
+            continue;
+          }
+        }
+        VariantOutcome o = RunVariant(s);
+        if (options.out_dir) WriteVariantOutputs(VariantDir(*options.out_dir, s), o);
+        o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+        row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        outcomes[i] = std::move(o);
+      } catch (const std::exception& e) {
+        row.status = RunStatus::kError;
+        row.detail = e.what();
+      }
+      std::ostringstream line;
+      line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
+           << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
+      progress.Finished(line.str(), row.status == RunStatus::kPassed);
+    }
+  };
+  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(jobs, static_cast<int>(std::max<size_t>(runs.size(), 1))); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  progress.Close();
+  result.interrupted = Interrupted();
+
+  result.files.resize(files.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (outcomes[i]) result.files[runs[i].file].push_back(std::move(*outcomes[i]));
+  }
+  if (options.out_dir && options.comparisons && !result.interrupted) {
+    for (size_t f = 0; f < files.size(); ++f) {
+      if (!result.files[f].empty()) WriteComparison((fs::path(*options.out_dir) / files[f].name).string(), files[f], result.files[f]);
+    }
+  }
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void WriteBatchSummary(const std::string& out_dir, const BatchResult& result) {
+  nlohmann::ordered_json j;
+  j["runs"] = result.rows.size();
+  j["failed"] = result.Failed();
+  j["interrupted"] = result.interrupted;
+  j["wall_seconds"] = result.wall_seconds;
+  for (const BatchRow& r : result.rows) {
+    j["rows"].push_back({{"scenario", r.scenario},
+                         {"variant", r.variant},
+                         {"status", RunStatusName(r.status)},
+                         {"wall_seconds", r.wall_seconds},
+                         {"detail", r.detail}});
+  }
+  WriteFileAtomic((fs::path(out_dir) / "summary.json").string(), j.dump(2) + "\n");
+  WriteFileAtomic((fs::path(out_dir) / "summary.md").string(), "# Batch summary\n\n```\n" + BatchSummaryTable(result, 5) + "```\n");
+}
+
+std::string BatchSummaryTable(const BatchResult& result, size_t slowest) {
+  std::ostringstream out;
+  out << std::left << std::setw(34) << "scenario" << std::setw(30) << "variant" << std::setw(10) << "status"
+      << "wall s   detail\n";
+  for (const BatchRow& r : result.rows) {
+    out << std::left << std::setw(34) << r.scenario << std::setw(30) << r.variant << std::setw(10)
+        << RunStatusName(r.status) << std::right << std::fixed << std::setprecision(2) << std::setw(6) << r.wall_seconds
+        << "   " << r.detail << "\n";
+  }
+  std::vector<const BatchRow*> by_time;
+  for (const BatchRow& r : result.rows) by_time.push_back(&r);
+  std::sort(by_time.begin(), by_time.end(), [](const BatchRow* a, const BatchRow* b) { return a->wall_seconds > b->wall_seconds; });
+  out << "\n" << result.rows.size() - result.Failed() << " passed, " << result.Failed() << " failed"
+      << (result.interrupted ? " (interrupted)" : "") << "; total " << std::setprecision(2) << result.wall_seconds
+      << " s wall; slowest:";
+  for (size_t i = 0; i < std::min(slowest, by_time.size()); ++i) {
+    out << " " << by_time[i]->scenario << "/" << by_time[i]->variant << " " << by_time[i]->wall_seconds << " s;";
+  }
+  out << "\n";
+  return out.str();
+}
+
+}  // namespace xstiff

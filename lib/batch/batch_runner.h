@@ -1,0 +1,54 @@
+// Runs a list of scenario variants on a pool of worker threads, one MuJoCo model/data per run.
+// A failing or diverging run does not stop the others. Outputs depend only on each run's
+// scenario, never on the thread count or order (tests compare --jobs 1 and --jobs 8 byte for byte).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch/run_list.h"
+#include "report/scenario_run.h"
+
+namespace xstiff {
+
+struct BatchOptions {
+  std::optional<std::string> out_dir;  // nothing written when empty (`check` without --out)
+  int jobs = 0;                        // worker threads; 0 = all hardware threads
+  bool resume = false;                 // skip runs whose complete outputs exist for the same resolved scenario
+  bool comparisons = true;             // write DIR/<scenario>/comparison.* (off for shards: `merge` writes them)
+  bool live_progress = false;          // terminal bar instead of one line per run
+};
+
+enum class RunStatus { kPassed, kFailed, kDiverged, kError, kSkipped, kNotRun };
+const char* RunStatusName(RunStatus status);
+
+struct BatchRow {
+  std::string scenario, variant;
+  RunStatus status = RunStatus::kNotRun;
+  double wall_seconds = 0;
+  std::string detail;  // failed expectations, divergence reason or error text
+};
+
+struct BatchResult {
+  std::vector<BatchRow> rows;                      // in run-list order
+  std::vector<std::vector<VariantOutcome>> files;  // per file, the outcomes known (run or resumed)
+  double wall_seconds = 0;
+  bool interrupted = false;
+  int Failed() const;                              // failed, diverged, error or not run
+};
+
+BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options);
+
+// Identifies a run's resolved scenario: written into metrics.json, compared by --resume.
+std::string ResolvedHash(const Scenario& s);
+
+// The outcome recorded in DIR/<scenario>/<variant>/metrics.json if it is complete and was made
+// from the same resolved scenario (recording not loaded); nullopt otherwise.
+std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir, const Scenario& s);
+
+// DIR/summary.json and summary.md: one row per run with status, wall time, detail.
+void WriteBatchSummary(const std::string& out_dir, const BatchResult& result);
+std::string BatchSummaryTable(const BatchResult& result, size_t slowest);
+
+}  // namespace xstiff

@@ -1,0 +1,30 @@
+// The list of runs a batch executes: every variant of every scenario file, in a fixed order
+// (files as given, directories expanded to their *.yaml sorted by name, variants in file order),
+// so shards and resumes are deterministic.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+struct RunRef {
+  size_t file = 0;     // index into the loaded files
+  size_t variant = 0;  // index into that file's variants
+};
+
+// Files and directories → scenario file paths (InputError for a path that does not exist or a
+// directory without scenarios).
+std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& paths);
+
+std::vector<RunRef> AllRuns(const std::vector<ScenarioFile>& files);
+
+// The k-th (1-based) of n deterministic slices: runs i with i % n == k − 1.
+std::vector<RunRef> Shard(const std::vector<RunRef>& runs, int k, int n);
+
+// "K/N" → {K, N}; InputError unless 1 ≤ K ≤ N.
+std::pair<int, int> ParseShard(const std::string& text);
+
+}  // namespace xstiff

@@ -1,0 +1,137 @@
+// xstiff batch: thread-count independence, shards + merge, resume, divergence, interruption.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <thread>
+
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scenario file with `count` short variants (diagonal springs of growing k), one of which
+// diverges when `with_divergence` (explicit Euler at ωh ≫ 1).
+std::string ManyVariants(int count, double duration, bool with_divergence) {
+  std::string yaml = "model: " + test::SourcePath("models/double_pendulum.xml") + "\nduration: " +
+                     std::to_string(duration) + "\ninitial: {qd: [1, -1]}\nvariants:\n";
+  for (int i = 0; i < count; ++i) {
+    yaml += "  k" + std::to_string(i) + ":\n    stiffness: {law: diagonal, k: " + std::to_string(10 + 5 * i) +
+            "}\n    expect: {freq_spread: {min: 0.1}}\n";
+  }
+  if (with_divergence) yaml += "  blows_up:\n    integrator: Euler\n    stiffness: {law: diagonal, k: 1.0e12}\n";
+  return yaml;
+}
+
+std::vector<fs::path> OutputFiles(const fs::path& root) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file() && e.path().filename() != "summary.json" && e.path().filename() != "summary.md") {
+      files.push_back(fs::relative(e.path(), root));
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void ExpectSameFiles(const fs::path& a, const fs::path& b) {
+  const auto files = OutputFiles(a);
+  ASSERT_EQ(files, OutputFiles(b));
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& f : files) EXPECT_EQ(test::ReadText(a / f), test::ReadText(b / f)) << f;
+}
+
+TEST(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
+  const fs::path dir = test::TempDir("batch_jobs");
+  test::WriteText(dir / "many.yaml", ManyVariants(6, 2, false));
+  const std::string files = (dir / "many.yaml").string() + " " + test::SourcePath("scenarios/fig02_free_oscillation.yaml");
+  ASSERT_EQ(test::RunCli("batch " + files + " --jobs 1 --out " + (dir / "j1").string()).exit_code, 0);
+  ASSERT_EQ(test::RunCli("batch " + files + " --jobs 8 --out " + (dir / "j8").string()).exit_code, 0);
+  ExpectSameFiles(dir / "j1", dir / "j8");
+}
+
+TEST(Batch, MergedShardsEqualASingleMachineRun) {
+  const fs::path dir = test::TempDir("batch_shards");
+  test::WriteText(dir / "many.yaml", ManyVariants(5, 1, false));
+  const std::string file = (dir / "many.yaml").string();
+  ASSERT_EQ(test::RunCli("batch " + file + " --out " + (dir / "single").string()).exit_code, 0);
+  ASSERT_EQ(test::RunCli("batch " + file + " --shard 1/2 --out " + (dir / "s1").string()).exit_code, 0);
+  ASSERT_EQ(test::RunCli("batch " + file + " --shard 2/2 --out " + (dir / "s2").string()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "s1" / "many" / "comparison.json"));  // a shard sees part of it
+  const test::CliResult merged = test::RunCli("merge " + file + " --shards " + (dir / "s1").string() + " " +
+                                              (dir / "s2").string() + " --out " + (dir / "merged").string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  ExpectSameFiles(dir / "single", dir / "merged");
+  EXPECT_EQ(test::RunCli("batch " + file + " --shard 3/2 --out " + (dir / "bad").string()).exit_code, 2);
+}
+
+TEST(Batch, ResumeSkipsCompleteRunsAndRerunsChangedOnes) {
+  const fs::path dir = test::TempDir("batch_resume");
+  test::WriteText(dir / "many.yaml", ManyVariants(3, 1, false));
+  const std::string args = "batch " + (dir / "many.yaml").string() + " --out " + (dir / "out").string();
+  ASSERT_EQ(test::RunCli(args).exit_code, 0);
+  const std::string before = test::ReadText(dir / "out" / "many" / "k1" / "timeseries.csv");
+  test::CliResult again = test::RunCli(args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const std::string summary = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"skipped\""), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"status\": \"passed\""), std::string::npos) << summary;
+  // change one variant: only it runs again
+  std::string yaml = test::ReadText(dir / "many.yaml");
+  yaml.replace(yaml.find("k: 15"), 5, "k: 16");
+  test::WriteText(dir / "many.yaml", yaml);
+  again = test::RunCli(args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const std::string changed = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(changed.find("\"variant\": \"k1\",\n      \"status\": \"passed\""), std::string::npos) << changed;
+  EXPECT_NE(test::ReadText(dir / "out" / "many" / "k1" / "timeseries.csv"), before);
+}
+
+TEST(Batch, ADivergingRunFailsAloneAndKeepsItsDataUnderAClearName) {
+  const fs::path dir = test::TempDir("batch_diverge");
+  test::WriteText(dir / "d.yaml", ManyVariants(2, 1, true));
+  const test::CliResult r = test::RunCli("batch " + (dir / "d.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string summary = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos);
+  EXPECT_NE(summary.find("\"status\": \"passed\""), std::string::npos);  // the others ran
+  EXPECT_TRUE(fs::exists(dir / "out" / "d" / "blows_up" / "timeseries.diverged.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "d" / "blows_up" / "timeseries.csv"));
+}
+
+// SIGTERM mid-batch: prompt non-zero exit, no temporary or half-written file left behind.
+TEST(Batch, SigtermStopsPromptlyAndLeavesNoHalfWrittenFiles) {
+  const fs::path dir = test::TempDir("batch_signal");
+  test::WriteText(dir / "long.yaml", ManyVariants(80, 5, false));  // ~80 × 0.1 s at one job
+  const std::string command = std::string(XSTIFF_CLI) + " batch " + (dir / "long.yaml").string() + " --jobs 1 --out " +
+                              (dir / "out").string() + " > " + (dir / "log.txt").string() + " 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // wait until some runs are done, then signal
+  for (int i = 0; i < 200 && !fs::exists(dir / "out" / "long" / "k2" / "metrics.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << test::ReadText(dir / "log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 1) << test::ReadText(dir / "log.txt");
+  EXPECT_NE(test::ReadText(dir / "out" / "summary.json").find("\"interrupted\": true"), std::string::npos);
+  int complete = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "out")) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+    if (e.path().filename() == "metrics.json") {
+      ++complete;
+      EXPECT_TRUE(fs::exists(e.path().parent_path() / "timeseries.csv")) << e.path();
+    }
+  }
+  EXPECT_LT(complete, 80);  // it stopped early
+}
+
+}  // namespace
+}  // namespace xstiff
