@@ -18,6 +18,7 @@ Command AddRun(CLI::App& app);
 Command AddCheck(CLI::App& app);
 Command AddBatch(CLI::App& app);
 Command AddMerge(CLI::App& app);
+Command AddReport(CLI::App& app);
 Command AddModes(CLI::App& app);
 Command AddBench(CLI::App& app);
 

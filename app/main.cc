@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(xstiff::cli::AddCheck);
   add(xstiff::cli::AddBatch);
   add(xstiff::cli::AddMerge);
+  add(xstiff::cli::AddReport);
   add(xstiff::cli::AddModes);
   add(xstiff::cli::AddBench);
 

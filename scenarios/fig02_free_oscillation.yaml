@@ -76,3 +76,28 @@ variants:
     stiffness: {law: diagonal, k: 10}
     expect:
       freq_spread: {min: 0.5}
+
+# The paper's claims, judged in the report (not gated). "One resonance" is read as a frequency
+# spread below 1 % and a closure below 1 % of the orbit size — what a phase plot shows as one
+# closed ellipse; "multiple frequencies" as a spread above 20 %.
+report:
+  figures: [2]
+  title: Free oscillation of the elastic double pendulum
+  variants: [coupled, uncoupled, coupled_fixed, uncoupled_coriolis, coupled_lambda10, uncoupled_lambda10, coupled_fixed_lambda10]
+  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure, directedness_q, energy_drift]
+  claims:
+    - text: With K = λ·M(q) the system moves on a closed elliptical orbit with a single resonance.
+      checks:
+        - {variant: coupled, metric: freq_spread, max: 0.01}
+        - {variant: coupled, metric: orbit_closure, max: 0.01}
+        - {variant: coupled, metric: fit_min, min: 0.99}
+    - text: With a diagonal K the system oscillates at several frequencies and covers phase space.
+      checks:
+        - {variant: uncoupled, metric: freq_spread, min: 0.2}
+        - {variant: uncoupled, metric: orbit_closure, min: 0.2}
+  note: >-
+    Under Eq. (1) exactly the claim holds to machine precision. With the Coriolis terms a real
+    robot has, the constant K = λ·M(q0) is still far closer to one resonance than diag(λ) at
+    λ = 50 (spread ≈ 0.11 vs 1.46), but at λ = 10, where the amplitude nears 1 rad, Coriolis
+    splits it (≈ 0.44). Position-only measures (directedness_q) flatter the uncoupled system:
+    its fast mode carries little displacement; the velocity fits show it.

@@ -54,3 +54,22 @@ variants:
     stiffness: {law: diagonal, k: 50}
     expect:
       freq_spread: {min: 0.5}
+
+# Beyond the paper: the claim of §2 read for a pendulum under gravity.
+report:
+  figures: [2]
+  title: Free oscillation under gravity (beyond the paper)
+  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure, energy_drift]
+  claims:
+    - text: With K = λ·M(q0) the pendulum has one dominant resonance, gravity included.
+      checks:
+        - {variant: coupled_fixed_small, metric: freq_spread, max: 0.05}
+    - text: The gravity-aware K = λ·M(q0) − G(q0) restores one resonance at √λ for small amplitudes.
+      checks:
+        - {variant: gravity_aware_small, metric: freq_spread, max: 0.01}
+        - {variant: gravity_aware_small, metric: orbit_closure, max: 0.05}
+  note: >-
+    Gravity's stiffness G = ∂g/∂q is not proportional to M, so K = λ·M(q0) alone splits into
+    8.4 and 13.8 rad/s (`xstiff modes --gravity`): the paper's single resonance does not survive
+    gravity. Subtracting G restores it in the small-amplitude limit, at the price of an
+    indefinite K that only a controller can realise.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/report_spec.h"
 #include "stiffness/stiffness_spec.h"
 
 namespace xstiff {
@@ -62,6 +63,7 @@ struct ScenarioFile {
   std::string name;
   std::string hash;
   std::vector<Scenario> variants;  // in file order; one "default" if the file has none
+  ReportSpec report;               // top-level `report:`: figures and claims for the report
 };
 
 // Parses, validates against the model, and resolves every variant. Throws InputError with

@@ -12,6 +12,7 @@
 #include "common/errors.h"
 #include "metrics/run_metrics.h"
 #include "scenario/scenario.h"
+#include "scenario/report_section.h"
 #include "scenario/scenario_model.h"
 #include "scenario/yaml_reader.h"
 #include "stiffness/law_registry.h"
@@ -30,7 +31,7 @@ const std::vector<std::string> kStiffnessCommonKeys = {"law", "joints", "q_ref",
 constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
 
 std::vector<std::string> TopKeys() {
-  std::vector<std::string> keys = {"name", "variants"};
+  std::vector<std::string> keys = {"name", "variants", "report"};
   keys.insert(keys.end(), kVariantKeys.begin(), kVariantKeys.end());
   return keys;
 }
@@ -295,7 +296,7 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
   YAML::Node base(YAML::NodeType::Map);
   for (const auto& item : root) {
     const std::string key = item.first.Scalar();
-    if (key != "name" && key != "variants") base[key] = item.second;
+    if (key != "name" && key != "variants" && key != "report") base[key] = item.second;
   }
   ScenarioParser parser(r, fs::path(path).parent_path().string());
   Scenario defaults;
@@ -306,6 +307,7 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
   const YAML::Node variants = root["variants"];
   if (!variants) {
     file.variants.push_back(parser.Parse(base, defaults));
+    if (root["report"]) file.report = ParseReportSection(r, root["report"], file.variants);
     return file;
   }
   r.RequireMap(variants, "variants");
@@ -320,6 +322,7 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
     const YAML::Node merged = item.second.IsNull() ? base : Merge(base, item.second);
     file.variants.push_back(parser.Parse(merged, s));
   }
+  if (root["report"]) file.report = ParseReportSection(r, root["report"], file.variants);
   return file;
 }
 

@@ -1,0 +1,42 @@
+// xstiff report DIR [--scenarios FILES|DIRS...]: the reproduction report from a batch's outputs.
+#include <filesystem>
+#include <iostream>
+
+#include "batch/batch_runner.h"
+#include "commands.h"
+#include "common/errors.h"
+#include "report/reproduction_report.h"
+
+namespace xstiff::cli {
+
+Command AddReport(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report", "write DIR/report.md and report.html: every paper figure, claim and verdict");
+  auto dir = std::make_shared<std::string>();
+  auto scenarios = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"scenarios"});
+  cmd->add_option("dir", *dir, "a batch's output folder")->required();
+  cmd->add_option("--scenarios", *scenarios, "the scenario files or folders that were run (default scenarios/)");
+  return [=] {
+    const std::vector<ScenarioFile> files = LoadScenarioFiles(*scenarios, "");
+    std::vector<std::vector<VariantOutcome>> outcomes(files.size());
+    int found = 0, missing = 0;
+    for (size_t f = 0; f < files.size(); ++f) {
+      for (const Scenario& s : files[f].variants) {
+        const auto dir_of_run = std::filesystem::path(*dir) / s.name / s.variant;
+        if (auto recorded = LoadRecordedOutcome(dir_of_run.string(), s)) {
+          outcomes[f].push_back(std::move(*recorded));
+          ++found;
+        } else {
+          ++missing;
+          std::cerr << "report: no complete outputs for " << s.name << "/" << s.variant << " in " << *dir << "\n";
+        }
+      }
+    }
+    if (found == 0) throw InputError(*dir + ": no run outputs for these scenarios; run `xstiff batch` first");
+    WriteReproductionReport(*dir, files, outcomes);
+    std::cout << "report: " << *dir << "/report.md and report.html (" << found << " runs, " << missing
+              << " missing)\n";
+    return missing == 0 ? 0 : 1;
+  };
+}
+
+}  // namespace xstiff::cli

@@ -1,0 +1,17 @@
+// The reproduction report: for every paper figure, the claim, the coupled-vs-uncoupled metric
+// table, the verdict with its numbers, and the rendered figures found beside the outputs.
+// DIR/report.md and a self-contained DIR/report.html (images referenced relative to DIR).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/scenario_run.h"
+
+namespace xstiff {
+
+// outcomes[i] belongs to files[i] (variants that have outputs; may be fewer than the file's).
+void WriteReproductionReport(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+                             const std::vector<std::vector<VariantOutcome>>& outcomes);
+
+}  // namespace xstiff

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Regenerates the committed copy of the report, docs/reproduction.md, and its images under
+# docs/reproduction/, from a fresh batch of every paper scenario.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh > /dev/null
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+build/bin/xstiff batch scenarios/ --out "$out" || true   # failures are findings in the report
+build/bin/xstiff report "$out" --scenarios scenarios/
+rm -rf docs/reproduction
+mkdir -p docs/reproduction
+(cd "$out" && find . -name '*.png' -not -path '*/frames/*' -exec cp --parents {} "$OLDPWD/docs/reproduction/" \;)
+# image links are relative to the batch folder; in docs/ they live under reproduction/
+sed -E 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' "$out/report.md" > docs/reproduction.md
+echo "docs/reproduction.md updated"

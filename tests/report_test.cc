@@ -1,0 +1,61 @@
+// Claims, verdicts and the reproduction report.
+#include <gtest/gtest.h>
+
+#include "report/claims.h"
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+TEST(Claims, ChecksAbsoluteBoundsAndComparisonsBetweenVariants) {
+  const MetricsByVariant metrics = {{"coupled", {{"spread", 0.001}, {"speed", 8.0}}},
+                                    {"uncoupled", {{"spread", 1.4}, {"speed", 9.0}}}};
+  Claim one_resonance{"coupled has one resonance", {{"coupled", "spread", std::nullopt, 0.01, "", "", 1}}};
+  EXPECT_TRUE(EvaluateClaim(one_resonance, metrics).holds);
+  Claim faster{"coupled throws faster", {{"coupled", "speed", std::nullopt, std::nullopt, "", "uncoupled", 1}}};
+  const ClaimResult r = EvaluateClaim(faster, metrics);
+  EXPECT_FALSE(r.holds);
+  EXPECT_TRUE(r.known);
+  ASSERT_EQ(r.evidence.size(), 1u);
+  EXPECT_NE(r.evidence[0].find("fails"), std::string::npos) << r.evidence[0];
+  Claim tenth{"coupled spread below a tenth of uncoupled", {{"coupled", "spread", std::nullopt, std::nullopt, "uncoupled", "", 0.1}}};
+  EXPECT_TRUE(EvaluateClaim(tenth, metrics).holds);
+  Claim missing{"needs a metric nobody has", {{"coupled", "wobble", 0.0, std::nullopt, "", "", 1}}};
+  EXPECT_FALSE(EvaluateClaim(missing, metrics).known);
+
+  EXPECT_EQ(OverallVerdict({EvaluateClaim(one_resonance, metrics)}), Verdict::kReproduced);
+  EXPECT_EQ(OverallVerdict({EvaluateClaim(one_resonance, metrics), EvaluateClaim(faster, metrics)}), Verdict::kPartly);
+  EXPECT_EQ(OverallVerdict({EvaluateClaim(faster, metrics)}), Verdict::kNotReproduced);
+  EXPECT_EQ(OverallVerdict({EvaluateClaim(missing, metrics)}), Verdict::kUnknown);
+  EXPECT_EQ(OverallVerdict({}), Verdict::kUnknown);
+}
+
+TEST(Report, BatchThenReportGivesAVerdictPerFigure) {
+  const auto dir = test::TempDir("report");
+  const std::string file = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
+  ASSERT_EQ(test::RunCli("batch " + file + " --out " + dir.string()).exit_code, 0);
+  const test::CliResult r = test::RunCli("report " + dir.string() + " --scenarios " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = test::ReadText(dir / "report.md");
+  EXPECT_NE(md.find("| Fig. 2 | [fig02_free_oscillation]"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Verdict: reproduced.**"), std::string::npos) << md;
+  EXPECT_NE(md.find("coupled.freq_spread = "), std::string::npos);
+  EXPECT_NE(test::ReadText(dir / "report.html").find("<h2 id=\"fig02_free_oscillation\">"), std::string::npos);
+  // nothing to report on: a clear error
+  const auto empty = test::TempDir("report_empty");
+  EXPECT_EQ(test::RunCli("report " + empty.string() + " --scenarios " + file).exit_code, 2);
+}
+
+TEST(Report, ClaimsNamingUnknownVariantsAreRejectedAtLoad) {
+  const auto dir = test::TempDir("report_bad");
+  test::WriteText(dir / "s.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") +
+                                      "\nstiffness: {law: none}\nreport:\n  claims:\n    - text: x\n      checks: "
+                                      "[{variant: ghost, metric: fit_min, min: 1}]\n");
+  const test::CliResult r = test::RunCli("check " + (dir / "s.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("s.yaml:6:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown variant 'ghost'; expected one of: default"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace xstiff
