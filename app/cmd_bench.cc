@@ -41,6 +41,18 @@ double TimeSteps(const mjModel* m, mjData* d, const PassiveForceSet* forces, int
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
 }
 
+// Seconds for the callback work of one RK4 step (4 stages) applied on its own to a forwarded
+// state: the plugin's cost without the change of motion it causes, which also changes a step's
+// cost (a free arm and a sprung arm visit different states).
+double TimeCallbackStages(const mjModel* m, mjData* d, const PassiveForceSet& forces, int steps) {
+  mj_resetData(m, d);
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = 1.0;
+  mj_forward(m, d);
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < 4 * steps; ++s) forces.Apply(m, d);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+}
+
 void BenchModel(const std::string& path, int steps, int repeats) {
   ModelPtr m = LoadModel(path);
   m->opt.integrator = mjINT_RK4;
@@ -72,7 +84,7 @@ void BenchModel(const std::string& path, int steps, int repeats) {
     sets.push_back(std::move(set));
   }
   InstallPassiveCallback();
-  std::vector<std::vector<double>> times(configs.size());
+  std::vector<std::vector<double>> times(configs.size()), callback(configs.size());
   for (int r = 0; r < repeats; ++r) {
     for (size_t c = 0; c < configs.size(); ++c) {
       // the bare step runs with no callback at all, as MuJoCo does without xstiff
@@ -80,17 +92,21 @@ void BenchModel(const std::string& path, int steps, int repeats) {
       if (!sets[c]) mjcb_passive = nullptr;
       times[c].push_back(TimeSteps(m.get(), d.get(), sets[c].get(), steps));
       mjcb_passive = installed;
+      callback[c].push_back(sets[c] ? TimeCallbackStages(m.get(), d.get(), *sets[c], steps) : 0.0);
     }
   }
   std::cout << path << " (nv = " << m->nv << "), " << steps << " steps x " << repeats
             << " interleaved repeats; ratio = median of per-repeat ratios to the bare step\n";
   for (size_t c = 0; c < configs.size(); ++c) {
     // paired ratios cancel load changes that span a repeat (other processes on 2 cores)
-    std::vector<double> ratios;
-    for (int r = 0; r < repeats; ++r) ratios.push_back(times[c][r] / times[0][r]);
+    std::vector<double> ratios, callback_share;
+    for (int r = 0; r < repeats; ++r) {
+      ratios.push_back(times[c][r] / times[0][r]);
+      callback_share.push_back(1 + callback[c][r] / times[0][r]);
+    }
     std::cout << "  " << std::left << std::setw(30) << configs[c].name << std::right << std::fixed
-              << std::setprecision(3) << std::setw(8) << Median(times[c]) * 1e6 << " us/step   x"
-              << std::setprecision(3) << Median(ratios) << "\n"
+              << std::setprecision(3) << std::setw(8) << Median(times[c]) * 1e6 << " us/step   step x"
+              << std::setprecision(3) << Median(ratios) << "   bare + 4 callbacks x" << Median(callback_share) << "\n"
               << std::defaultfloat;
   }
 }
