@@ -242,6 +242,13 @@ std::string ReadFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
+  // a hand-written scenario is a few kB; megabytes mean a wrong file, and would be copied into
+  // every output's provenance
+  constexpr std::uintmax_t kMaxBytes = 1 << 20;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxBytes) {
+    throw InputError(path + ": the scenario file is " + std::to_string(size) + " bytes; the limit is 1 MiB");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the scenario file");
   std::ostringstream bytes;

@@ -1,0 +1,1 @@
+stiffness: {law: diagonal, k: 50}

@@ -1,0 +1,1 @@
+model: ../../models/double_pendulum.xml

@@ -1,0 +1,2 @@
+model: models/bad_inertia.xml
+stiffness: {law: diagonal, k: 50}

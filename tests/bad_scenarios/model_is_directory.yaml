@@ -1,0 +1,2 @@
+model: ../../models
+stiffness: {law: diagonal, k: 50}

@@ -1,0 +1,2 @@
+model: models/broken.xml
+stiffness: {law: diagonal, k: 50}

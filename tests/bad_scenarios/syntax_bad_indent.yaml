@@ -1,0 +1,5 @@
+model: ../../models/double_pendulum.xml
+initial:
+  q: [0, 0]
+ qd: [1, 1]
+stiffness: {law: diagonal, k: 50}

@@ -1,0 +1,2 @@
+model: ../../models/double_pendulum.xml
+stiffness: [1, 2
