@@ -36,6 +36,7 @@ target_include_directories(xstiff PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(xstiff PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
                       nlohmann_json::nlohmann_json Threads::Threads
                       PkgConfig::IPOPT PkgConfig::OSMESA PkgConfig::LIBPNG)
+target_link_libraries(xstiff PUBLIC ${CMAKE_DL_LIBS})
 target_compile_definitions(xstiff PUBLIC XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            XSTIFF_VERSION="${PROJECT_VERSION}")
 

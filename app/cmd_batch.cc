@@ -9,6 +9,7 @@
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
+#include "render/run_renders.h"
 
 namespace xstiff::cli {
 namespace {
@@ -33,6 +34,7 @@ Command AddBatch(CLI::App& app) {
     std::string out, shard;
     int jobs = 0;
     bool resume = false;
+    bool render = false, video = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("files", o->files, "scenario YAML files or folders")->required();
@@ -40,6 +42,8 @@ Command AddBatch(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario");
   cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
+  cmd->add_flag("--render", o->render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
+  cmd->add_flag("--video", o->video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
   return [o] {
     const std::vector<ScenarioFile> files = LoadScenarioFiles(o->files, "");
     std::vector<RunRef> runs = AllRuns(files);
@@ -47,6 +51,8 @@ Command AddBatch(CLI::App& app) {
     options.out_dir = o->out;
     options.jobs = o->jobs;
     options.resume = o->resume;
+    options.render_frames = o->render || o->video;
+    options.video = o->video;
     options.live_progress = Progress::TerminalWantsLive();
     if (!o->shard.empty()) {
       const auto [k, n] = ParseShard(o->shard);
@@ -97,6 +103,7 @@ Command AddMerge(CLI::App& app) {
     for (size_t f = 0; f < loaded.size(); ++f) {
       if (!result.files[f].empty()) WriteComparison((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
     }
+    WriteScenarioRendersFromOutputs(*out, loaded, 0);  // phase_compare.png, as a single batch draws it
     return Finish(result, *out);
   };
 }

@@ -42,10 +42,15 @@ Command AddRun(CLI::App& app) {
   cmd->add_option("--variant", *variant, "run only this variant");
   cmd->add_option("--jobs", *jobs, "worker threads (default: all cores); outputs do not depend on it")
       ->check(CLI::NonNegativeNumber);
+  auto render = std::make_shared<bool>(false), video = std::make_shared<bool>(false);
+  cmd->add_flag("--render", *render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
+  cmd->add_flag("--video", *video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
   return [=] {
     BatchOptions options;
     options.out_dir = *out;
     options.jobs = *jobs;
+    options.render_frames = *render || *video;
+    options.video = *video;
     const BatchResult result = RunAndReport(LoadScenarioFiles(*files, *variant), options);
     std::cout << "outputs in " << *out << "/\n";
     // `run` reports expectations, `check` gates on them; a run that diverged or errored failed

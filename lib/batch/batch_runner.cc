@@ -13,6 +13,7 @@
 #include "batch/interrupt.h"
 #include "batch/progress.h"
 #include "record/atomic_file.h"
+#include "render/run_renders.h"
 
 namespace xstiff {
 namespace {
@@ -81,6 +82,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   BatchResult result;
   result.rows.resize(runs.size());
   std::vector<std::optional<VariantOutcome>> outcomes(runs.size());
+  std::vector<RenderKeep> kept(runs.size());  // what the pictures drawn after all runs need
+  const RenderRequest render{options.render_frames || options.video, options.video};
   for (size_t i = 0; i < runs.size(); ++i) {
     const Scenario& s = files[runs[i].file].variants[runs[i].variant];
     result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, ""};
@@ -109,6 +112,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
         }
         VariantOutcome o = RunVariant(s);
         if (options.out_dir) WriteVariantOutputs(VariantDir(*options.out_dir, s), o);
+        if (options.out_dir) kept[i] = WriteRunRenders(VariantDir(*options.out_dir, s), o, render);
         o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
         row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         outcomes[i] = std::move(o);
@@ -137,6 +141,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     for (size_t f = 0; f < files.size(); ++f) {
       if (!result.files[f].empty()) WriteComparison((fs::path(*options.out_dir) / files[f].name).string(), files[f], result.files[f]);
     }
+    WriteScenarioRenders(*options.out_dir, files, kept, render, jobs);  // phase_compare.png, compare frames
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

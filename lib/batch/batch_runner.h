@@ -18,6 +18,8 @@ struct BatchOptions {
   bool resume = false;                 // skip runs whose complete outputs exist for the same resolved scenario
   bool comparisons = true;             // write DIR/<scenario>/comparison.* (off for shards: `merge` writes them)
   bool live_progress = false;          // terminal bar instead of one line per run
+  bool render_frames = false;          // --render: video frames as each render: section says (lib/render)
+  bool video = false;                  // --video: frames, then video.mp4 where ffmpeg is installed
 };
 
 enum class RunStatus { kPassed, kFailed, kDiverged, kError, kSkipped, kNotRun };

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "scenario/optimal_control_spec.h"
+#include "scenario/virtual_coupling_spec.h"
 #include "scenario/report_spec.h"
+#include "scenario/render_spec.h"
 #include "stiffness/stiffness_spec.h"
 
 namespace xstiff {
@@ -56,6 +59,9 @@ struct Scenario {
   RecordSpec record;
   MetricsSpec metrics;
   std::vector<Expectation> expect;
+  std::optional<OptimalControlSpec> optimal_control;  // a throw to solve and replay (lib/ocp)
+  std::optional<VirtualCouplingSpec> virtual_coupling;  // robot:, virtual:, interactions: (lib/virtual)
+  std::optional<RenderSpec> render;  // render: frames for --render (lib/render); none = defaults
 };
 
 struct ScenarioFile {

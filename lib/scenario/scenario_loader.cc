@@ -11,13 +11,18 @@
 
 #include "common/errors.h"
 #include "metrics/run_metrics.h"
+#include "ocp/throw_metrics.h"
 #include "scenario/scenario.h"
+#include "scenario/optimal_control_section.h"
+#include "scenario/virtual_coupling_section.h"
 #include "scenario/report_section.h"
+#include "scenario/render_section.h"
 #include "scenario/scenario_model.h"
 #include "scenario/yaml_reader.h"
 #include "stiffness/law_registry.h"
 #include "stiffness/model_custom_stiffness.h"
 #include "stiffness/stiffness_builder.h"
+#include "virtual/virtual_metrics.h"
 
 namespace xstiff {
 namespace {
@@ -26,7 +31,8 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kVariantKeys = {"description", "model",   "duration", "timestep", "integrator",
                                                "gravity",     "cancel_bias", "damping", "initial", "stiffness",
-                                               "record",      "metrics", "expect"};
+                                               "record",      "metrics", "expect", "optimal_control",
+                                               "robot", "virtual", "interactions", "render"};
 const std::vector<std::string> kStiffnessCommonKeys = {"law", "joints", "q_ref", "allow_indefinite"};
 constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
 
@@ -95,6 +101,9 @@ class ScenarioParser {
     ParseRecord(doc["record"], m.get(), s);
     ParseStiffness(doc["stiffness"], m.get(), names, s);
     if (doc["metrics"]) ParseMetrics(doc["metrics"], s);
+    if (doc["optimal_control"]) ParseOptimalControl(r_, doc["optimal_control"], label_, m.get(), names, s);
+    ParseVirtualCoupling(r_, doc, label_, m.get(), names, s);  // robot:, virtual:, interactions:
+    ParseRenderSection(r_, doc, label_, m.get(), s);  // render: (after record:, for the trace site)
     if (doc["expect"]) ParseExpectations(doc["expect"], names, s);
     return s;
   }
@@ -214,7 +223,9 @@ class ScenarioParser {
 
   void ParseExpectations(const YAML::Node& node, const std::vector<std::string>& joints, Scenario& s) {
     r_.RequireMap(node, Path("expect"));
-    const std::vector<std::string> known = MetricNames(joints);
+    std::vector<std::string> known = MetricNames(joints);
+    if (s.optimal_control) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
+    if (s.virtual_coupling) for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
     for (const auto& item : node) {
       const std::string metric = r_.String(item.first, Path("expect"));
       const std::string path = Path("expect." + metric);

@@ -2,6 +2,9 @@
 // result can always be traced to exactly what produced it.
 #include <yaml-cpp/yaml.h>
 
+#include "scenario/optimal_control_section.h"
+#include "scenario/virtual_coupling_section.h"
+#include "scenario/render_section.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {
@@ -81,6 +84,12 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
+  if (s.optimal_control) {
+    out << YAML::Key << "optimal_control" << YAML::Value;
+    WriteOptimalControl(out, *s.optimal_control);
+  }
+  if (s.virtual_coupling) WriteVirtualCoupling(out, *s.virtual_coupling);
+  if (s.render) WriteRenderSection(out, *s.render);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "ocp/run_optimal_control.h"
+#include "virtual/virtual_coupling_run.h"
 #include "stiffness/bias_cancellation.h"
 #include "stiffness/stiffness_builder.h"
 #include "scenario/scenario_model.h"
@@ -97,6 +99,8 @@ void Sample(Simulation& sim, int site, std::vector<double>& row) {
 }  // namespace
 
 RunResult RunScenario(const Scenario& s) {
+  if (s.optimal_control) return RunOptimalControl(s);
+  if (s.virtual_coupling) return RunVirtualCoupling(s);
   Simulation sim(s);
   const int site = RequireSite(sim.model(), s.record.site);
   RunResult result;

@@ -1,0 +1,72 @@
+// The virtual human of paper §3: each interaction adds joint torques to the robot at every
+// control tick (a Cartesian force F at a point enters as Jᵀ·F, exactly what MuJoCo would do with
+// xfrc_applied) and logs what it did and when. The same torques are what the robot "measures"
+// as τ_ext. Kinds: push (push.cc), guide (guide.cc), hold (hold.cc); MakeInteraction picks one.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Dense>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenario/interaction_spec.h"
+
+namespace xstiff {
+
+struct InteractionEvent {
+  double time = 0;   // s
+  std::string what;  // "push ee starts", "hold joint2 grabs at q = … (zero_crossing of joint2)"
+};
+
+// What an interaction may read at a tick: the state after mj_step1 (kinematics valid).
+struct InteractionContext {
+  const mjModel* m = nullptr;
+  const mjData* d = nullptr;
+  const Eigen::VectorXd* q_equilibrium = nullptr;  // (nv) rad: q̂0 on active joints, q(0) elsewhere
+};
+
+// What interactions add at a tick.
+struct InteractionOutput {
+  Eigen::VectorXd tau;            // (nv) N·m, joint torques of all interactions
+  Eigen::Vector3d force;          // N, sum of the Cartesian forces (the f_ext columns)
+  std::vector<InteractionEvent> events;
+  void Clear() {
+    tau.setZero();
+    force.setZero();
+  }
+};
+
+class Interaction {
+ public:
+  virtual ~Interaction() = default;
+  // Adds this tick's torques and force into out (never overwrites) and appends its events.
+  virtual void Apply(const InteractionContext& c, InteractionOutput& out) = 0;
+  virtual std::string Name() const = 0;  // "push ee", "guide ee (ellipse)", "hold joint2"
+  // When it actually began acting and let go, s; NaN until it has.
+  double began() const { return began_; }
+  double ended() const { return ended_; }
+
+ protected:
+  void Log(InteractionOutput& out, double time, const std::string& what) { out.events.push_back({time, Name() + " " + what}); }
+  double began_ = std::numeric_limits<double>::quiet_NaN();
+  double ended_ = std::numeric_limits<double>::quiet_NaN();
+};
+
+// One interaction for a spec; site, body and joint names are resolved (InputError if unknown).
+std::unique_ptr<Interaction> MakeInteraction(const mjModel* m, const InteractionSpec& spec);
+
+// Smooth fade 0 → 1 over [t0, t0 + ramp] and 1 → 0 over [t1 − ramp, t1]: ½(1 − cos πs) ramps.
+double Envelope(double t, double t0, double t1, double ramp);
+
+// τ += Jᵀ·F for a force F (N, world) at a world point attached to body; jacp: scratch (3 x nv).
+void AddPointForce(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& point,
+                   const Eigen::Vector3d& force, std::vector<mjtNum>& jacp, Eigen::VectorXd& tau);
+
+// Velocity (m/s, world) of a world point attached to body, J_p·q̇.
+Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& point,
+                              std::vector<mjtNum>& jacp);
+
+}  // namespace xstiff

@@ -1,0 +1,72 @@
+// Hermite–Simpson collocation, separated form, of ẋ = f(x, u) (Eq. (12)) on [0, T].
+//
+// Grid: N intervals of length h = T/N; point j = 0..2N at time t_j = j·h/2, knots at even j,
+// interval midpoints at odd j. Every point carries its own state and control.
+//
+// Decision vector (nw = 4n values per point, n joints):
+//   z = [w_0, w_1, ..., w_2N],  w_j = [θ_j (n), q_j (n), q̇_j (n), u_j (n)]
+//   z[Var(j, c)] with Var(j, c) = j·4n + c,  c ∈ [0, 4n);  size (2N + 1)·4n
+//
+// Constraints, interval k = 0..N−1 with a = 2k, m = 2k + 1, b = 2k + 2 (6n rows each):
+//   row 6n·k + i,       i < 3n:  Simpson   x_b − x_a − h/6 (f_a + 4 f_m + f_b) = 0
+//   row 6n·k + 3n + i,  i < 3n:  Hermite   x_m − (x_a + x_b)/2 − h/8 (f_a − f_b) = 0
+// (Hargraves & Paris 1987; Kelly 2017, Eq. (6.3)-(6.4)). The initial state is fixed through
+// the variable bounds, not through constraints.
+//
+// Jacobian: f = [u; q̇; a(θ, q, q̇)], so a θ- or q-row touches one column per f-term and one
+// per x-term, an acceleration row touches all 3n state columns of a point. Nonzeros per
+// interval: 15n² + 21n. Hessian of the Lagrangian: one lower-triangular (3n x 3n) block per
+// point over [θ, q, q̇] without its θθ and θq̇ blocks (zero in Eq. (12)): 3n(3n+1)/2 − n(n+1)/2 − n²
+// entries per point.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace xstiff {
+
+struct HermiteSimpsonLayout {
+  int n = 0;  // joints
+  int N = 0;  // intervals
+
+  int nx() const { return 3 * n; }
+  int nw() const { return 4 * n; }
+  int NumPoints() const { return 2 * N + 1; }
+  int NumVariables() const { return NumPoints() * nw(); }
+  int NumConstraints() const { return N * 6 * n; }
+  int Var(int j, int c) const { return j * nw() + c; }
+  int Row(int k, int i) const { return k * 6 * n + i; }  // i < 3n Simpson, i ≥ 3n Hermite
+  int JacobianNonzeros() const { return N * (15 * n * n + 21 * n); }
+  int HessianBlockNonzeros() const;
+  int HessianNonzeros() const { return NumPoints() * HessianBlockNonzeros(); }
+};
+
+// per-point evaluation of the dynamics: xdot = f(x_j, u_j) (3n), A = ∂a/∂[θ, q, q̇] (n x 3n)
+struct PointDynamics {
+  Eigen::VectorXd xdot;
+  Eigen::MatrixXd A;
+};
+
+// defects c (NumConstraints) from z and f at every point
+void HermiteSimpsonDefects(const HermiteSimpsonLayout& layout, double h, const double* z,
+                           const std::vector<PointDynamics>& points, double* c);
+
+// one traversal fills the structure (points == nullptr: iRow, jCol) or the values
+// (values != nullptr); it checks that it visits exactly JacobianNonzeros() entries
+void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
+                            const std::vector<PointDynamics>* points, int* iRow, int* jCol,
+                            double* values);
+
+// weights μ_j (n per point, acceleration rows only) with which f's acceleration components of
+// point j enter λᵀc: the Lagrangian's curvature is Σ_j ∇²(μ_jᵀ a(x_j))
+std::vector<Eigen::VectorXd> AccelerationWeights(const HermiteSimpsonLayout& layout, double h,
+                                                 const double* lambda);
+
+// one traversal over the Hessian's lower triangle: structure (blocks == nullptr) or values
+// from one symmetric (3n x 3n) block per point
+void HermiteSimpsonHessian(const HermiteSimpsonLayout& layout,
+                           const std::vector<Eigen::MatrixXd>* blocks, int* iRow, int* jCol,
+                           double* values);
+
+}  // namespace xstiff

@@ -1,0 +1,208 @@
+// MuJoCo replay of a collocated throw: the wrapper model, the stepping loop, the samples.
+#include "ocp/mujoco_replay.h"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+
+#include "common/errors.h"
+#include "ocp/throw_energies.h"
+#include "ocp/trajectory_rollout.h"
+#include "scenario/scenario_model.h"
+#include "sim/simulation.h"
+#include "stiffness/passive_dispatch.h"
+#include "stiffness/spring_force.h"
+#include "stiffness/stiffness_builder.h"
+
+namespace xstiff {
+namespace {
+
+std::string MotorName(const ScalarJoint& j) { return "xstiff_motor:" + j.name; }
+
+std::string NonFiniteReason(const mjModel* m, const mjData* d) {
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return "non-finite joint position";
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return "non-finite joint velocity";
+  }
+  if (d->warning[mjWARN_BADQACC].number > 0) return "MuJoCo: NaN, Inf or huge value in qacc (state was reset)";
+  return "";
+}
+
+}  // namespace
+
+ModelPtr LoadElasticModel(const Scenario& s) {
+  namespace fs = std::filesystem;
+  // options and damping exactly as a plain run of the scenario would have them
+  const ModelPtr plain = PrepareModel(s);
+  std::string xml = "<mujoco><include file=\"" + fs::path(s.model).filename().string() + "\"/><actuator>";
+  for (const ScalarJoint& j : ScalarJoints(plain.get())) {
+    xml += "<general name=\"" + MotorName(j) + "\" joint=\"" + j.name +
+           "\" dyntype=\"integrator\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
+  }
+  xml += "</actuator></mujoco>";
+
+  // the wrapper sits (virtually) beside the MJCF, so the include and the file's own relative
+  // asset paths resolve as if the file were loaded directly
+  const std::string wrapper = (fs::path(s.model).parent_path() / "xstiff_elastic_wrapper.xml").string();
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  XSTIFF_CHECK(mj_makeEmptyFileVFS(&vfs, wrapper.c_str(), static_cast<int>(xml.size())) == 0);
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[mj_findFileVFS(&vfs, wrapper.c_str())]));
+  std::array<char, 1000> error{};
+  mjModel* raw = mj_loadXML(wrapper.c_str(), &vfs, error.data(), error.size());
+  mj_deleteVFS(&vfs);
+  if (!raw) throw InputError("MuJoCo rejected " + s.model + " with motor actuators added: " + error.data());
+  ModelPtr m(raw);
+  XSTIFF_CHECK(m->nv == plain->nv);
+  m->opt = plain->opt;
+  mju_copy(m->dof_damping, plain->dof_damping, m->nv);
+  return m;
+}
+
+std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoint>& joints) {
+  std::vector<int> adr;
+  for (const ScalarJoint& j : joints) {
+    const int id = mj_name2id(m, mjOBJ_ACTUATOR, MotorName(j).c_str());
+    XSTIFF_CHECK(id >= 0 && m->actuator_dyntype[id] == mjDYN_INTEGRATOR);
+    // MuJoCo 2.2.2 keeps the stateful actuators last: actuator i owns act[i − (nu − na)]
+    adr.push_back(id - (m->nu - m->na));
+  }
+  return adr;
+}
+
+std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints) {
+  std::vector<std::string> columns = RecordingColumns(joints);
+  for (const char* prefix : {"theta:", "u:"}) {
+    for (const ScalarJoint& j : joints) columns.push_back(prefix + j.name);
+  }
+  columns.push_back("ee:speed");
+  for (const char* prefix : {"ocp:q:", "ocp:qd:"}) {
+    for (const ScalarJoint& j : joints) columns.push_back(prefix + j.name);
+  }
+  columns.push_back("ocp:ee:speed");
+  for (const ScalarJoint& j : joints) columns.push_back("E_cross:" + j.name);
+  for (int b = 1; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    columns.push_back("E:kin:" + (name ? std::string(name) : "body" + std::to_string(b)));
+  }
+  return columns;
+}
+
+ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj) {
+  const ModelPtr model = LoadElasticModel(s);
+  const mjModel* m = model.get();
+  const DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  const std::vector<ScalarJoint> joints = ScalarJoints(m);
+  const int n = static_cast<int>(joints.size());
+  const int site = RequireSite(m, s.record.site);
+
+  // the core stiffness plugin, its anchor the motor positions θ in d->act
+  BuiltStiffness built = BuildStiffness(m, s.stiffness, s.initial.q);
+  const std::vector<int> act_adr = MotorActAddresses(m, joints);
+  auto spring_owned = std::make_unique<SpringForce>(m, built.joints, std::move(built.law),
+                                                    SpringAnchor{built.q_ref, act_adr});
+  const SpringForce* spring = spring_owned.get();
+  PassiveForceSet forces(m, d);
+  forces.Push(std::move(spring_owned));
+
+  // x(0) = [θ0, q0, 0] of the solution
+  for (int i = 0; i < n; ++i) {
+    d->act[act_adr[i]] = traj.x(0, i);
+    d->qpos[joints[i].qpos_adr] = traj.x(0, n + i);
+    d->qvel[joints[i].dof_adr] = traj.x(0, 2 * n + i);
+  }
+
+  ReplayOutcome out;
+  out.recording = Recording(ReplayColumns(m, joints));
+  out.warnings = built.warnings;
+  ElasticJointData ocp_data = MakeElasticJointData(ocp_model);
+  std::vector<double> row(out.recording.columns().size());
+  std::vector<mjtNum> Mqd(m->nv);
+  Eigen::VectorXd theta(n), q(n);
+
+  auto sample = [&] {
+    // position and velocity stages at the current state (a step leaves them at its first stage)
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+    mj_comVel(m, d);
+    for (int i = 0; i < n; ++i) {
+      theta[i] = d->act[act_adr[i]];
+      q[i] = d->qpos[joints[i].qpos_adr];
+    }
+    mj_mulM(m, d, Mqd.data(), d->qvel);
+    const double kinetic = 0.5 * mju_dot(Mqd.data(), d->qvel, m->nv);
+    double gravity = 0;
+    for (int b = 1; b < m->nbody; ++b) gravity -= m->body_mass[b] * mju_dot3(m->opt.gravity, d->xipos + 3 * b);
+    const double spring_energy = spring->Energy(m, d);
+    mjtNum vel[6];
+    mj_objectVelocity(m, d, mjOBJ_SITE, site, vel, 0);
+    const Eigen::VectorXd x_ocp = StateAt(ocp_model, ocp_data, traj, d->time);
+    const Eigen::VectorXd u = ControlAt(traj, d->time);
+
+    size_t c = 0;
+    row[c++] = d->time;
+    for (const ScalarJoint& j : joints) row[c++] = d->qpos[j.qpos_adr];
+    for (const ScalarJoint& j : joints) row[c++] = d->qvel[j.dof_adr];
+    for (int k = 0; k < 3; ++k) row[c++] = d->site_xpos[3 * site + k];
+    row[c++] = kinetic;
+    row[c++] = spring_energy;
+    row[c++] = gravity;
+    row[c++] = kinetic + spring_energy + gravity;
+    for (int i = 0; i < n; ++i) row[c++] = theta[i];
+    for (int i = 0; i < n; ++i) row[c++] = u[i];
+    row[c++] = mju_norm3(vel + 3);
+    for (int i = 0; i < 2 * n; ++i) row[c++] = x_ocp[n + i];
+    row[c++] = EeVelocity(ocp_model, ocp_data, x_ocp.data() + n, x_ocp.data() + 2 * n).norm();
+    const Eigen::VectorXd e_cross = CrossCouplingEnergies(spring->Stiffness(m, d), theta, q);
+    for (int i = 0; i < n; ++i) row[c++] = e_cross[i];
+    const Eigen::VectorXd e_link = LinkKineticEnergies(m, d);
+    for (int b = 0; b < e_link.size(); ++b) row[c++] = e_link[b];
+    XSTIFF_CHECK(c == row.size());
+    out.recording.Append(row.data());
+  };
+
+  const double dt = m->opt.timestep;
+  const long steps = std::lround(traj.time[traj.time.size() - 1] / dt);
+  const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * dt)));
+  out.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
+  sample();
+  for (long step = 1; step <= steps; ++step) {
+    // ctrl = mean of u over the step: θ is exact at the step's end
+    const double t0 = (step - 1) * dt;
+    const Eigen::VectorXd u_mean = ControlIntegral(traj, t0, t0 + dt) / dt;
+    for (int i = 0; i < n; ++i) d->ctrl[m->nu - n + i] = u_mean[i];
+    {
+      ScopedPassiveBinding bind(forces);
+      mj_step(m, d);
+    }
+    // MuJoCo accumulates time; the step count is the exact clock
+    d->time = step * dt;
+    const std::string reason = NonFiniteReason(m, d);
+    if (!reason.empty()) {
+      out.diverged = true;
+      out.reason = reason;
+      break;
+    }
+    if (step % steps_per_sample == 0) sample();
+  }
+  out.stop_time = d->time;
+  out.x_final.resize(3 * n);
+  for (int i = 0; i < n; ++i) {
+    out.x_final[i] = d->act[act_adr[i]];
+    out.x_final[n + i] = d->qpos[joints[i].qpos_adr];
+    out.x_final[2 * n + i] = d->qvel[joints[i].dof_adr];
+  }
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d->warning[w].number > 0) {
+      out.warnings.push_back("MuJoCo warning type " + std::to_string(w) + " raised " +
+                             std::to_string(d->warning[w].number) + " times");
+    }
+  }
+  return out;
+}
+
+}  // namespace xstiff

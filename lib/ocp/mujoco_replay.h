@@ -1,0 +1,53 @@
+// The optimal control replayed in MuJoCo through the core stiffness plugin (Eq. (8), θ̇ = u).
+//
+// θ lives in mjData.act: the scenario's MJCF is loaded inside a small wrapper document
+// (`<include>` of the file, so the MJCF stays the one source of truth) that appends one
+// actuator per joint, `dyntype="integrator"` with zero gain and bias: act_dot = ctrl and no
+// force. MuJoCo's RK4 integrates act with qpos and qvel, so every RK4 stage sees a consistent θ,
+// and the spring τ = −K(q − θ) is the core SpringForce anchored at those act addresses
+// (SpringAnchor::act_adr), bound around each mj_step by ScopedPassiveBinding.
+//
+// The control is held over each step as its exact mean ctrl = (1/Δt) ∫ u dt of the
+// collocation's piecewise quadratic, so θ matches θ0 + ∫u at every step end; within a step θ
+// moves linearly. The replay uses the scenario's timestep and integrator (1 ms RK4 by default).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "model/model.h"
+#include "ocp/elastic_dynamics.h"
+#include "ocp/throw_problem.h"
+#include "record/recording.h"
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+// The scenario's model (timestep, integrator, gravity as PrepareModel sets them) with the
+// motor actuators "xstiff_motor:<joint>" appended. Throws InputError like LoadModel.
+ModelPtr LoadElasticModel(const Scenario& s);
+
+// act addresses of the motor actuators of LoadElasticModel, one per joint (model order)
+std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoint>& joints);
+
+struct ReplayOutcome {
+  Recording recording;       // columns: ReplayColumns
+  Eigen::VectorXd x_final;   // [θ, q, q̇] (3n) at the last step reached
+  bool diverged = false;
+  std::string reason;
+  double stop_time = 0;      // s
+  std::vector<std::string> warnings;
+};
+
+// time, q:, qd:, ee:x|y|z, E:kin, E:spring, E:gravity, E:total (the core columns), then
+// theta:<j>, u:<j>, ee:speed, ocp:q:<j>, ocp:qd:<j>, ocp:ee:speed (the collocation interpolant
+// at the same times), E_cross:<j> (throw_energies.h), E:kin:<body>
+std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints);
+
+// Replays traj (from x(0) = traj.x.row(0)) over [0, T] with the scenario's stiffness,
+// sampling at record.rate. ocp_model evaluates the collocation interpolant for the ocp: columns.
+ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj);
+
+}  // namespace xstiff

@@ -1,0 +1,79 @@
+// Scenario → ThrowProblem → Ipopt → MuJoCo replay → RunResult.
+#include "ocp/run_optimal_control.h"
+
+#include <cstdio>
+
+#include "common/errors.h"
+#include "ocp/mujoco_replay.h"
+#include "ocp/solve_throw.h"
+#include "ocp/throw_metrics.h"
+#include "scenario/scenario_model.h"
+#include "stiffness/stiffness_builder.h"
+
+namespace xstiff {
+
+ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::MatrixXd& K) {
+  if (!s.optimal_control) throw InputError(s.name + "/" + s.variant + ": the scenario has no optimal_control section");
+  const OptimalControlSpec& spec = *s.optimal_control;
+  auto vec = [](const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval(); };
+  ThrowProblem p;
+  p.model = m;
+  p.site = s.record.site;
+  p.K = K;
+  p.q0 = vec(s.initial.q);
+  p.T = spec.T;
+  p.N = spec.N;
+  p.theta_dot_max = spec.theta_dot_max;
+  p.q_min = vec(spec.q_min);
+  p.q_max = vec(spec.q_max);
+  p.qd_max = vec(spec.link_velocity_max);
+  p.objective = spec.objective == "speed_squared" ? ObjectiveKind::kSpeedSquared
+                : spec.objective == "direction"   ? ObjectiveKind::kDirection
+                                                  : ObjectiveKind::kSpeed;
+  p.direction = Eigen::Vector3d(spec.direction[0], spec.direction[1], spec.direction[2]);
+  p.hessian = spec.hessian == "lbfgs" ? HessianKind::kLimitedMemory : HessianKind::kFiniteDifference;
+  p.initial_guess = spec.guess == "rest" ? InitialGuessKind::kRest : InitialGuessKind::kRandom;
+  p.seed = spec.seed;
+  p.multistart = spec.multistart;
+  p.tol = spec.tol;
+  p.max_iter = spec.max_iter;
+  return p;
+}
+
+RunResult RunOptimalControl(const Scenario& s) {
+  // the transcription's model: gravity as the scenario sets it; K from the core builder
+  const ModelPtr m = PrepareModel(s);
+  const BuiltStiffness built = BuildStiffness(m.get(), s.stiffness, s.initial.q);
+  if (static_cast<int>(built.joints.size()) != m->nv || !built.law->IsConstant()) {
+    throw InputError(s.name + "/" + s.variant + ": optimal control needs a constant K on every joint");
+  }
+  const ThrowProblem problem = MakeThrowProblem(s, m.get(), built.K_ref);
+  const ThrowResult result = SolveThrow(problem);
+
+  // console only: wall time must never reach the outputs
+  double wall = 0;
+  for (const SolveStats& st : result.starts) wall += st.wall_time;
+  std::fprintf(stderr, "optimal_control %s/%s: %s after %d iterations (start %d of %zu), ee speed %.4f m/s, "
+               "Ipopt %.3f s\n", s.name.c_str(), s.variant.c_str(), result.stats.status_name.c_str(),
+               result.stats.iterations, result.best_start, result.starts.size(), result.stats.ee_speed, wall);
+
+  const ElasticJointModel model = MakeElasticJointModel(m.get(), problem.K, problem.site);
+  ReplayOutcome replay = ReplayThrow(s, model, result.trajectory);
+  std::vector<std::string> joints;
+  for (const ScalarJoint& j : built.joints) joints.push_back(j.name);
+
+  RunResult run;
+  run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
+  run.recording = std::move(replay.recording);
+  run.diverged = replay.diverged;
+  run.reason = replay.reason;
+  run.stop_time = replay.stop_time;
+  run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
+  if (!result.success()) {
+    run.diverged = true;
+    run.reason = "Ipopt: " + result.stats.status_name;
+  }
+  return run;
+}
+
+}  // namespace xstiff

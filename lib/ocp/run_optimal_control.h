@@ -1,0 +1,22 @@
+// A scenario with `optimal_control:` as a run: the throw of Eq. (13)-(14) with the scenario's
+// constant K solved by Hermite–Simpson collocation and Ipopt (solve_throw.h), then replayed in
+// MuJoCo through the stiffness plugin (mujoco_replay.h). The replay is the recording; solver,
+// speed, sequence and energy readings are the extra metrics (throw_metrics.h).
+//
+// A failed solve is a failed run: RunResult.diverged = true with reason "Ipopt: <status>",
+// and the recording is the replay of the point Ipopt returned. Ipopt's wall time goes to
+// stderr only, so outputs stay byte-identical from run to run.
+#pragma once
+
+#include "ocp/throw_problem.h"
+#include "scenario/scenario.h"
+#include "sim/simulation.h"
+
+namespace xstiff {
+
+// The ThrowProblem a scenario describes (model must outlive it: it is m). Throws InputError.
+ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::MatrixXd& K);
+
+RunResult RunOptimalControl(const Scenario& s);
+
+}  // namespace xstiff

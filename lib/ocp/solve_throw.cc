@@ -1,0 +1,131 @@
+// Ipopt runs of the transcribed throw, with the status always reported.
+#include "ocp/solve_throw.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <random>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include "common/errors.h"
+#include "ocp/throw_nlp.h"
+#include "ocp/trajectory_rollout.h"
+
+namespace xstiff {
+
+Trajectory RestGuess(const ThrowTranscription& transcription, double T) {
+  const HermiteSimpsonLayout& layout = transcription.layout();
+  Trajectory traj;
+  const int points = layout.NumPoints();
+  traj.time = Eigen::VectorXd::LinSpaced(points, 0, T);
+  traj.x = transcription.x_init().transpose().replicate(points, 1);
+  traj.u.setZero(points, layout.n);
+  return traj;
+}
+
+Trajectory RandomGuess(const ThrowProblem& problem, ThrowTranscription& transcription,
+                       std::uint64_t seed) {
+  const HermiteSimpsonLayout& layout = transcription.layout();
+  const int n = layout.n;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> amp(1, 3), omega(2, 12), phase(0, 2 * M_PI);
+  Eigen::VectorXd a(n), w(n), phi(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = amp(rng);
+    w[i] = omega(rng);
+    phi[i] = phase(rng);
+  }
+  const double umax = problem.theta_dot_max;
+  auto u = [&](double t) {
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v[i] = umax * std::clamp(a[i] * std::sin(w[i] * t + phi[i]), -1.0, 1.0);
+    return v;
+  };
+  Trajectory traj = RestGuess(transcription, problem.T);
+  ElasticJointData data = MakeElasticJointData(transcription.model());
+  traj.x = Rk4Rollout(transcription.model(), data, transcription.x_init(), u, traj.time,
+                      transcription.h() / 8);
+  for (int j = 0; j < traj.time.size(); ++j) traj.u.row(j) = u(traj.time[j]).transpose();
+  return traj;
+}
+
+SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcription,
+                     const Eigen::VectorXd& z0, Eigen::VectorXd& z_out) {
+  // Debian's sequential MUMPS keeps global state (two solves at once crash in
+  // DMUMPS_LOAD_INIT), and batch runs put variants on a thread pool: one Ipopt solve per
+  // process at a time. Held for the application's whole life, MUMPS's included.
+  static std::mutex ipopt_mutex;
+  const std::lock_guard<std::mutex> lock(ipopt_mutex);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");  // no banner
+  app->Options()->SetIntegerValue("print_level", problem.print_level);
+  app->Options()->SetNumericValue("tol", problem.tol);
+  app->Options()->SetIntegerValue("max_iter", problem.max_iter);
+  app->Options()->SetStringValue("linear_solver", "mumps");
+  app->Options()->SetStringValue("hessian_approximation",
+                                 problem.hessian == HessianKind::kLimitedMemory
+                                     ? "limited-memory" : "exact");
+  SolveStats stats;
+  // no options file: a stray ipopt.opt in the working directory must not change results
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    stats.status = Ipopt::Invalid_Option;
+    stats.status_name = "Initialize_Failed";
+    z_out = z0;
+    return stats;
+  }
+  Ipopt::SmartPtr<ThrowNlp> nlp = new ThrowNlp(transcription, z0);
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  stats.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats.status = status;
+  stats.status_name = IpoptStatusName(status);
+  stats.success = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  if (Ipopt::IsValid(app->Statistics())) stats.iterations = app->Statistics()->IterationCount();
+  z_out = nlp->z().size() == z0.size() ? nlp->z() : z0;
+  stats.objective = transcription.Objective(z_out.data());
+  stats.ee_speed = transcription.EeSpeed(z_out.data());
+  stats.constraint_violation = transcription.MaxDefect(z_out.data());
+  return stats;
+}
+
+ThrowResult SolveThrow(const ThrowProblem& problem) {
+  const mjModel* m = problem.model;
+  ValidateThrowProblem(problem, m);
+  const ElasticJointModel model = MakeElasticJointModel(m, problem.K, problem.site);
+  ThrowTranscription transcription(problem, model);
+
+  ThrowResult result;
+  Eigen::VectorXd best_z;
+  for (int s = 0; s < problem.multistart; ++s) {
+    const std::uint64_t seed = problem.seed + s;
+    Trajectory guess;
+    if (s == 0 && problem.initial_guess == InitialGuessKind::kRest) {
+      guess = RestGuess(transcription, problem.T);
+    } else if (s == 0 && problem.initial_guess == InitialGuessKind::kGiven) {
+      guess = problem.guess;
+    } else {
+      guess = RandomGuess(problem, transcription, seed);
+    }
+    Eigen::VectorXd z;
+    SolveStats stats = SolveOnce(problem, transcription, transcription.Pack(guess), z);
+    stats.seed = seed;
+    result.starts.push_back(stats);
+    // successful starts beat failed ones; then the lower objective
+    const bool better =
+        result.best_start < 0 ||
+        (stats.success && !result.stats.success) ||
+        (stats.success == result.stats.success && stats.objective < result.stats.objective);
+    if (better) {
+      result.best_start = s;
+      result.stats = stats;
+      best_z = z;
+    }
+  }
+  result.trajectory = transcription.Unpack(best_z.data());
+  return result;
+}
+
+}  // namespace xstiff

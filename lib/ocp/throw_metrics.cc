@@ -1,0 +1,122 @@
+// Solver, speed, bang-bang, sequence and energy readings of a solved and replayed throw.
+#include "ocp/throw_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/errors.h"
+#include "ocp/throw_analysis.h"
+
+namespace xstiff {
+namespace {
+
+constexpr double kAtBoundTolerance = 1e-3;  // rad/s: Ipopt's interior point stops just inside
+constexpr double kLastQuarter = 0.75;       // of T
+
+// θ̇_max Σ_i ‖J_i(q0)‖: the end-effector speed bound of a rigid arm (q̇ = θ̇) at q0
+double RigidArmBound(const ThrowProblem& p, const ElasticJointModel& model, ElasticJointData& data) {
+  SetConfiguration(model, data, p.q0.data());
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> J(3, model.n);
+  mj_jacSite(model.m, data.d.get(), J.data(), nullptr, model.site);
+  double sum = 0;
+  for (int i = 0; i < model.n; ++i) sum += J.col(i).norm();
+  return p.theta_dot_max * sum;
+}
+
+}  // namespace
+
+std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints) {
+  std::vector<std::string> names = {
+      "ipopt_status",      "ipopt_iterations",       "objective",          "constraint_violation",
+      "multistart_successes", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
+      "replay_state_error", "replay_q_error_max",    "ee_speed_rigid_bound", "ee_speed_ratio",
+      "control_at_bound_fraction", "control_switches", "proximo_distal",   "kinetic_fraction_final"};
+  for (const char* prefix : {"u_at_bound:", "u_switches:", "qd_peak_time:", "link_speed_peak_time:",
+                             "e_cross_last_quarter:", "e_cross_last_quarter_mean:", "e_cross_last_quarter_ratio:"}) {
+    for (const std::string& j : joints) names.push_back(prefix + j);
+  }
+  return names;
+}
+
+std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const ThrowResult& result,
+                                                  const ElasticJointModel& model, const ReplayOutcome& replay,
+                                                  const std::vector<std::string>& joints) {
+  const int n = model.n;
+  XSTIFF_CHECK(static_cast<int>(joints.size()) == n);
+  ElasticJointData data = MakeElasticJointData(model);
+  const Trajectory& traj = result.trajectory;
+  std::map<std::string, double> v;
+
+  // solver
+  v["ipopt_status"] = result.stats.status;
+  v["ipopt_iterations"] = result.stats.iterations;
+  v["objective"] = result.stats.objective;
+  v["constraint_violation"] = result.stats.constraint_violation;
+  int successes = 0;
+  for (const SolveStats& s : result.starts) successes += s.success ? 1 : 0;
+  v["multistart_successes"] = successes;
+
+  // speed: collocation against the MuJoCo replay
+  const double speed = result.stats.ee_speed;
+  const Eigen::VectorXd& xr = replay.x_final;
+  const double speed_replay = EeVelocity(model, data, xr.data() + n, xr.data() + 2 * n).norm();
+  const Eigen::VectorXd x_T = traj.x.row(traj.x.rows() - 1).transpose();
+  v["ee_speed_final"] = speed;
+  v["ee_speed_replay"] = speed_replay;
+  v["replay_speed_error"] = std::abs(speed_replay - speed) / std::max(speed, 1e-12);
+  v["replay_state_error"] = (xr.tail(2 * n) - x_T.tail(2 * n)).cwiseAbs().maxCoeff();
+  double q_error = 0;
+  const Recording& rec = replay.recording;
+  for (const std::string& j : joints) {
+    q_error = std::max(q_error, (rec.Column("q:" + j) - rec.Column("ocp:q:" + j)).cwiseAbs().maxCoeff());
+  }
+  v["replay_q_error_max"] = q_error;
+  const double rigid = RigidArmBound(p, model, data);
+  v["ee_speed_rigid_bound"] = rigid;
+  v["ee_speed_ratio"] = speed / rigid;
+
+  // bang-bang
+  const Eigen::VectorXd at_bound = FractionAtBound(traj, p.theta_dot_max, kAtBoundTolerance);
+  const Eigen::VectorXi switches = SignChanges(traj.u, 0.5 * p.theta_dot_max);
+  for (int i = 0; i < n; ++i) {
+    v["u_at_bound:" + joints[i]] = at_bound[i];
+    v["u_switches:" + joints[i]] = switches[i];
+  }
+  v["control_at_bound_fraction"] = at_bound.mean();
+  v["control_switches"] = switches.sum();
+
+  // proximo-distal sequence
+  const VelocityPeaks peaks = FindVelocityPeaks(model, data, traj);
+  for (int i = 0; i < n; ++i) {
+    v["qd_peak_time:" + joints[i]] = peaks.joint_time[i];
+    v["link_speed_peak_time:" + joints[i]] = peaks.link_time[i];
+  }
+  v["proximo_distal"] = peaks.proximo_distal ? 1 : 0;
+
+  // energy at and near T, from the replay's samples
+  if (rec.rows() > 0) {
+    const size_t last = rec.rows() - 1;
+    const double kinetic = rec.at(last, rec.Find("E:kin")), spring = rec.at(last, rec.Find("E:spring"));
+    v["kinetic_fraction_final"] = kinetic / std::max(kinetic + spring, 1e-12);
+    const Eigen::VectorXd time = rec.Column("time");
+    const double T = traj.time[traj.time.size() - 1];
+    for (const std::string& j : joints) {
+      const Eigen::VectorXd e = rec.Column("E_cross:" + j).cwiseAbs();
+      double late = 0, late_sum = 0;
+      int late_count = 0;
+      for (int k = 0; k < e.size(); ++k) {
+        if (time[k] < kLastQuarter * T - 1e-12) continue;
+        late = std::max(late, e[k]);
+        late_sum += e[k];
+        ++late_count;
+      }
+      const double peak = e.maxCoeff();
+      v["e_cross_last_quarter:" + j] = late;
+      v["e_cross_last_quarter_mean:" + j] = late_count > 0 ? late_sum / late_count : 0.0;
+      v["e_cross_last_quarter_ratio:" + j] = peak > 0 ? late / peak : 0.0;
+    }
+  }
+  return v;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,84 @@
+// Forwarding of Ipopt's TNLP calls to ThrowTranscription, with the sizes checked.
+#include "ocp/throw_nlp.h"
+
+#include "common/errors.h"
+
+namespace xstiff {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+bool ThrowNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                            IndexStyleEnum& index_style) {
+  const HermiteSimpsonLayout& layout = transcription_.layout();
+  n = layout.NumVariables();
+  m = layout.NumConstraints();
+  nnz_jac_g = layout.JacobianNonzeros();
+  nnz_h_lag = layout.HessianNonzeros();
+  index_style = C_STYLE;
+  return true;
+}
+
+bool ThrowNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                               Number* g_u) {
+  XSTIFF_CHECK(n == transcription_.layout().NumVariables());
+  transcription_.Bounds(x_l, x_u);
+  for (Index i = 0; i < m; ++i) g_l[i] = g_u[i] = 0;  // defects are equalities
+  return true;
+}
+
+bool ThrowNlp::get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*,
+                                  Number*, Index, bool init_lambda, Number*) {
+  XSTIFF_CHECK(init_x && !init_z && !init_lambda);
+  XSTIFF_CHECK(n == z0_.size());
+  Eigen::Map<Eigen::VectorXd>(x, n) = z0_;
+  return true;
+}
+
+bool ThrowNlp::eval_f(Index, const Number* x, bool, Number& obj_value) {
+  obj_value = transcription_.Objective(x);
+  return true;
+}
+
+bool ThrowNlp::eval_grad_f(Index, const Number* x, bool, Number* grad_f) {
+  transcription_.ObjectiveGradient(x, grad_f);
+  return true;
+}
+
+bool ThrowNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
+  transcription_.Constraints(x, g);
+  return true;
+}
+
+bool ThrowNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, Index* iRow,
+                          Index* jCol, Number* values) {
+  XSTIFF_CHECK(nele_jac == transcription_.layout().JacobianNonzeros());
+  if (values == nullptr) {
+    transcription_.JacobianStructure(iRow, jCol);
+  } else {
+    transcription_.JacobianValues(x, values);
+  }
+  return true;
+}
+
+bool ThrowNlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index,
+                      const Number* lambda, bool, Index nele_hess, Index* iRow, Index* jCol,
+                      Number* values) {
+  XSTIFF_CHECK(nele_hess == transcription_.layout().HessianNonzeros());
+  if (values == nullptr) {
+    transcription_.HessianStructure(iRow, jCol);
+  } else {
+    transcription_.HessianValues(x, obj_factor, lambda, values);
+  }
+  return true;
+}
+
+void ThrowNlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x,
+                                 const Number*, const Number*, Index, const Number*,
+                                 const Number*, Number, const Ipopt::IpoptData*,
+                                 Ipopt::IpoptCalculatedQuantities*) {
+  solver_return_ = status;
+  z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+}
+
+}  // namespace xstiff

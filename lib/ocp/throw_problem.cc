@@ -1,0 +1,87 @@
+// User-facing checks of a ThrowProblem: each message says what was wrong and how to fix it.
+#include "ocp/throw_problem.h"
+
+#include <IpReturnCodes.hpp>
+
+#include "common/errors.h"
+
+namespace xstiff {
+
+namespace {
+
+void Require(bool ok, const std::string& message) {
+  if (!ok) throw InputError("optimal control: " + message);
+}
+
+}  // namespace
+
+void ValidateThrowProblem(const ThrowProblem& p, const mjModel* m) {
+  Require(m != nullptr, "no model; set ThrowProblem::model");
+  const long n = m->nv;
+  const std::string nv = std::to_string(n);
+  Require(p.K.rows() == n && p.K.cols() == n, "K must be " + nv + "x" + nv + " (nv of the model)");
+  Require(p.K.isApprox(p.K.transpose(), 1e-12), "K must be symmetric");
+  Require(p.K.llt().info() == Eigen::Success, "K must be positive definite");
+  Require(p.q0.size() == n, "q0 must have nv = " + nv + " entries");
+  Require(p.T > 0, "T must be positive (s)");
+  Require(p.N >= 1, "N (collocation intervals) must be at least 1");
+  Require(p.theta_dot_max > 0, "theta_dot_max must be positive (rad/s)");
+  Require(p.q_min.size() == 0 || p.q_min.size() == n, "q_min must be empty or have nv entries");
+  Require(p.q_max.size() == 0 || p.q_max.size() == n, "q_max must be empty or have nv entries");
+  Require(p.qd_max.size() == 0 || (p.qd_max.size() == n && p.qd_max.minCoeff() > 0),
+          "link velocity bounds must be empty or nv positive values (rad/s)");
+  Require(p.multistart >= 1, "multistart must be at least 1");
+  Require(p.objective != ObjectiveKind::kDirection || p.direction.norm() > 0,
+          "direction must be nonzero for the direction objective");
+  if (p.initial_guess == InitialGuessKind::kGiven) {
+    const long points = 2L * p.N + 1;
+    Require(p.guess.x.rows() == points && p.guess.x.cols() == 3 * n &&
+                p.guess.u.rows() == points && p.guess.u.cols() == n,
+            "the given guess must have 2N+1 rows of [theta, q, qd] (3nv) and u (nv); "
+            "pass a previous solution of the same N");
+  }
+}
+
+const char* ToString(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::kSpeed: return "speed";
+    case ObjectiveKind::kSpeedSquared: return "speed_squared";
+    case ObjectiveKind::kDirection: return "direction";
+  }
+  return "?";
+}
+
+const char* ToString(HessianKind kind) {
+  switch (kind) {
+    case HessianKind::kFiniteDifference: return "finite-difference";
+    case HessianKind::kLimitedMemory: return "limited-memory";
+  }
+  return "?";
+}
+
+const char* IpoptStatusName(int status) {
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(status)) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Ipopt_Status";
+}
+
+}  // namespace xstiff

@@ -1,0 +1,100 @@
+// The optimal throw, paper Eq. (13)-(14), as a plain value type, and what a solve returns.
+//
+//   min  J = −v_EE(x(T))   s.t.  ẋ = f(x, u) (Eq. (12)),  x(0) = [θ0, q0, 0],
+//                                |u| ≤ θ̇_max,  q_min ≤ q ≤ q_max,  |q̇| ≤ q̇_max (optional),
+//   θ0 = q0 + K⁻¹ g(q0) (the springs balance gravity at rest).
+//
+// Eq. (14) writes v_EE = J(q) q̇, a vector; the scalar maximised is a choice (ObjectiveKind).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <mujoco/mujoco.h>
+
+namespace xstiff {
+
+enum class ObjectiveKind {
+  kSpeed,         // ‖J(q(T)) q̇(T)‖                m/s
+  kSpeedSquared,  // ‖J(q(T)) q̇(T)‖²               m²/s² (smooth at rest)
+  kDirection,     // dᵀ J(q(T)) q̇(T), d = direction  m/s
+};
+
+enum class HessianKind {
+  kFiniteDifference,  // exact-ish: second differences of the Lagrangian on MuJoCo
+  kLimitedMemory,     // Ipopt's L-BFGS
+};
+
+enum class InitialGuessKind {
+  kRest,    // x ≡ x(0), u ≡ 0: Ipopt stays at the trivial stationary point (speed 0)
+  kRandom,  // random seeded control, states from integrating Eq. (12): starts from motion
+  kGiven,   // ThrowProblem::guess
+};
+
+// a trajectory on the collocation grid (2N + 1 points: knots and midpoints)
+struct Trajectory {
+  Eigen::VectorXd time;  // s (2N+1)
+  Eigen::MatrixXd x;     // (2N+1 x 3n) rows [θ, q, q̇]: rad, rad, rad/s
+  Eigen::MatrixXd u;     // (2N+1 x n) θ̇: rad/s
+};
+
+struct ThrowProblem {
+  const mjModel* model = nullptr;  // not owned; M(q), h(q, q̇), J(q) come from it
+  std::string site = "ee";         // end-effector site of Eq. (14)
+
+  Eigen::MatrixXd K;            // N·m/rad (n x n), constant, Eq. (10)
+  Eigen::VectorXd q0;           // rad (n), rest configuration at t = 0
+  double T = 1.0;               // s, final time
+  int N = 100;                  // collocation intervals
+  double theta_dot_max = 2.0;   // rad/s, |u| bound
+  Eigen::VectorXd q_min, q_max; // rad (n); empty: the model's jnt_range where limited, else free
+  Eigen::VectorXd qd_max;       // rad/s (n), |q̇_i| bound (the paper's box set X); empty: none
+
+  ObjectiveKind objective = ObjectiveKind::kSpeed;
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // for kDirection (normalised)
+
+  HessianKind hessian = HessianKind::kFiniteDifference;
+  InitialGuessKind initial_guess = InitialGuessKind::kRandom;
+  std::uint64_t seed = 1;       // random guesses: start s uses seed + s
+  Trajectory guess;             // for kGiven (same grid)
+  int multistart = 1;           // starts; the best successful local optimum is returned
+
+  // Ipopt
+  double tol = 1e-8;
+  int max_iter = 3000;
+  int print_level = 0;
+};
+
+// one Ipopt run; a failed solve is kept, never dropped
+struct SolveStats {
+  int status = -999;                // Ipopt::ApplicationReturnStatus
+  std::string status_name;
+  bool success = false;             // Solve_Succeeded or Solved_To_Acceptable_Level
+  int iterations = 0;
+  double objective = 0;             // J at the returned point (minimised)
+  double ee_speed = 0;              // m/s, ‖J(q(T)) q̇(T)‖ at the returned point
+  double constraint_violation = 0;  // max |defect| (unscaled), recomputed on the returned point
+  double wall_time = 0;             // s, OptimizeTNLP only
+  std::uint64_t seed = 0;
+};
+
+struct ThrowResult {
+  SolveStats stats;                 // of the returned start
+  Trajectory trajectory;
+  std::vector<SolveStats> starts;   // every start, in order
+  int best_start = -1;
+  bool success() const { return stats.success; }
+};
+
+// throws InputError with what is wrong and how to fix it
+void ValidateThrowProblem(const ThrowProblem& problem, const mjModel* m);
+
+const char* ToString(ObjectiveKind kind);
+const char* ToString(HessianKind kind);
+
+// Ipopt::ApplicationReturnStatus as its enumerator name ("Solve_Succeeded", ...)
+const char* IpoptStatusName(int status);
+
+}  // namespace xstiff

@@ -1,0 +1,204 @@
+// Objective, defects and derivatives of the transcribed throw, evaluated point by point.
+#include "ocp/throw_transcription.h"
+
+#include <cmath>
+
+#include "common/errors.h"
+
+namespace xstiff {
+
+namespace {
+
+constexpr double kInf = 1e20;            // Ipopt treats |bound| ≥ 1e19 as none
+constexpr double kObjectiveStep = 1e-6;  // central differences of J (rad, rad/s)
+constexpr double kObjectiveStep2 = 1e-4; // second differences of J
+
+}  // namespace
+
+ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
+                                       const ElasticJointModel& model)
+    : problem_(problem), model_(model), data_(MakeElasticJointData(model)) {
+  const int n = model.n;
+  layout_.n = n;
+  layout_.N = problem.N;
+  h_ = problem.T / problem.N;
+  if (problem_.objective == ObjectiveKind::kDirection) problem_.direction.normalize();
+
+  x_init_.setZero(3 * n);
+  x_init_.head(n) = BalancedTheta(model, data_, problem.q0);
+  x_init_.segment(n, n) = problem.q0;
+
+  // joint ranges: the problem's, else the model's limited joints
+  q_min_ = Eigen::VectorXd::Constant(n, -kInf);
+  q_max_ = Eigen::VectorXd::Constant(n, kInf);
+  const mjModel* m = model.m;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (!m->jnt_limited[j]) continue;
+    q_min_[m->jnt_dofadr[j]] = m->jnt_range[2 * j];
+    q_max_[m->jnt_dofadr[j]] = m->jnt_range[2 * j + 1];
+  }
+  if (problem.q_min.size() == n) q_min_ = problem.q_min;
+  if (problem.q_max.size() == n) q_max_ = problem.q_max;
+  qd_max_ = problem.qd_max.size() == n ? problem.qd_max : Eigen::VectorXd::Constant(n, kInf);
+
+  points_.resize(layout_.NumPoints());
+  hess_blocks_.resize(layout_.NumPoints());
+}
+
+void ThrowTranscription::Bounds(double* z_l, double* z_u) const {
+  const int n = layout_.n;
+  for (int j = 0; j < layout_.NumPoints(); ++j) {
+    for (int i = 0; i < n; ++i) {
+      z_l[layout_.Var(j, i)] = -kInf;  // θ
+      z_u[layout_.Var(j, i)] = kInf;
+      z_l[layout_.Var(j, n + i)] = q_min_[i];
+      z_u[layout_.Var(j, n + i)] = q_max_[i];
+      z_l[layout_.Var(j, 2 * n + i)] = -qd_max_[i];  // q̇
+      z_u[layout_.Var(j, 2 * n + i)] = qd_max_[i];
+      z_l[layout_.Var(j, 3 * n + i)] = -problem_.theta_dot_max;  // u = θ̇
+      z_u[layout_.Var(j, 3 * n + i)] = problem_.theta_dot_max;
+    }
+  }
+  // the initial state is fixed: at rest at q0, springs balancing gravity
+  for (int c = 0; c < 3 * n; ++c) z_l[layout_.Var(0, c)] = z_u[layout_.Var(0, c)] = x_init_[c];
+}
+
+double ThrowTranscription::ObjectiveAt(const Eigen::VectorXd& qqd) {
+  const int n = layout_.n;
+  const Eigen::Vector3d v = EeVelocity(model_, data_, qqd.data(), qqd.data() + n);
+  switch (problem_.objective) {
+    case ObjectiveKind::kSpeed: return -v.norm();
+    case ObjectiveKind::kSpeedSquared: return -v.squaredNorm();
+    case ObjectiveKind::kDirection: return -problem_.direction.dot(v);
+  }
+  return 0;
+}
+
+double ThrowTranscription::Objective(const double* z) {
+  const int n = layout_.n;
+  return ObjectiveAt(Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(2 * problem_.N, n), 2 * n));
+}
+
+void ThrowTranscription::ObjectiveGradient(const double* z, double* grad) {
+  const int n = layout_.n;
+  const int last = layout_.Var(2 * problem_.N, n);  // [q, q̇] of the final point
+  Eigen::Map<Eigen::VectorXd>(grad, layout_.NumVariables()).setZero();
+  Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + last, 2 * n);
+  for (int i = 0; i < 2 * n; ++i) {
+    const double y0 = y[i];
+    y[i] = y0 + kObjectiveStep;
+    const double plus = ObjectiveAt(y);
+    y[i] = y0 - kObjectiveStep;
+    const double minus = ObjectiveAt(y);
+    y[i] = y0;
+    grad[last + i] = (plus - minus) / (2 * kObjectiveStep);
+  }
+}
+
+void ThrowTranscription::EvaluatePoints(const double* z, bool with_jacobian) {
+  const int n = layout_.n;
+  for (int j = 0; j < layout_.NumPoints(); ++j) {
+    const double* w = z + layout_.Var(j, 0);
+    PointDynamics& p = points_[j];
+    p.xdot.resize(3 * n);
+    if (with_jacobian) {
+      Eigen::VectorXd a;
+      AccelerationJacobian(model_, data_, w, a, p.A);
+      p.xdot << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
+          Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n), a;
+    } else {
+      Dynamics(model_, data_, w, w + 3 * n, p.xdot.data());
+    }
+  }
+}
+
+void ThrowTranscription::Constraints(const double* z, double* c) {
+  EvaluatePoints(z, false);
+  HermiteSimpsonDefects(layout_, h_, z, points_, c);
+}
+
+void ThrowTranscription::JacobianStructure(int* iRow, int* jCol) const {
+  HermiteSimpsonJacobian(layout_, h_, nullptr, iRow, jCol, nullptr);
+}
+
+void ThrowTranscription::JacobianValues(const double* z, double* values) {
+  EvaluatePoints(z, true);
+  HermiteSimpsonJacobian(layout_, h_, &points_, nullptr, nullptr, values);
+}
+
+void ThrowTranscription::HessianStructure(int* iRow, int* jCol) const {
+  HermiteSimpsonHessian(layout_, nullptr, iRow, jCol, nullptr);
+}
+
+void ThrowTranscription::HessianValues(const double* z, double sigma, const double* lambda,
+                                       double* values) {
+  const int n = layout_.n;
+  const std::vector<Eigen::VectorXd> mu = AccelerationWeights(layout_, h_, lambda);
+  for (int j = 0; j < layout_.NumPoints(); ++j) {
+    AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+  }
+  // σ ∇²J on the [q, q̇] entries of the final point
+  if (sigma != 0) {
+    const int last = layout_.Var(2 * problem_.N, n);
+    Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + last, 2 * n);
+    const double d = kObjectiveStep2;
+    const double f0 = ObjectiveAt(y);
+    auto at = [&](int i, double si, int k, double sk) {
+      Eigen::VectorXd yy = y;
+      yy[i] += si;
+      yy[k] += sk;
+      return ObjectiveAt(yy);
+    };
+    Eigen::MatrixXd& H = hess_blocks_[2 * problem_.N];
+    for (int i = 0; i < 2 * n; ++i) {
+      H(n + i, n + i) += sigma * (at(i, d, i, 0) - 2 * f0 + at(i, -d, i, 0)) / (d * d);
+      for (int k = 0; k < i; ++k) {
+        const double hik =
+            (at(i, d, k, d) - at(i, d, k, -d) - at(i, -d, k, d) + at(i, -d, k, -d)) / (4 * d * d);
+        H(n + i, n + k) += sigma * hik;
+        H(n + k, n + i) += sigma * hik;
+      }
+    }
+  }
+  HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);
+}
+
+double ThrowTranscription::EeSpeed(const double* z) {
+  const int n = layout_.n;
+  const double* w = z + layout_.Var(2 * problem_.N, 0);
+  return EeVelocity(model_, data_, w + n, w + 2 * n).norm();
+}
+
+double ThrowTranscription::MaxDefect(const double* z) {
+  Eigen::VectorXd c(layout_.NumConstraints());
+  Constraints(z, c.data());
+  return c.size() ? c.cwiseAbs().maxCoeff() : 0.0;
+}
+
+Eigen::VectorXd ThrowTranscription::Pack(const Trajectory& traj) const {
+  const int n = layout_.n;
+  XSTIFF_CHECK(traj.x.rows() == layout_.NumPoints() && traj.x.cols() == 3 * n);
+  XSTIFF_CHECK(traj.u.rows() == layout_.NumPoints() && traj.u.cols() == n);
+  Eigen::VectorXd z(layout_.NumVariables());
+  for (int j = 0; j < layout_.NumPoints(); ++j) {
+    z.segment(layout_.Var(j, 0), 3 * n) = traj.x.row(j).transpose();
+    z.segment(layout_.Var(j, 3 * n), n) = traj.u.row(j).transpose();
+  }
+  return z;
+}
+
+Trajectory ThrowTranscription::Unpack(const double* z) const {
+  const int n = layout_.n, points = layout_.NumPoints();
+  Trajectory traj;
+  traj.time.resize(points);
+  traj.x.resize(points, 3 * n);
+  traj.u.resize(points, n);
+  for (int j = 0; j < points; ++j) {
+    traj.time[j] = j * h_ / 2;
+    traj.x.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 0), 3 * n).transpose();
+    traj.u.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 3 * n), n).transpose();
+  }
+  return traj;
+}
+
+}  // namespace xstiff

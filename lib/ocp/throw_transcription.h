@@ -1,0 +1,66 @@
+// The throw of Eq. (13)-(14) transcribed by Hermite–Simpson collocation (hermite_simpson.h):
+// objective, defects, bounds and their derivatives as plain arrays over the decision vector z.
+// Ipopt-free, so tests and other solvers can use it; throw_nlp.h forwards Ipopt's calls here.
+//
+//   objective  J(z) = −s(v),  v = J_site(q_2N) q̇_2N (Eq. (14)), s by ObjectiveKind
+//   bounds     w_0 = [θ0, q0, 0] fixed (θ0 = q0 + K⁻¹ g(q0)),  |u_j| ≤ θ̇_max,
+//              q_min ≤ q_j ≤ q_max,  |q̇_j| ≤ q̇_max (if given),  θ free
+//   Hessian    σ ∇²J + Σ_j ∇²(μ_jᵀ a(x_j)), μ_j from the multipliers (AccelerationWeights)
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ocp/elastic_dynamics.h"
+#include "ocp/hermite_simpson.h"
+#include "ocp/throw_problem.h"
+
+namespace xstiff {
+
+class ThrowTranscription {
+ public:
+  // model must outlive the transcription
+  ThrowTranscription(const ThrowProblem& problem, const ElasticJointModel& model);
+
+  const HermiteSimpsonLayout& layout() const { return layout_; }
+  const ElasticJointModel& model() const { return model_; }
+  double h() const { return h_; }                      // s, interval length T/N
+  const Eigen::VectorXd& x_init() const { return x_init_; }
+
+  void Bounds(double* z_l, double* z_u) const;
+
+  double Objective(const double* z);
+  void ObjectiveGradient(const double* z, double* grad);
+  void Constraints(const double* z, double* c);
+  void JacobianStructure(int* iRow, int* jCol) const;
+  void JacobianValues(const double* z, double* values);
+  void HessianStructure(int* iRow, int* jCol) const;
+  void HessianValues(const double* z, double sigma, const double* lambda, double* values);
+
+  // ‖v‖ (m/s) at the final state of z, whatever the objective kind
+  double EeSpeed(const double* z);
+  // max |c| over all defects
+  double MaxDefect(const double* z);
+
+  // z <-> trajectory on the grid
+  Eigen::VectorXd Pack(const Trajectory& traj) const;
+  Trajectory Unpack(const double* z) const;
+
+ private:
+  double ObjectiveAt(const Eigen::VectorXd& qqd);  // J at [q, q̇] of the final point
+  void EvaluatePoints(const double* z, bool with_jacobian);
+
+  ThrowProblem problem_;
+  const ElasticJointModel& model_;
+  ElasticJointData data_;
+  HermiteSimpsonLayout layout_;
+  double h_ = 0;
+  Eigen::VectorXd x_init_;            // (3n) [θ0, q0, 0]
+  Eigen::VectorXd q_min_, q_max_;     // rad (n)
+  Eigen::VectorXd qd_max_;            // rad/s (n), kInf where unbounded
+  std::vector<PointDynamics> points_;
+  std::vector<Eigen::MatrixXd> hess_blocks_;
+};
+
+}  // namespace xstiff

@@ -1,0 +1,45 @@
+// Phase-plot panels: one per joint, q against q̇, the orbit drawn from the first sample up
+// to the current one, the current point marked. Axes are fixed from the whole trajectory so
+// a video does not rescale while the orbit grows.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "render/plot.h"
+#include "render/state_trajectory.h"
+
+namespace xstiff {
+
+struct PhaseJoint {
+  std::string name;
+  int qposadr = 0;
+  int dofadr = 0;
+  bool angular = true;  // hinge: rad, rad/s; slide: m, m/s
+  Axis q_axis;
+  Axis qdot_axis;
+};
+
+// The joints to plot: those named (throws on an unknown or multi-dof joint), or, if `names`
+// is empty, every hinge and slide joint up to `max_default`.
+std::vector<PhaseJoint> PhaseJoints(const mjModel* m, const StateTrajectory& traj,
+                                    const std::vector<std::string>& names, int max_default = 4);
+
+// Fills `fig` for joint `j` with samples [0, upto]. Line 0 is the orbit in `rgb`, line 1 the
+// current-point marker. `in_frame` selects the thinner-lined style for video frames.
+void FillPhaseFigure(const PhaseJoint& j, const StateTrajectory& traj, size_t upto, const float rgb[3],
+                     bool in_frame, mjvFigure& fig);
+
+// Where a view's scene and its panels go inside `viewport`, without overlap so no panel
+// hides the motion. A wide viewport gets a panel column on the right (up to three panels
+// per column); a narrow one (a half of the compare layout) gets a panel row at the bottom.
+struct ViewLayout {
+  mjrRect scene;
+  std::vector<mjrRect> panels;
+  std::vector<mjrRect> blank;  // the rest of the viewport, covered by neither
+};
+ViewLayout LayoutView(const mjrRect& viewport, int n_panels);
+
+}  // namespace xstiff

@@ -1,0 +1,74 @@
+// One variant as it is drawn: a model, its trajectory, what to show, and the MuJoCo
+// scene state (mjData, mjvScene, camera) posed at a chosen time.
+//
+// Everything that depends on the whole trajectory (the end-effector path, phase-plot axes)
+// is computed once here, so drawing a frame costs only the frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "render/camera.h"
+#include "render/phase_panels.h"
+#include "render/state_trajectory.h"
+
+namespace xstiff {
+
+struct ViewOptions {
+  CameraSpec camera = DefaultCamera{};
+  std::string label;        // drawn under the time label, e.g. "coupled"
+  bool time_label = true;
+  // Shadows make frames ~4x slower on llvmpipe (docs/rendering.md) but show depth.
+  bool shadows = true;
+
+  std::string trace_site;   // site whose path is drawn, e.g. "ee"; empty: no trace
+  int trace_segments = 300; // upper bound on trace geoms; older samples are decimated
+  double trace_radius = 0.003;  // m
+  float trace_rgba[4] = {0.15f, 0.60f, 0.25f, 1.0f};
+
+  bool phase_panels = true;
+  std::vector<std::string> phase_joints;  // empty: the first four hinge/slide joints
+};
+
+class RenderView {
+ public:
+  // Copies the trajectory; m must outlive the view. Throws std::invalid_argument for a
+  // trajectory that does not fit m or an unknown site, camera or joint.
+  RenderView(const mjModel* m, const StateTrajectory& traj, const ViewOptions& options);
+  ~RenderView();
+  RenderView(const RenderView&) = delete;
+  RenderView& operator=(const RenderView&) = delete;
+
+  // Poses the model at the last sample at or before t (clamped to the trajectory) and
+  // rebuilds the scene: model geoms plus the trace up to that sample.
+  void Pose(double t);
+
+  const mjModel* Model() const { return m_; }
+  const mjData* Data() const { return d_; }
+  const StateTrajectory& Traj() const { return traj_; }
+  const ViewOptions& Options() const { return options_; }
+  const std::vector<PhaseJoint>& Joints() const { return joints_; }
+  size_t Sample() const { return sample_; }
+  double StartTime() const { return traj_.time.front(); }
+  double EndTime() const { return traj_.time.back(); }
+  mjvScene& Scene() { return scn_; }
+  const mjvScene& Scene() const { return scn_; }
+
+ private:
+  void AddTrace();
+
+  const mjModel* m_;
+  mjData* d_ = nullptr;
+  StateTrajectory traj_;
+  ViewOptions options_;
+  std::vector<PhaseJoint> joints_;
+  std::vector<double> trace_path_;  // (T x 3) site positions, m; empty without a trace
+  size_t sample_ = 0;
+  mjvOption opt_;
+  mjvCamera cam_;
+  mjvScene scn_;
+};
+
+}  // namespace xstiff

@@ -1,0 +1,281 @@
+#include "render/run_renders.h"
+
+#include <algorithm>
+#include <atomic>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "common/errors.h"
+#include "render/frame_renderer.h"
+#include "render/frame_sequence.h"
+#include "render/gl_context.h"
+#include "render/plot.h"
+#include "render/png_io.h"
+#include "render/recording_trajectory.h"
+#include "render/still_figures.h"
+#include "render/video.h"
+#include "scenario/scenario_model.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One figure renderer per thread, reused by all the runs the thread draws (see gl_context.h
+// for why thread storage is destroyed in time).
+thread_local std::unique_ptr<FigureRenderer> thread_figures;
+
+FigureRenderer& ThreadFigures() {
+  if (!thread_figures) thread_figures = std::make_unique<FigureRenderer>(kFigureWidth, kFigureHeight);
+  return *thread_figures;
+}
+
+// A figure always has axes and text on white; one flat colour means the context drew nothing.
+void WriteFigure(const std::string& path, const Image& image) {
+  if (IsUniform(image)) {
+    throw RunError(path + ": the figure came out a single flat colour, so the GL context (" +
+                   GlContext::ForThread()->Description() + ") does not draw; try the other backend with XSTIFF_GL.");
+  }
+  WritePng(path, image, PngOptions::Figures());
+}
+
+RenderSpec SpecOf(const Scenario& s) {
+  if (s.render) return *s.render;
+  RenderSpec spec;
+  spec.trace_site = s.record.site;
+  return spec;
+}
+
+RenderSettings SettingsOf(const RenderSpec& spec) {
+  RenderSettings settings;
+  settings.width = spec.width;
+  settings.height = spec.height;
+  return settings;
+}
+
+ViewOptions ViewOf(const RenderSpec& spec, const std::string& label) {
+  ViewOptions options;
+  if (!spec.camera.empty()) {
+    options.camera = ModelCamera{spec.camera};
+  } else if (spec.free_camera) {
+    FreeCamera cam;
+    for (int i = 0; i < 3; ++i) cam.lookat[i] = spec.free_camera->lookat[i];
+    cam.distance = spec.free_camera->distance;
+    cam.azimuth = spec.free_camera->azimuth;
+    cam.elevation = spec.free_camera->elevation;
+    options.camera = cam;
+  }
+  options.label = label;
+  options.shadows = spec.shadows;
+  options.trace_site = spec.trace_site;
+  options.phase_panels = spec.phase_panels;
+  return options;
+}
+
+// Curves split into plots of at most kPaletteSize (one colour each).
+void AddPlots(std::vector<TimeSeriesPlot>& plots, const std::string& quantity, const std::string& unit,
+              const std::vector<Curve>& curves) {
+  for (size_t first = 0; first < curves.size(); first += kPaletteSize) {
+    TimeSeriesPlot plot{quantity, unit, {}, false, 0, 1};
+    for (size_t c = first; c < std::min(curves.size(), first + kPaletteSize); ++c) plot.curves.push_back(curves[c]);
+    plots.push_back(std::move(plot));
+  }
+}
+
+// Joint velocities, energies and, for a throw, the controls u = θ̇ (Fig. 8, 10, 12).
+std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec) {
+  bool slide = false;
+  for (int j = 0; j < m->njnt; ++j) slide = slide || m->jnt_type[j] == mjJNT_SLIDE;
+  const std::string rate = slide ? "rad/s or m/s" : "rad/s";
+  std::vector<TimeSeriesPlot> plots;
+  AddPlots(plots, "joint velocity qd", rate, CurvesWithPrefix(rec, "qd:"));
+  AddPlots(plots, "energy E", "J",
+           CurvesOf(rec, {"E:kin", "E:spring", "E:gravity", "E:total"}, {"kinetic", "spring", "gravity", "total"}));
+  AddPlots(plots, "control u = motor velocity", rate, CurvesWithPrefix(rec, "u:"));
+  return plots;
+}
+
+// Frames into `folder` (emptied first: a shorter run must not leave the old tail behind),
+// then the video where asked for and possible.
+void WriteSequence(const std::string& folder, const std::string& video_path, double fps, const RenderRequest& request,
+                   const std::function<size_t(const SequenceOptions&)>& render) {
+  std::error_code ignored;
+  fs::remove_all(folder, ignored);
+  SequenceOptions options;
+  options.folder = folder;
+  options.fps = fps;
+  render(options);
+  if (!request.video) return;
+  const VideoResult video = EncodeVideo(folder, fps, video_path);
+  if (!video.made) {
+    static std::once_flag noted;  // one note per process, not one per run
+    std::call_once(noted, [&] { std::cerr << "note: " << video.note << "\n"; });
+  }
+}
+
+void WritePhaseCompare(const std::string& scenario_dir, const ScenarioFile& file,
+                       const std::vector<const RenderKeep*>& keeps) {
+  const ModelPtr m = PrepareModel(file.variants.front());
+  // the report's variants when it names them (its table's columns), else all; one colour each
+  const std::vector<std::string>& chosen = file.report.variants;
+  std::vector<NamedTrajectory> variants;
+  for (const RenderKeep* k : keeps) {
+    const bool wanted = chosen.empty() || std::find(chosen.begin(), chosen.end(), k->variant) != chosen.end();
+    if (wanted && static_cast<int>(variants.size()) < kPaletteSize) variants.push_back({k->variant, &k->phase});
+  }
+  if (variants.empty()) return;
+  WriteFigure((fs::path(scenario_dir) / "phase_compare.png").string(), ThreadFigures().PhasePortrait(m.get(), variants));
+}
+
+void WriteCompareFrames(const std::string& scenario_dir, const ScenarioFile& file, const RenderSpec& spec,
+                        const RenderKeep& left, const RenderKeep& right, const RenderRequest& request) {
+  const Scenario* ls = nullptr;
+  const Scenario* rs = nullptr;
+  for (const Scenario& s : file.variants) {
+    if (s.variant == left.variant) ls = &s;
+    if (s.variant == right.variant) rs = &s;
+  }
+  XSTIFF_CHECK(ls && rs);
+  const ModelPtr lm = PrepareModel(*ls), rm = PrepareModel(*rs);
+  FrameRenderer renderer(lm.get(), SettingsOf(spec));
+  RenderView lv(lm.get(), left.full, ViewOf(spec, left.variant));
+  RenderView rv(rm.get(), right.full, ViewOf(spec, right.variant));
+  const fs::path dir = fs::path(scenario_dir) / "compare";
+  WriteSequence((dir / "frames").string(), (dir / "video.mp4").string(), spec.fps, request,
+                [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
+}
+
+// A variant this batch did not run (resumed, or another shard's): its CSV read back, which
+// gives exactly the recorded doubles, so the picture is the same bytes as from memory.
+std::optional<RenderKeep> KeepFromOutputs(const std::string& out_dir, const Scenario& s) {
+  const fs::path dir = fs::path(out_dir) / s.name / s.variant;
+  for (const char* csv : {"timeseries.csv", "timeseries.diverged.csv"}) {
+    if (!fs::exists(dir / csv) || !fs::exists(dir / "metrics.json")) continue;
+    RenderKeep keep;
+    keep.valid = true;
+    keep.source_file = s.source_file;
+    keep.scenario = s.name;
+    keep.variant = s.variant;
+    const ModelPtr m = PrepareModel(s);
+    keep.phase = Decimate(TrajectoryFromRecording(m.get(), ReadRecordingCsv((dir / csv).string())), kKeptSamples);
+    return keep;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+RenderKeep WriteRunRenders(const std::string& variant_dir, const VariantOutcome& outcome,
+                           const RenderRequest& request) {
+  const Scenario& s = outcome.scenario;
+  const RenderSpec spec = SpecOf(s);
+  const ModelPtr model = PrepareModel(s);
+  const mjModel* m = model.get();
+  StateTrajectory traj = TrajectoryFromRecording(m, outcome.run.recording);
+  const fs::path dir(variant_dir);
+  CheckWritableFolder(variant_dir);
+
+  // still figures, always: what the reproduction report shows
+  FigureRenderer& figures = ThreadFigures();
+  const std::vector<NamedTrajectory> self = {{s.variant, &traj}};
+  WriteFigure((dir / "phase_portrait.png").string(), figures.PhasePortrait(m, self));
+  WriteFigure((dir / "ee_path.png").string(), figures.SitePathFigure(m, self, spec.trace_site));
+  WriteFigure((dir / "timeseries.png").string(), figures.TimeSeries(RunPlots(m, outcome.run.recording)));
+
+  if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
+    FrameRenderer renderer(m, SettingsOf(spec));
+    RenderView view(m, traj, ViewOf(spec, s.variant));
+    WriteSequence((dir / "frames").string(), (dir / "video.mp4").string(), spec.fps, request,
+                  [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
+  }
+
+  RenderKeep keep;
+  keep.valid = true;
+  keep.source_file = s.source_file;
+  keep.scenario = s.name;
+  keep.variant = s.variant;
+  keep.phase = Decimate(traj, kKeptSamples);
+  const bool compared = spec.layout == RenderLayout::kCompare &&
+                        std::find(spec.compare.begin(), spec.compare.end(), s.variant) != spec.compare.end();
+  if ((request.frames || request.video) && compared) keep.full = std::move(traj);
+  return keep;
+}
+
+void WriteScenarioRenders(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+                          const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs) {
+  std::vector<std::function<void()>> tasks;
+  std::deque<RenderKeep> from_disk;  // stable addresses for the tasks
+  for (const ScenarioFile& file : files) {
+    // this file's runs in file order; the figure needs every variant
+    std::vector<const RenderKeep*> keeps;
+    for (const Scenario& s : file.variants) {
+      const RenderKeep* found = nullptr;
+      for (const RenderKeep& k : kept) {
+        if (k.valid && k.source_file == s.source_file && k.scenario == s.name && k.variant == s.variant) found = &k;
+      }
+      if (!found) {
+        if (std::optional<RenderKeep> k = KeepFromOutputs(out_dir, s)) found = &from_disk.emplace_back(std::move(*k));
+      }
+      if (found) keeps.push_back(found);
+    }
+    if (keeps.size() != file.variants.size() || keeps.empty()) continue;
+    const std::string scenario_dir = (fs::path(out_dir) / file.name).string();
+    tasks.push_back([=, &file] { WritePhaseCompare(scenario_dir, file, keeps); });
+
+    if (!request.frames && !request.video) continue;
+    for (const Scenario& s : file.variants) {
+      const RenderSpec spec = SpecOf(s);
+      if (spec.layout != RenderLayout::kCompare) continue;
+      // the first variant with the compare layout decides the pair and the settings
+      const RenderKeep* left = nullptr;
+      const RenderKeep* right = nullptr;
+      for (const RenderKeep* k : keeps) {
+        if (k->variant == spec.compare[0]) left = k;
+        if (k->variant == spec.compare[1]) right = k;
+      }
+      if (left && right && left->full.Size() > 0 && right->full.Size() > 0) {
+        tasks.push_back([=, &file] { WriteCompareFrames(scenario_dir, file, spec, *left, *right, request); });
+      }
+      break;
+    }
+  }
+
+  std::atomic<size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (size_t i = next++; i < tasks.size(); i = next++) {
+      try {
+        tasks[i]();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+    ReleaseThreadRenderers();
+  };
+  // own threads: their GL contexts end with them, whatever thread called
+  std::vector<std::thread> pool;
+  const size_t threads = std::min<size_t>(tasks.size(), static_cast<size_t>(std::max(1, jobs)));
+  for (size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+void WriteScenarioRendersFromOutputs(const std::string& out_dir, const std::vector<ScenarioFile>& files, int jobs) {
+  WriteScenarioRenders(out_dir, files, {}, RenderRequest{}, jobs);
+}
+
+void ReleaseThreadRenderers() {
+  thread_figures.reset();
+  GlContext::ReleaseThread();
+}
+
+}  // namespace xstiff

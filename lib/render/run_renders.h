@@ -1,0 +1,59 @@
+// The pictures of a run, written next to its CSV and metrics (docs/rendering.md):
+//   DIR/<scenario>/<variant>/phase_portrait.png, ee_path.png, timeseries.png   every run
+//   DIR/<scenario>/<variant>/frames/frame_00000.png …, video.mp4     --render / --video
+//   DIR/<scenario>/phase_compare.png                                   after all runs
+//   DIR/<scenario>/compare/frames/…, compare/video.mp4      layout: compare with --render
+//
+// Each worker thread keeps one GL context and one figure renderer (thread_local) for all its
+// runs; they are destroyed when the thread ends, before the process exits. A run hands back
+// what the scenario-level pictures need (RenderKeep), so its recording can be dropped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/scenario_run.h"
+#include "render/state_trajectory.h"
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+struct RenderRequest {
+  bool frames = false;  // --render: video frames as the scenario's render: section says
+  bool video = false;   // --video: frames, then video.mp4 through ffmpeg where installed
+};
+
+constexpr int kFigureWidth = 800;   // pixels of every still figure
+constexpr int kFigureHeight = 600;
+constexpr size_t kKeptSamples = 4000;  // per variant for phase_compare.png (figures draw 1000)
+
+// What a finished run leaves for the pictures drawn after all runs.
+struct RenderKeep {
+  bool valid = false;
+  std::string source_file, scenario, variant;
+  StateTrajectory phase;  // decimated to kKeptSamples: phase_compare.png
+  StateTrajectory full;   // whole run, only for a variant of a compare layout with --render
+};
+
+// Writes the run's still figures (always) and frames (request.frames, layout single), and
+// returns what WriteScenarioRenders needs. Throws InputError/RunError with a how-to-fix
+// message for a broken GL context, a frame too large for it or an unwritable folder.
+RenderKeep WriteRunRenders(const std::string& variant_dir, const VariantOutcome& outcome,
+                           const RenderRequest& request);
+
+// phase_compare.png for every file, and the compare layout's frames; `jobs` threads, each
+// with its own GL context. A variant without a RenderKeep (resumed, another shard's) is read
+// back from its CSV in out_dir; a file with a variant in neither place is skipped. Throws the
+// first error.
+void WriteScenarioRenders(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+                          const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs);
+
+// After `merge`: phase_compare.png from the variants' CSVs alone, the same bytes a single
+// batch draws from memory.
+void WriteScenarioRendersFromOutputs(const std::string& out_dir, const std::vector<ScenarioFile>& files, int jobs);
+
+// Destroys the calling thread's cached figure renderer and drops its GL context now (they
+// otherwise go when the thread ends).
+void ReleaseThreadRenderers();
+
+}  // namespace xstiff

@@ -1,0 +1,232 @@
+#include "render/still_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "common/errors.h"
+#include "model/model.h"
+#include "render/phase_panels.h"
+#include "render/plot.h"
+#include "render/principal_plane.h"
+
+namespace xstiff {
+namespace {
+
+RenderSettings FigureSettings(int width, int height) {
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.samples = 4;
+  settings.shadow_size = 64;  // figures draw no 3D scene
+  settings.font_scale = mjFONTSCALE_100;  // 800x600 panels: the 150 % font crowds the axes
+  return settings;
+}
+
+// Grid of n equal cells filling `full`, row-major from the top, at most `max_cols` wide.
+std::vector<mjrRect> Grid(const mjrRect& full, int n, int max_cols) {
+  const int cols = std::max(1, std::min(n, max_cols));
+  const int rows = (n + cols - 1) / cols;
+  std::vector<mjrRect> cells;
+  for (int i = 0; i < n; ++i) {
+    const int row = i / cols, col = i % cols;
+    const int w = full.width / cols, h = full.height / rows;
+    cells.push_back({full.left + col * w, full.bottom + full.height - (row + 1) * h, w, h});
+  }
+  return cells;
+}
+
+void CheckVariants(const std::vector<NamedTrajectory>& variants) {
+  if (variants.empty()) throw InputError("a figure needs at least one trajectory");
+  if (static_cast<int>(variants.size()) > kPaletteSize) {
+    throw InputError("a figure holds at most " + std::to_string(kPaletteSize) +
+                     " variants (one colour each)");
+  }
+  for (const auto& v : variants) {
+    if (!v.traj) throw InputError("figure variant '" + v.name + "' has no trajectory");
+  }
+}
+
+// Two axes with the same 1-2-5 step and the same number of ticks, covering [u_lo, u_hi] and
+// [v_lo, v_hi]: equal spans, so a straight path looks straight and a circle round.
+void EqualAxes(double u_lo, double u_hi, double v_lo, double v_hi, Axis* u, Axis* v) {
+  const Axis span = NiceAxis(0, std::max(u_hi - u_lo, v_hi - v_lo), 8);
+  const double step = (span.hi - span.lo) / (span.ticks - 1);
+  // fewest common steps such that both ranges, centred on their data, are covered
+  for (int steps = 1;; ++steps) {
+    const double u0 = step * std::round((0.5 * (u_lo + u_hi) - 0.5 * steps * step) / step);
+    const double v0 = step * std::round((0.5 * (v_lo + v_hi) - 0.5 * steps * step) / step);
+    const double eps = 1e-9 * step;
+    if (u0 <= u_lo + eps && u0 + steps * step >= u_hi - eps && v0 <= v_lo + eps &&
+        v0 + steps * step >= v_hi - eps) {
+      *u = span;
+      *v = span;
+      u->lo = u0;
+      u->hi = u0 + steps * step;
+      v->lo = v0;
+      v->hi = v0 + steps * step;
+      u->ticks = v->ticks = steps + 1;
+      return;
+    }
+  }
+}
+
+Axis Union(const Axis& a, const Axis& b) {
+  return NiceAxis(std::min(a.lo, b.lo), std::max(a.hi, b.hi), 5);
+}
+
+}  // namespace
+
+FigureRenderer::FigureRenderer(int width, int height)
+    : context_(LoadModelFromString("<mujoco/>").get(), FigureSettings(width, height)),
+      figure_(NewFigure()) {}
+
+Image FigureRenderer::Finish() {
+  Image image;
+  context_.ReadFrame(image);
+  return image;
+}
+
+Image FigureRenderer::PhasePortrait(const mjModel* m, const std::vector<NamedTrajectory>& variants,
+                                    const std::vector<std::string>& joints) {
+  CheckVariants(variants);
+  // joints and per-variant axes; the panel axis is their union so variants compare directly
+  std::vector<std::vector<PhaseJoint>> per_variant;
+  for (const auto& v : variants) {
+    CheckTrajectory(m, *v.traj);
+    per_variant.push_back(PhaseJoints(m, *v.traj, joints, m->njnt));
+  }
+  const size_t n = per_variant[0].size();
+  if (n == 0) throw InputError("the model has no hinge or slide joint to plot");
+
+  context_.Bind();
+  mjr_rectangle(context_.FullViewport(), 1, 1, 1, 1);
+  const std::vector<mjrRect> cells = Grid(context_.FullViewport(), static_cast<int>(n), 3);
+  for (size_t j = 0; j < n; ++j) {
+    PhaseJoint joint = per_variant[0][j];
+    for (const auto& pv : per_variant) {
+      joint.q_axis = Union(joint.q_axis, pv[j].q_axis);
+      joint.qdot_axis = Union(joint.qdot_axis, pv[j].qdot_axis);
+    }
+    mjvFigure& fig = *figure_;
+    FillPhaseFigure(joint, *variants[0].traj, variants[0].traj->Size() - 1, kPalette[0], false,
+                    fig);
+    fig.linepnt[1] = 0;  // no current-point marker in a still figure
+    for (size_t v = 0; v < variants.size(); ++v) {
+      const StateTrajectory& traj = *variants[v].traj;
+      SetLine(fig, static_cast<int>(v), traj.qpos.data() + joint.qposadr, traj.nq,
+              traj.qvel.data() + joint.dofadr, traj.nv, traj.Size(), kPalette[v],
+              variants[v].name.c_str());
+    }
+    fig.flg_legend = variants.size() > 1;
+    mjr_figure(cells[j], &fig, context_.Con());
+  }
+  return Finish();
+}
+
+Image FigureRenderer::SitePathFigure(const mjModel* m, const std::vector<NamedTrajectory>& variants,
+                                     const std::string& site) {
+  CheckVariants(variants);
+  const int site_id = SiteId(m, site.c_str());
+  std::vector<std::vector<double>> paths;
+  std::vector<double> all;
+  for (const auto& v : variants) {
+    CheckTrajectory(m, *v.traj);
+    paths.push_back(SitePath(m, *v.traj, site_id));
+    all.insert(all.end(), paths.back().begin(), paths.back().end());
+  }
+  // one plane for all variants, so their pictures share axes
+  const PrincipalPlane plane = FitPrincipalPlane(all.data(), all.size() / 3);
+  const std::vector<double> uv_all = ProjectToPlane(plane, all.data(), all.size() / 3);
+  double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  for (size_t k = 0; k < uv_all.size() / 2; ++k) {
+    u_lo = k ? std::min(u_lo, uv_all[2 * k]) : uv_all[2 * k];
+    u_hi = k ? std::max(u_hi, uv_all[2 * k]) : uv_all[2 * k];
+    v_lo = k ? std::min(v_lo, uv_all[2 * k + 1]) : uv_all[2 * k + 1];
+    v_hi = k ? std::max(v_hi, uv_all[2 * k + 1]) : uv_all[2 * k + 1];
+  }
+  Axis u_axis, v_axis;
+  EqualAxes(u_lo, u_hi, v_lo, v_hi, &u_axis, &v_axis);
+
+  mjvFigure& fig = *figure_;
+  PaperStyle(fig, false);
+  // directions to two decimals, without a "-0.00" for a component that is zero
+  auto c = [&](int axis, int i) {
+    const double x = plane.axis[axis][i];
+    return std::fabs(x) < 0.005 ? 0.0 : x;
+  };
+  char title[200], xlabel[100];
+  std::snprintf(title, sizeof(title), "%s path: v [m] along (%.2f, %.2f, %.2f)", site.c_str(),
+                c(1, 0), c(1, 1), c(1, 2));
+  std::snprintf(xlabel, sizeof(xlabel), "u [m] along (%.2f, %.2f, %.2f)", c(0, 0), c(0, 1),
+                c(0, 2));
+  SetAxes(fig, u_axis, v_axis, title, xlabel);
+  for (size_t v = 0; v < variants.size(); ++v) {
+    const size_t n = paths[v].size() / 3;
+    const std::vector<double> uv = ProjectToPlane(plane, paths[v].data(), n);
+    // each variant's own straightness: second over first principal variance
+    const PrincipalPlane own = FitPrincipalPlane(paths[v].data(), n);
+    char name[100];
+    std::snprintf(name, sizeof(name), "%s (var2/var1 %.2g)", variants[v].name.c_str(),
+                  own.variance[0] > 0 ? own.variance[1] / own.variance[0] : 0.0);
+    SetLine(fig, static_cast<int>(v), uv.data(), 2, uv.data() + 1, 2, n, kPalette[v], name);
+  }
+  fig.flg_legend = 1;
+
+  context_.Bind();
+  const mjrRect full = context_.FullViewport();
+  mjr_rectangle(full, 1, 1, 1, 1);
+  // a square cell keeps the equal spans roughly equal on screen
+  const int side = std::min(full.width, full.height);
+  mjr_figure({(full.width - side) / 2, (full.height - side) / 2, side, side}, &fig,
+             context_.Con());
+  return Finish();
+}
+
+Image FigureRenderer::TimeSeries(const std::vector<TimeSeriesPlot>& plots) {
+  if (plots.empty()) throw InputError("a time-series figure needs at least one plot");
+  double t_lo = 0, t_hi = 0;
+  bool first = true;
+  for (const auto& plot : plots) {
+    if (plot.curves.empty() || static_cast<int>(plot.curves.size()) > kPaletteSize) {
+      throw InputError("plot '" + plot.quantity + "' needs 1 to " +
+                       std::to_string(kPaletteSize) + " curves");
+    }
+    for (const auto& c : plot.curves) {
+      if (c.t.size() != c.y.size() || c.t.empty()) {
+        throw InputError("curve '" + c.name + "' has mismatched or empty t and y");
+      }
+      t_lo = first ? c.t.front() : std::min(t_lo, c.t.front());
+      t_hi = first ? c.t.back() : std::max(t_hi, c.t.back());
+      first = false;
+    }
+  }
+  const Axis t_axis = NiceAxis(t_lo, t_hi, 7);
+
+  context_.Bind();
+  mjr_rectangle(context_.FullViewport(), 1, 1, 1, 1);
+  const std::vector<mjrRect> cells = Grid(context_.FullViewport(), static_cast<int>(plots.size()), 1);
+  for (size_t p = 0; p < plots.size(); ++p) {
+    const TimeSeriesPlot& plot = plots[p];
+    Axis y_axis = NiceAxis(plot.y_lo, plot.y_hi, 5);
+    if (!plot.fixed_range) {
+      y_axis = AxisOf(plot.curves[0].y.data(), plot.curves[0].y.size(), 1, 5);
+      for (const auto& c : plot.curves) y_axis = Union(y_axis, AxisOf(c.y.data(), c.y.size(), 1, 5));
+    }
+    mjvFigure& fig = *figure_;
+    PaperStyle(fig, false);
+    const std::string title = plot.quantity + " [" + plot.unit + "]";
+    SetAxes(fig, t_axis, y_axis, title.c_str(), "t [s]");
+    for (size_t c = 0; c < plot.curves.size(); ++c) {
+      const Curve& curve = plot.curves[c];
+      SetLine(fig, static_cast<int>(c), curve.t.data(), 1, curve.y.data(), 1, curve.t.size(),
+              kPalette[c], curve.name.c_str());
+    }
+    fig.flg_legend = 1;
+    mjr_figure(cells[p], &fig, context_.Con());
+  }
+  return Finish();
+}
+
+}  // namespace xstiff

@@ -1,0 +1,156 @@
+// Parsing and writing of `optimal_control:`; the only place its YAML is read.
+#include "scenario/optimal_control_section.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace xstiff {
+namespace {
+
+const std::vector<std::string> kKeys = {"T",     "N",          "theta_dot_max", "objective", "direction",
+                                        "hessian", "guess",    "seed",          "multistart", "q_min",
+                                        "q_max", "link_velocity_max", "tol",    "max_iter"};
+constexpr double kNoBound = 1e20;  // Ipopt reads |bound| ≥ 1e19 as none
+
+// a whole number in [lo, hi]
+long Integer(const YamlReader& r, const YAML::Node& node, const std::string& path, long lo, double hi) {
+  const double v = r.Number(node, path);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    std::ostringstream msg;
+    msg << "expected a whole number in [" << lo << ", " << hi << "], got " << node.Scalar();
+    r.Fail(node, path, msg.str());
+  }
+  return static_cast<long>(v);
+}
+
+class SectionParser {
+ public:
+  SectionParser(const YamlReader& r, const std::string& label, const mjModel* m,
+                const std::vector<std::string>& joints)
+      : r_(r), label_(label), m_(m), joints_(joints) {}
+
+  OptimalControlSpec Parse(const YAML::Node& node, const Scenario& s) {
+    r_.RejectUnknownKeys(node, Path(""), kKeys);
+    OptimalControlSpec spec;
+    if (node["T"]) spec.T = r_.PositiveNumber(node["T"], Path("T"));
+    if (node["N"]) spec.N = static_cast<int>(Integer(r_, node["N"], Path("N"), 1, 100000));
+    if (node["theta_dot_max"]) spec.theta_dot_max = r_.PositiveNumber(node["theta_dot_max"], Path("theta_dot_max"));
+    if (node["objective"]) spec.objective = r_.Choice(node["objective"], Path("objective"), {"speed", "speed_squared", "direction"});
+    if (node["direction"]) {
+      spec.direction = r_.Numbers(node["direction"], Path("direction"));
+      const bool three = spec.direction.size() == 3;
+      if (!three || std::hypot(spec.direction[0], spec.direction[1], spec.direction[2]) == 0) {
+        r_.Fail(node["direction"], Path("direction"), "expected three numbers [x, y, z], not all zero (world frame)");
+      }
+    }
+    if (node["hessian"]) spec.hessian = r_.Choice(node["hessian"], Path("hessian"), {"exact", "lbfgs"});
+    if (node["guess"]) spec.guess = r_.Choice(node["guess"], Path("guess"), {"rest", "random"});
+    if (node["seed"]) spec.seed = static_cast<std::uint64_t>(Integer(r_, node["seed"], Path("seed"), 0, 9007199254740992.0));
+    if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
+    if (node["tol"]) spec.tol = r_.PositiveNumber(node["tol"], Path("tol"));
+    if (node["max_iter"]) spec.max_iter = static_cast<int>(Integer(r_, node["max_iter"], Path("max_iter"), 1, 1e6));
+
+    std::vector<double> lo(joints_.size(), -kNoBound), hi(joints_.size(), kNoBound);
+    for (int j = 0; j < m_->njnt; ++j) {
+      if (!m_->jnt_limited[j]) continue;
+      lo[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j];
+      hi[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j + 1];
+    }
+    if (node["q_min"]) spec.q_min = r_.JointValues(node["q_min"], Path("q_min"), joints_, lo);
+    if (node["q_max"]) spec.q_max = r_.JointValues(node["q_max"], Path("q_max"), joints_, hi);
+    if (node["link_velocity_max"]) {
+      spec.link_velocity_max = r_.JointValues(node["link_velocity_max"], Path("link_velocity_max"), joints_,
+                                              std::vector<double>(joints_.size(), kNoBound));
+      for (double v : spec.link_velocity_max) {
+        if (!(v > 0)) r_.Fail(node["link_velocity_max"], Path("link_velocity_max"), "expected positive bounds (rad/s)");
+      }
+    }
+    // the fixed initial state must be feasible
+    const std::vector<double>& q_min = spec.q_min.empty() ? lo : spec.q_min;
+    const std::vector<double>& q_max = spec.q_max.empty() ? hi : spec.q_max;
+    for (size_t i = 0; i < joints_.size(); ++i) {
+      if (s.initial.q[i] < q_min[i] || s.initial.q[i] > q_max[i]) {
+        r_.Fail(node["q_min"] ? node["q_min"] : (node["q_max"] ? node["q_max"] : node), Path("q_min"),
+                "the initial q of joint " + joints_[i] + " lies outside [q_min, q_max]; widen the range or move initial.q");
+      }
+    }
+    CheckScenario(node, s, spec);
+    return spec;
+  }
+
+ private:
+  std::string Path(const std::string& key) const {
+    return (key.empty() ? "optimal_control" : "optimal_control." + key) + label_;
+  }
+
+  // what Eq. (12) as transcribed can and cannot represent
+  void CheckScenario(const YAML::Node& node, const Scenario& s, const OptimalControlSpec& spec) const {
+    const StiffnessSpec& k = s.stiffness;
+    if (k.law == "none") r_.Fail(node, Path(""), "needs a spring: set stiffness.law to scaled_inertia, diagonal or matrix");
+    if (k.law == "scaled_inertia" && k.mode != "fixed") {
+      r_.Fail(node, Path(""), "needs a constant K (Eq. 10): use stiffness.mode fixed, K = lambda·M(q_ref)");
+    }
+    if (!k.joints.empty() && k.joints != joints_) {
+      r_.Fail(node, Path(""), "the stiffness must act on every joint in model order (" + Join(joints_, ", ") +
+                                  "); leave stiffness.joints out");
+    }
+    if (s.cancel_bias) r_.Fail(node, Path(""), "cancel_bias is not part of Eq. (12); set cancel_bias: false");
+    for (double c : s.damping) {
+      if (c != 0) r_.Fail(node, Path(""), "joint damping is not part of the transcription of Eq. (12); remove damping");
+    }
+    for (double qd : s.initial.qd) {
+      if (qd != 0) r_.Fail(node, Path(""), "the throw starts at rest (x(0) = [theta0, q0, 0]); set initial.qd to 0");
+    }
+    const double steps = spec.T / s.timestep;
+    if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+      std::ostringstream msg;
+      msg << "T = " << spec.T << " s must be a whole number of timesteps (" << s.timestep << " s) for the replay";
+      r_.Fail(node["T"] ? node["T"] : node, Path("T"), msg.str());
+    }
+    if (s.metrics.skip >= spec.T) r_.Fail(node["T"] ? node["T"] : node, Path("T"), "metrics.skip must be shorter than T");
+  }
+
+  const YamlReader& r_;
+  std::string label_;
+  const mjModel* m_;
+  const std::vector<std::string>& joints_;
+};
+
+void Numbers(YAML::Emitter& out, const std::vector<double>& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double v : values) out << v;
+  out << YAML::EndSeq;
+}
+
+}  // namespace
+
+void ParseOptimalControl(const YamlReader& r, const YAML::Node& node, const std::string& label,
+                         const mjModel* m, const std::vector<std::string>& joints, Scenario& s) {
+  s.optimal_control = SectionParser(r, label, m, joints).Parse(node, s);
+  s.duration = s.optimal_control->T;
+}
+
+void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "T" << YAML::Value << spec.T;
+  out << YAML::Key << "N" << YAML::Value << spec.N;
+  out << YAML::Key << "theta_dot_max" << YAML::Value << spec.theta_dot_max;
+  out << YAML::Key << "objective" << YAML::Value << spec.objective;
+  out << YAML::Key << "direction" << YAML::Value;
+  Numbers(out, spec.direction);
+  out << YAML::Key << "hessian" << YAML::Value << spec.hessian;
+  out << YAML::Key << "guess" << YAML::Value << spec.guess;
+  out << YAML::Key << "seed" << YAML::Value << spec.seed;
+  out << YAML::Key << "multistart" << YAML::Value << spec.multistart;
+  out << YAML::Key << "q_min" << YAML::Value;
+  Numbers(out, spec.q_min);
+  out << YAML::Key << "q_max" << YAML::Value;
+  Numbers(out, spec.q_max);
+  out << YAML::Key << "link_velocity_max" << YAML::Value;
+  Numbers(out, spec.link_velocity_max);
+  out << YAML::Key << "tol" << YAML::Value << spec.tol;
+  out << YAML::Key << "max_iter" << YAML::Value << spec.max_iter;
+  out << YAML::EndMap;
+}
+
+}  // namespace xstiff

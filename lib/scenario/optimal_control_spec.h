@@ -1,0 +1,34 @@
+// What a scenario's `optimal_control:` section asks for: the throw of paper Eq. (13)-(14)
+// on the elastic-joint dynamics of Eq. (12), K from the scenario's `stiffness:`. Plain data,
+// parsed and validated by optimal_control_section.cc; lib/ocp turns it into a ThrowProblem.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace xstiff {
+
+struct OptimalControlSpec {
+  double T = 1.0;                 // s, final time; the replay runs [0, T]
+  int N = 100;                    // Hermite–Simpson intervals (2N + 1 grid points)
+  double theta_dot_max = 2.0;     // rad/s, |u| = |θ̇| bound
+
+  // the scalar maximised at T, v = J(q(T)) q̇(T) of record.site:
+  //   speed ‖v‖ (m/s) | speed_squared ‖v‖² | direction dᵀv with d = direction (normalised)
+  std::string objective = "speed";
+  std::vector<double> direction = {1, 0, 0};  // world frame, for objective direction
+
+  std::string hessian = "exact";  // exact (second differences on MuJoCo) | lbfgs (Ipopt's L-BFGS)
+  std::string guess = "random";   // rest (stays at the trivial stationary point) | random
+  std::uint64_t seed = 1;         // random guesses: start s uses seed + s
+  int multistart = 1;             // Ipopt runs; the best successful local optimum is kept
+
+  std::vector<double> q_min, q_max;        // rad, per joint; empty = the model's joint ranges
+  std::vector<double> link_velocity_max;   // rad/s, |q̇_i| per joint; empty = unbounded
+
+  double tol = 1e-8;              // Ipopt tol
+  int max_iter = 3000;            // Ipopt max_iter; hitting it is a failed run
+};
+
+}  // namespace xstiff

@@ -1,0 +1,43 @@
+// What a scenario's `render:` section asks of the headless renderer (docs/rendering.md).
+// Plain values only: the scenario knows nothing of GL; lib/render/ turns this into views.
+// Still figures are written for every run whether or not the section is present; the
+// section configures the video frames that `--render` writes.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace xstiff {
+
+// A free camera orbiting `lookat`.
+struct RenderFreeCamera {
+  std::array<double, 3> lookat = {0, 0, 0};  // m, world frame
+  double distance = 2.0;                     // m
+  double azimuth = 90.0;                     // deg about world z; 90 looks along +y
+  double elevation = -15.0;                  // deg; negative looks down
+};
+
+enum class RenderLayout { kSingle, kCompare };
+
+struct RenderSpec {
+  double fps = 30;            // frames per second of simulated time
+  int width = 1280;           // pixels
+  int height = 720;           // pixels
+  // Camera: a model <camera> by name, else the free camera, else (neither given) MuJoCo's
+  // default free camera for the model.
+  std::string camera;
+  std::optional<RenderFreeCamera> free_camera;
+  std::string trace_site;     // site whose path is drawn; default: record.site
+  bool shadows = true;
+  bool phase_panels = true;   // q–q̇ panels (mjr_figure) in each frame
+  RenderLayout layout = RenderLayout::kSingle;
+  // kCompare: the two variants drawn side by side into DIR/<scenario>/compare/frames/
+  // (default: the file's first two variants).
+  std::vector<std::string> compare;
+};
+
+const char* RenderLayoutName(RenderLayout layout);
+
+}  // namespace xstiff

@@ -1,0 +1,205 @@
+#include "virtual/virtual_coupling_run.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.h"
+#include "interaction/interaction.h"
+#include "robot/velocity_interface.h"
+#include "scenario/scenario_model.h"
+#include "stiffness/stiffness_builder.h"
+#include "virtual/torque_estimate.h"
+#include "virtual/virtual_metrics.h"
+#include "virtual/virtual_system.h"
+
+namespace xstiff {
+namespace {
+
+std::string EventText(double time, const std::string& what) {
+  std::ostringstream s;
+  s << "event t = " << time << " s: " << what;
+  return s.str();
+}
+
+std::vector<std::string> Columns(const std::vector<ScalarJoint>& joints, const std::vector<ScalarJoint>& active) {
+  std::vector<std::string> columns = RecordingColumns(joints);
+  for (const ScalarJoint& j : active) columns.push_back("qhat:" + j.name);
+  for (const ScalarJoint& j : active) columns.push_back("qhatd:" + j.name);
+  for (const ScalarJoint& j : joints) columns.push_back("qd_des:" + j.name);
+  for (const ScalarJoint& j : joints) columns.push_back("tau_ext:" + j.name);
+  for (const char* c : {"f_ext:x", "f_ext:y", "f_ext:z"}) columns.push_back(c);
+  return columns;
+}
+
+// m = J_a M_a⁻¹ J_aᵀ d: the end-effector motion the active joints' mobility gives a push along
+// d (measured.md: the coupled robot's path runs along it, not along d itself).
+Eigen::Vector3d MobilityDirection(const mjModel* m, const mjData* d, int site, const std::vector<ScalarJoint>& active,
+                                  const Eigen::MatrixXd& M_a, const Eigen::Vector3d& direction) {
+  std::vector<mjtNum> jacp(3 * m->nv);
+  mj_jacSite(m, d, jacp.data(), nullptr, site);
+  Eigen::MatrixXd J_a(3, active.size());
+  for (size_t c = 0; c < active.size(); ++c) {
+    for (int r = 0; r < 3; ++r) J_a(r, c) = jacp[r * m->nv + active[c].dof_adr];
+  }
+  return J_a * M_a.ldlt().solve(J_a.transpose() * direction);
+}
+
+}  // namespace
+
+RunResult RunVirtualCoupling(const Scenario& s) {
+  XSTIFF_CHECK(s.virtual_coupling.has_value());
+  const VirtualCouplingSpec& vc = *s.virtual_coupling;
+  ModelPtr model = PrepareModel(s);
+  mjModel* m = model.get();
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  const int nv = m->nv;
+  const std::vector<ScalarJoint> joints = ScalarJoints(m);
+  const Eigen::VectorXd q_initial = Eigen::Map<const Eigen::VectorXd>(s.initial.q.data(), m->nq);
+  mju_copy(d->qpos, s.initial.q.data(), m->nq);
+  mju_copy(d->qvel, s.initial.qd.data(), nv);
+
+  RunResult result;
+  BuiltStiffness built = BuildStiffness(m, s.stiffness, s.initial.q);  // K of the virtual system
+  result.warnings = built.warnings;
+  const std::vector<ScalarJoint> active = built.joints;
+  const int n = static_cast<int>(active.size());
+  VirtualRunFacts facts;
+  for (const ScalarJoint& j : active) facts.active.push_back(j.name);
+  facts.q_hat0 = built.q_ref;
+  facts.M_diag = built.M_ref.diagonal();
+  facts.K_diag = built.K_ref.diagonal();
+  facts.omega_nominal = s.metrics.omega_nominal;
+
+  JointVelocityInterface robot(m, vc.robot, q_initial);  // adds its damping D to m
+  const long steps_per_tick = std::max(1L, std::lround(robot.dt() / s.timestep));
+  const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * s.timestep)));
+  const long steps = std::lround(s.duration / s.timestep);
+  const double tick_dt = steps_per_tick * s.timestep;
+
+  Eigen::VectorXd q_hat_initial(n);
+  Eigen::VectorXd q_equilibrium = q_initial;  // q̂0 on the active joints, q(0) elsewhere
+  for (int i = 0; i < n; ++i) {
+    q_hat_initial[i] = q_initial[active[i].qpos_adr];
+    q_equilibrium[active[i].dof_adr] = built.q_ref[i];
+  }
+  VirtualSystem virtual_system(std::move(built), q_hat_initial);
+  ExternalTorqueEstimate estimate(vc.virtual_system, nv, tick_dt);
+  std::vector<std::unique_ptr<Interaction>> interactions;
+  for (const InteractionSpec& spec : vc.interactions) interactions.push_back(MakeInteraction(m, spec));
+
+  const int site = RequireSite(m, s.record.site);
+  result.recording = Recording(Columns(joints, active));
+  result.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
+  std::vector<double> row(result.recording.columns().size());
+
+  InteractionOutput human;
+  human.tau.setZero(nv);
+  human.force.setZero();
+  Eigen::VectorXd tau_meas = Eigen::VectorXd::Zero(nv), tau_a(n), qd_des = Eigen::VectorXd::Zero(nv), tau_ctrl(nv);
+  Eigen::MatrixXd M_full(nv, nv), M_a(n, n);
+  std::vector<mjtNum> M_rowmajor(nv * nv), Mqd(nv);
+  InteractionContext context{m, d, &q_equilibrium};
+
+  for (long k = 0; k <= steps; ++k) {
+    mj_step1(m, d);  // positions, velocities, M(q), bias at the current state
+    if (k % steps_per_tick == 0) {
+      human.Clear();
+      human.events.clear();
+      for (auto& interaction : interactions) interaction->Apply(context, human);
+      for (const InteractionEvent& e : human.events) result.warnings.push_back(EventText(e.time, e.what));
+      tau_meas = estimate.Update(human.tau);
+
+      // M_a: the active block of the rigid-body mass matrix at the measured q (armature is
+      // the motors' inertia, not the links': franka::Model::mass has none either)
+      mj_fullM(m, M_rowmajor.data(), d->qM);
+      M_full = Eigen::Map<Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(M_rowmajor.data(), nv, nv);
+      for (int r = 0; r < n; ++r) {
+        tau_a[r] = tau_meas[active[r].dof_adr];
+        for (int c = 0; c < n; ++c) M_a(r, c) = M_full(active[r].dof_adr, active[c].dof_adr);
+        M_a(r, r) -= m->dof_armature[active[r].dof_adr];
+      }
+      if (k == 0) {
+        for (const InteractionSpec& spec : vc.interactions) {
+          if (const PushSpec* push = std::get_if<PushSpec>(&spec); push && !facts.push_direction && push->body.empty()) {
+            facts.push_direction = Eigen::Vector3d(push->direction.data()).normalized();
+            facts.mobility_direction =
+                MobilityDirection(m, d, RequireSite(m, push->site), active, M_a, *facts.push_direction);
+            const Eigen::Vector3d u = facts.mobility_direction->normalized();
+            std::ostringstream note;
+            note << "note: mobility direction J_a M_a⁻¹ J_aᵀ d of the push = (" << u[0] << ", " << u[1] << ", " << u[2] << ")";
+            result.warnings.push_back(note.str());
+          }
+        }
+      }
+      virtual_system.Step(M_a, tau_a, tick_dt);  // Eq. (6)-(7)
+      for (int i = 0; i < n; ++i) qd_des[active[i].dof_adr] = virtual_system.qd_hat()[i];
+
+      if (std::optional<LimitViolation> v = robot.Command(qd_des, d->time)) {
+        ++facts.limit_violations;
+        result.warnings.push_back("limit violation: " + v->Describe());
+        if (vc.robot.abort_on_limit) {
+          facts.aborted = true;
+          result.reason = "motion aborted (like libfranka's reflex): " + v->Describe();
+        }
+      }
+      robot.Torque(m, d, tau_ctrl);
+      for (int i = 0; i < nv; ++i) d->qfrc_applied[i] = tau_ctrl[i] + human.tau[i];
+    }
+
+    if (k % steps_per_sample == 0) {
+      size_t c = 0;
+      row[c++] = d->time;
+      for (const ScalarJoint& j : joints) row[c++] = d->qpos[j.qpos_adr];
+      for (const ScalarJoint& j : joints) row[c++] = d->qvel[j.dof_adr];
+      for (int a = 0; a < 3; ++a) row[c++] = d->site_xpos[3 * site + a];
+      mj_mulM(m, d, Mqd.data(), d->qvel);
+      const double kinetic = 0.5 * mju_dot(Mqd.data(), d->qvel, nv);
+      double gravity = 0;
+      for (int b = 1; b < m->nbody; ++b) gravity -= m->body_mass[b] * mju_dot3(m->opt.gravity, d->xipos + 3 * b);
+      const double spring = virtual_system.SpringEnergy();
+      row[c++] = kinetic;
+      row[c++] = spring;
+      row[c++] = gravity;
+      row[c++] = kinetic + spring + gravity;
+      for (int i = 0; i < n; ++i) row[c++] = virtual_system.q_hat()[i];
+      for (int i = 0; i < n; ++i) row[c++] = virtual_system.qd_hat()[i];
+      for (int i = 0; i < nv; ++i) row[c++] = qd_des[i];
+      for (int i = 0; i < nv; ++i) row[c++] = tau_meas[i];
+      for (int a = 0; a < 3; ++a) row[c++] = human.force[a];
+      result.recording.Append(row.data());
+    }
+    if (facts.aborted || k == steps) break;
+    mj_step2(m, d);
+
+    bool finite = true;
+    for (int i = 0; i < nv; ++i) finite = finite && std::isfinite(d->qpos[i]) && std::isfinite(d->qvel[i]);
+    if (!finite || d->warning[mjWARN_BADQACC].number > 0) {
+      result.diverged = true;
+      result.reason = finite ? "MuJoCo: NaN, Inf or huge value in qacc (state was reset)" : "non-finite robot state";
+      break;
+    }
+  }
+  result.stop_time = d->time;
+
+  // the free-motion window starts when the last interaction let go
+  facts.free_from = vc.virtual_system.free_from;
+  double last_release = 0;
+  for (const auto& interaction : interactions) {
+    if (std::isnan(interaction->began())) result.warnings.push_back(interaction->Name() + " never acted");
+    if (!std::isnan(interaction->ended())) last_release = std::max(last_release, interaction->ended());
+  }
+  if (facts.free_from < 0) facts.free_from = last_release;
+  for (size_t i = 0; i < vc.interactions.size(); ++i) {
+    if (std::holds_alternative<HoldSpec>(vc.interactions[i]) && !facts.hold_begin && !std::isnan(interactions[i]->ended())) {
+      facts.hold_begin = interactions[i]->began();
+      facts.hold_end = interactions[i]->ended();
+    }
+    if (const GuideSpec* g = std::get_if<GuideSpec>(&vc.interactions[i]); g && g->path == "ellipse") facts.ellipse = true;
+  }
+  facts.torque_saturations = robot.torque_saturations();
+  if (!result.diverged) result.extra_metrics = VirtualCouplingMetrics(result.recording, facts);
+  return result;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,46 @@
+// Metrics of a virtual-coupling run (definitions in docs/panda.md, "Metrics"), computed from
+// its recording and a few facts the run knows (release time, push direction, hold times).
+// Free window = samples with t ≥ free_from (after the last interaction let go).
+//   ee_straightness   σ₂²/σ₁² of the end-effector path in the free window (0 = a line)
+//   ee_planarity      σ₃²/σ₁² (0 = a plane)
+//   ee_align_push     |u₁·d| with the push direction d
+//   ee_align_mobility |u₁·m̂| with m = J_a M_a⁻¹ J_aᵀ d at the push's start configuration
+//   fit_min_active, omega_common, freq_spread_active   velocity fits of the active joints
+//   closure:<joint>   OrbitClosure of (q_i, q̇_i/ω) at P = 2π/ω_nominal, per active joint
+//   ellipse_residual, ellipse_repeatability           FitPlanarEllipse; OrbitClosure of the ee path at P
+//   distal_share_before|after  ⟨E_distal⟩/⟨Σ_i E_i⟩, E_i = ½M_ii q̇_i² + ½K_ii (q_i − q̂0_i)²,
+//                     before = the period P before the hold, after = from the hold's end
+//   track_err_rms|max|rel  q̇ − q̇_des over the active joints and the whole run
+//   limit_violations, torque_saturations, aborted
+#pragma once
+
+#include <Eigen/Dense>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "record/recording.h"
+
+namespace xstiff {
+
+struct VirtualRunFacts {
+  std::vector<std::string> active;          // active joints; the last one is "distal"
+  Eigen::VectorXd q_hat0;                   // (n) rad
+  Eigen::VectorXd M_diag, K_diag;           // (n) at q̂0: kg·m², N·m/rad
+  double omega_nominal = 0;                 // rad/s
+  double free_from = 0;                     // s
+  std::optional<Eigen::Vector3d> push_direction, mobility_direction;
+  std::optional<double> hold_begin, hold_end;  // s
+  bool ellipse = false;                     // a guided ellipse happened
+  long limit_violations = 0;
+  long torque_saturations = 0;
+  bool aborted = false;
+};
+
+std::map<std::string, double> VirtualCouplingMetrics(const Recording& rec, const VirtualRunFacts& facts);
+
+// Every name VirtualCouplingMetrics can report (for validating expectations).
+std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active);
+
+}  // namespace xstiff

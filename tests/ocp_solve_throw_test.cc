@@ -1,0 +1,146 @@
+// The double-pendulum throw of paper Fig. 10 solved end to end: Ipopt's status, the solved
+// trajectory's defects and bounds, its re-simulation, multistart and the failure channel.
+#include "ocp/solve_throw.h"
+
+#include <gtest/gtest.h>
+
+#include "ocp/throw_transcription.h"
+#include "ocp/trajectory_rollout.h"
+#include "ocp_support.h"
+
+namespace xstiff::test {
+namespace {
+
+ThrowProblem Fig10Problem(bool coupled) {
+  static ModelPtr model = LoadModel(DoublePendulumPath());
+  ThrowProblem p;
+  p.model = model.get();
+  p.q0 = Eigen::Vector2d::Zero();
+  p.K = coupled ? ScaledInertia(model.get(), p.q0, 50.0)
+                : Eigen::MatrixXd(50.0 * Eigen::Matrix2d::Identity());
+  p.T = 1.0;
+  p.theta_dot_max = 2.0;
+  p.N = 100;
+  p.seed = 1;
+  return p;
+}
+
+class SolveThrowTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    problem_ = new ThrowProblem(Fig10Problem(true));
+    result_ = new ThrowResult(SolveThrow(*problem_));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete problem_;
+  }
+  static ThrowProblem* problem_;
+  static ThrowResult* result_;
+};
+ThrowProblem* SolveThrowTest::problem_ = nullptr;
+ThrowResult* SolveThrowTest::result_ = nullptr;
+
+TEST_F(SolveThrowTest, CoupledDoublePendulumSolves) {
+  EXPECT_TRUE(result_->success()) << result_->stats.status_name;
+  EXPECT_EQ(result_->stats.status_name, "Solve_Succeeded");
+  EXPECT_LT(result_->stats.iterations, 100);
+  // the elastic arm beats the rigid-arm bound (both joints at θ̇_max, arm stretched: 2.04 m/s)
+  EXPECT_GT(result_->stats.ee_speed, 2.04);
+  EXPECT_NEAR(result_->stats.objective, -result_->stats.ee_speed, 1e-12);
+}
+
+TEST_F(SolveThrowTest, DefectsAndBoundsHoldOnTheSolvedTrajectory) {
+  const ElasticJointModel model = MakeElasticJointModel(problem_->model, problem_->K);
+  ThrowTranscription tr(*problem_, model);
+  const Eigen::VectorXd z = tr.Pack(result_->trajectory);
+  EXPECT_LT(tr.MaxDefect(z.data()), 1e-8);
+  EXPECT_LE(result_->trajectory.u.cwiseAbs().maxCoeff(), problem_->theta_dot_max + 1e-7);
+  EXPECT_LT((result_->trajectory.x.row(0).transpose() - tr.x_init()).norm(), 1e-12);
+}
+
+TEST_F(SolveThrowTest, ReplayEndsNearTheCollocationFinalState) {
+  const ElasticJointModel model = MakeElasticJointModel(problem_->model, problem_->K);
+  ElasticJointData data = MakeElasticJointData(model);
+  const Trajectory& traj = result_->trajectory;
+  const Eigen::VectorXd replay = ReplayFinalState(model, data, traj, 1e-4);
+  const Eigen::VectorXd final_x = traj.x.row(traj.x.rows() - 1).transpose();
+  // measured 1.3e-5 at N = 100 (Hermite–Simpson is fourth order)
+  EXPECT_LT((replay - final_x).cwiseAbs().maxCoeff(), 1e-3 * (1 + final_x.cwiseAbs().maxCoeff()));
+  const double speed = EeVelocity(model, data, replay.data() + 2, replay.data() + 4).norm();
+  EXPECT_NEAR(speed, result_->stats.ee_speed, 1e-3 * result_->stats.ee_speed);
+}
+
+TEST_F(SolveThrowTest, MultistartReturnsTheBestAndKeepsEveryStart) {
+  ThrowProblem p = *problem_;
+  p.multistart = 3;
+  p.seed = 4;
+  const ThrowResult r = SolveThrow(p);
+  ASSERT_EQ(r.starts.size(), 3u);
+  ASSERT_GE(r.best_start, 0);
+  for (const SolveStats& s : r.starts) {
+    if (s.success) {
+      EXPECT_LE(r.stats.objective, s.objective);
+    }
+  }
+  EXPECT_EQ(r.starts[r.best_start].objective, r.stats.objective);
+}
+
+TEST_F(SolveThrowTest, FailedSolveIsReportedNotDropped) {
+  ThrowProblem p = *problem_;
+  p.max_iter = 2;
+  const ThrowResult r = SolveThrow(p);
+  EXPECT_FALSE(r.success());
+  EXPECT_EQ(r.stats.status_name, "Maximum_Iterations_Exceeded");
+  EXPECT_EQ(r.stats.iterations, 2);
+  EXPECT_EQ(r.trajectory.x.rows(), 2 * p.N + 1);
+}
+
+TEST_F(SolveThrowTest, RestGuessStopsAtTheTrivialStationaryPoint) {
+  // measured fact: at rest the objective's gradient vanishes; start from motion instead
+  ThrowProblem p = *problem_;
+  p.objective = ObjectiveKind::kSpeedSquared;
+  p.initial_guess = InitialGuessKind::kRest;
+  const ThrowResult r = SolveThrow(p);
+  EXPECT_TRUE(r.success()) << r.stats.status_name;
+  EXPECT_LT(r.stats.ee_speed, 1e-6);
+}
+
+TEST_F(SolveThrowTest, LimitedMemoryHessianReachesTheSameOptimum) {
+  ThrowProblem p = *problem_;
+  p.hessian = HessianKind::kLimitedMemory;
+  const ThrowResult r = SolveThrow(p);
+  ASSERT_TRUE(r.success()) << r.stats.status_name;
+  EXPECT_NEAR(r.stats.ee_speed, result_->stats.ee_speed, 1e-4);
+}
+
+TEST_F(SolveThrowTest, GivenGuessFromTheSolutionConvergesAtOnce) {
+  ThrowProblem p = *problem_;
+  p.initial_guess = InitialGuessKind::kGiven;
+  p.guess = result_->trajectory;
+  const ThrowResult r = SolveThrow(p);
+  ASSERT_TRUE(r.success()) << r.stats.status_name;
+  EXPECT_LT(r.stats.iterations, 15);
+  EXPECT_NEAR(r.stats.ee_speed, result_->stats.ee_speed, 1e-6);
+}
+
+TEST(SolveThrowUncoupled, DiagonalStiffnessSolves) {
+  const ThrowResult r = SolveThrow(Fig10Problem(false));
+  EXPECT_TRUE(r.success()) << r.stats.status_name;
+  EXPECT_GT(r.stats.ee_speed, 2.04);
+}
+
+TEST(SolveThrowValidation, BadProblemThrowsWithHowToFix) {
+  ThrowProblem p = Fig10Problem(true);
+  p.K = Eigen::Matrix3d::Identity();
+  EXPECT_THROW(SolveThrow(p), InputError);
+  p = Fig10Problem(true);
+  p.theta_dot_max = 0;
+  EXPECT_THROW(SolveThrow(p), InputError);
+  p = Fig10Problem(true);
+  p.model = nullptr;
+  EXPECT_THROW(SolveThrow(p), InputError);
+}
+
+}  // namespace
+}  // namespace xstiff::test
