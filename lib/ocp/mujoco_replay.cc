@@ -19,17 +19,6 @@ namespace {
 
 std::string MotorName(const ScalarJoint& j) { return "xstiff_motor:" + j.name; }
 
-std::string NonFiniteReason(const mjModel* m, const mjData* d) {
-  for (int i = 0; i < m->nq; ++i) {
-    if (!std::isfinite(d->qpos[i])) return "non-finite joint position";
-  }
-  for (int i = 0; i < m->nv; ++i) {
-    if (!std::isfinite(d->qvel[i])) return "non-finite joint velocity";
-  }
-  if (d->warning[mjWARN_BADQACC].number > 0) return "MuJoCo: NaN, Inf or huge value in qacc (state was reset)";
-  return "";
-}
-
 }  // namespace
 
 ModelPtr LoadElasticModel(const Scenario& s) {
@@ -181,7 +170,7 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     }
     // MuJoCo accumulates time; the step count is the exact clock
     d->time = step * dt;
-    const std::string reason = NonFiniteReason(m, d);
+    const std::string reason = DivergenceReason(m, d);
     if (!reason.empty()) {
       out.diverged = true;
       out.reason = reason;

@@ -58,16 +58,18 @@ Simulation::Energies Simulation::ComputeEnergies() {
   return e;
 }
 
-std::string Simulation::DivergenceReason() const {
-  for (int i = 0; i < m_->nq; ++i) {
-    if (!std::isfinite(d_->qpos[i])) return "non-finite joint position";
+std::string DivergenceReason(const mjModel* m, const mjData* d) {
+  for (int i = 0; i < m->nq; ++i) {
+    if (!std::isfinite(d->qpos[i])) return "non-finite joint position";
   }
-  for (int i = 0; i < m_->nv; ++i) {
-    if (!std::isfinite(d_->qvel[i])) return "non-finite joint velocity";
+  for (int i = 0; i < m->nv; ++i) {
+    if (!std::isfinite(d->qvel[i])) return "non-finite joint velocity";
   }
-  if (d_->warning[mjWARN_BADQACC].number > 0) return "MuJoCo: NaN, Inf or huge value in qacc (state was reset)";
+  if (d->warning[mjWARN_BADQACC].number > 0) return "MuJoCo: NaN, Inf or huge value in qacc (state was reset)";
   return "";
 }
+
+std::string Simulation::DivergenceReason() const { return xstiff::DivergenceReason(m_.get(), d_.get()); }
 
 std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints) {
   std::vector<std::string> columns = {"time"};

@@ -51,6 +51,10 @@ class Simulation {
   std::vector<std::string> warnings_;
 };
 
+// Why a state can no longer be trusted: non-finite positions or velocities, or MuJoCo's
+// bad-acceleration warning (it resets the state); "" while the run is healthy.
+std::string DivergenceReason(const mjModel* m, const mjData* d);
+
 struct RunResult {
   Recording recording;
   bool diverged = false;

@@ -7,6 +7,7 @@
 #include "interaction/interaction.h"
 #include "robot/velocity_interface.h"
 #include "scenario/scenario_model.h"
+#include "sim/simulation.h"
 #include "stiffness/stiffness_builder.h"
 #include "virtual/torque_estimate.h"
 #include "virtual/virtual_metrics.h"
@@ -172,11 +173,9 @@ RunResult RunVirtualCoupling(const Scenario& s) {
     if (facts.aborted || k == steps) break;
     mj_step2(m, d);
 
-    bool finite = true;
-    for (int i = 0; i < nv; ++i) finite = finite && std::isfinite(d->qpos[i]) && std::isfinite(d->qvel[i]);
-    if (!finite || d->warning[mjWARN_BADQACC].number > 0) {
+    result.reason = DivergenceReason(m, d);
+    if (!result.reason.empty()) {
       result.diverged = true;
-      result.reason = finite ? "MuJoCo: NaN, Inf or huge value in qacc (state was reset)" : "non-finite robot state";
       break;
     }
   }
