@@ -5,11 +5,13 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "batch/child_run.h"
 #include "batch/interrupt.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
 #include "render/run_renders.h"
+#include "render/sweep_plots.h"
 
 namespace xstiff::cli {
 namespace {
@@ -54,6 +56,7 @@ Command AddBatch(CLI::App& app) {
     options.render_frames = o->render || o->video;
     options.video = o->video;
     options.live_progress = Progress::TerminalWantsLive();
+    options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
     if (!o->shard.empty()) {
       const auto [k, n] = ParseShard(o->shard);
       runs = Shard(runs, k, n);
@@ -101,7 +104,9 @@ Command AddMerge(CLI::App& app) {
       }
     }
     for (size_t f = 0; f < loaded.size(); ++f) {
-      if (!result.files[f].empty()) WriteComparison((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
+      if (result.files[f].empty()) continue;
+      WriteComparison((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
+      WriteSweepPlots((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
     }
     WriteScenarioRendersFromOutputs(*out, loaded, 0);  // phase_compare.png, as a single batch draws it
     return Finish(result, *out);

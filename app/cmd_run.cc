@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "batch/child_run.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
@@ -16,7 +17,7 @@ std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& path
   for (ScenarioFile& file : loaded) {
     std::vector<Scenario> kept;
     for (const Scenario& s : file.variants) {
-      if (s.variant == only_variant) kept.push_back(s);
+      if (s.variant == only_variant || s.base_variant == only_variant) kept.push_back(s);  // a sweep: all its points
     }
     if (kept.empty()) throw InputError(file.path + ": no variant named '" + only_variant + "'");
     file.variants = kept;
@@ -24,7 +25,8 @@ std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& path
   return loaded;
 }
 
-BatchResult RunAndReport(const std::vector<ScenarioFile>& files, const BatchOptions& options) {
+BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions options) {
+  options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
   const BatchResult result = RunBatch(files, AllRuns(files), options);
   for (size_t f = 0; f < files.size(); ++f) std::cout << ComparisonTable(files[f], result.files[f]);
   std::cout << std::flush;
@@ -39,7 +41,7 @@ Command AddRun(CLI::App& app) {
   auto jobs = std::make_shared<int>(0);
   cmd->add_option("files", *files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", *out, "output folder (default renders/)");
-  cmd->add_option("--variant", *variant, "run only this variant");
+  cmd->add_option("--variant", *variant, "run only this variant (with a sweep: a variant as written runs at every grid point)");
   cmd->add_option("--jobs", *jobs, "worker threads (default: all cores); outputs do not depend on it")
       ->check(CLI::NonNegativeNumber);
   auto render = std::make_shared<bool>(false), video = std::make_shared<bool>(false);

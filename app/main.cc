@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(xstiff::cli::AddReport);
   add(xstiff::cli::AddModes);
   add(xstiff::cli::AddBench);
+  add(xstiff::cli::AddWorker);
 
   try {
     app.parse(argc, argv);

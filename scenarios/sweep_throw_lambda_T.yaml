@@ -30,79 +30,18 @@ expect:
 # cells (coupled/uncoupled 0.69-0.96); at λ = 10 with T ≤ 0.75 s and at λ = 25, T = 0.5 s the
 # coupled throw does not even beat a rigid arm (ee_speed_ratio < 1).
 
+# The grid: every variant at every (λ, T), 24 runs named c_lambda=10_T=0.5 ... u_lambda=100_T=1.0.
+# λ goes to K = λ·M(q0) in c and to both diagonal entries in u.
 variants:
-  l10_T05_c:
-    optimal_control: {T: 0.5}
+  c:
     stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
-  l10_T05_u:
-    optimal_control: {T: 0.5}
+  u:
     stiffness: {law: diagonal, k: 10}
-  l10_T075_c:
-    optimal_control: {T: 0.75}
-    stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
-  l10_T075_u:
-    optimal_control: {T: 0.75}
-    stiffness: {law: diagonal, k: 10}
-  l10_T10_c:
-    optimal_control: {T: 1.0}
-    stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
-  l10_T10_u:
-    optimal_control: {T: 1.0}
-    stiffness: {law: diagonal, k: 10}
-  l25_T05_c:
-    optimal_control: {T: 0.5}
-    stiffness: {law: scaled_inertia, lambda: 25, mode: fixed}
-  l25_T05_u:
-    optimal_control: {T: 0.5}
-    stiffness: {law: diagonal, k: 25}
-  l25_T075_c:
-    optimal_control: {T: 0.75}
-    stiffness: {law: scaled_inertia, lambda: 25, mode: fixed}
-  l25_T075_u:
-    optimal_control: {T: 0.75}
-    stiffness: {law: diagonal, k: 25}
-  l25_T10_c:
-    optimal_control: {T: 1.0}
-    stiffness: {law: scaled_inertia, lambda: 25, mode: fixed}
-  l25_T10_u:
-    optimal_control: {T: 1.0}
-    stiffness: {law: diagonal, k: 25}
-  l50_T05_c:
-    optimal_control: {T: 0.5}
-    stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
-  l50_T05_u:
-    optimal_control: {T: 0.5}
-    stiffness: {law: diagonal, k: 50}
-  l50_T075_c:
-    optimal_control: {T: 0.75}
-    stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
-  l50_T075_u:
-    optimal_control: {T: 0.75}
-    stiffness: {law: diagonal, k: 50}
-  l50_T10_c:
-    optimal_control: {T: 1.0}
-    stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
-  l50_T10_u:
-    optimal_control: {T: 1.0}
-    stiffness: {law: diagonal, k: 50}
-  l100_T05_c:
-    optimal_control: {T: 0.5}
-    stiffness: {law: scaled_inertia, lambda: 100, mode: fixed}
-  l100_T05_u:
-    optimal_control: {T: 0.5}
-    stiffness: {law: diagonal, k: 100}
-  l100_T075_c:
-    optimal_control: {T: 0.75}
-    stiffness: {law: scaled_inertia, lambda: 100, mode: fixed}
-  l100_T075_u:
-    optimal_control: {T: 0.75}
-    stiffness: {law: diagonal, k: 100}
-  l100_T10_c:
-    optimal_control: {T: 1.0}
-    stiffness: {law: scaled_inertia, lambda: 100, mode: fixed}
-  l100_T10_u:
-    optimal_control: {T: 1.0}
-    stiffness: {law: diagonal, k: 100}
+sweep:
+  lambda:
+    values: [10, 25, 50, 100]
+    set: {c: stiffness.lambda, u: stiffness.k}
+  optimal_control.T: [0.5, 0.75, 1.0]
 
 # The claim behind §5 tested across stiffness and duration (judged by `xstiff report`).
 report:
@@ -111,15 +50,4 @@ report:
   claims:
     - text: Coupling gives the faster throw, at every stiffness and duration.
       checks:
-        - {variant: l10_T05_c, metric: ee_speed_final, above: l10_T05_u}
-        - {variant: l10_T075_c, metric: ee_speed_final, above: l10_T075_u}
-        - {variant: l10_T10_c, metric: ee_speed_final, above: l10_T10_u}
-        - {variant: l25_T05_c, metric: ee_speed_final, above: l25_T05_u}
-        - {variant: l25_T075_c, metric: ee_speed_final, above: l25_T075_u}
-        - {variant: l25_T10_c, metric: ee_speed_final, above: l25_T10_u}
-        - {variant: l50_T05_c, metric: ee_speed_final, above: l50_T05_u}
-        - {variant: l50_T075_c, metric: ee_speed_final, above: l50_T075_u}
-        - {variant: l50_T10_c, metric: ee_speed_final, above: l50_T10_u}
-        - {variant: l100_T05_c, metric: ee_speed_final, above: l100_T05_u}
-        - {variant: l100_T075_c, metric: ee_speed_final, above: l100_T075_u}
-        - {variant: l100_T10_c, metric: ee_speed_final, above: l100_T10_u}
+        - {variant: c, metric: ee_speed_final, above: u}   # at every grid point

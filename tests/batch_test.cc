@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cstdlib>
+
 #include <thread>
 
 #include "test_support.h"
@@ -49,6 +51,42 @@ TEST(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
   ASSERT_EQ(test::RunCli("batch " + files + " --jobs 1 --out " + (dir / "j1").string()).exit_code, 0);
   ASSERT_EQ(test::RunCli("batch " + files + " --jobs 8 --out " + (dir / "j8").string()).exit_code, 0);
   ExpectSameFiles(dir / "j1", dir / "j8");
+}
+
+// With two jobs the throws are solved in `xstiff worker` processes (Ipopt in parallel), with
+// one in the batch's own threads: the outputs must be the same bytes either way.
+TEST(Batch, OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess) {
+  const fs::path dir = test::TempDir("batch_workers");
+  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
+initial: {q: [0, 0]}
+optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 2, guess: random, seed: 3}
+variants:
+  c: {stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}}
+  u: {stiffness: {law: diagonal, k: 10}}
+sweep:
+  lambda: {values: [10, 40], set: {c: stiffness.lambda, u: stiffness.k}}
+)");
+  const std::string file = (dir / "throw.yaml").string();
+  fs::create_directories(dir / "tmp");
+  struct TmpDirFor {  // the workers' scratch folders go here, checked below
+    explicit TmpDirFor(const fs::path& p) { ::setenv("TMPDIR", p.c_str(), 1); }
+    ~TmpDirFor() { ::unsetenv("TMPDIR"); }
+  } scratch(dir / "tmp");
+  const test::CliResult one = test::RunCli("batch " + file + " --jobs 1 --out " + (dir / "j1").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const test::CliResult two = test::RunCli("batch " + file + " --jobs 2 --out " + (dir / "j2").string());
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  ExpectSameFiles(dir / "j1", dir / "j2");
+  EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "timeseries.png"));  // the worker drew it
+  EXPECT_TRUE(fs::is_empty(dir / "tmp"));  // no worker scratch folder left behind
+}
+
+TEST(Batch, WorkerVerbRejectsAnUnknownVariant) {
+  const test::CliResult r =
+      test::RunCli("worker " + test::SourcePath("scenarios/fig02_free_oscillation.yaml") + " --variant ghost --out /nonexistent");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no variant named 'ghost'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists("/nonexistent"));
 }
 
 TEST(Batch, MergedShardsEqualASingleMachineRun) {

@@ -6,14 +6,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
+#include "batch/child_run.h"
 #include "batch/interrupt.h"
 #include "batch/progress.h"
 #include "record/atomic_file.h"
 #include "render/run_renders.h"
+#include "render/sweep_plots.h"
 
 namespace xstiff {
 namespace {
@@ -89,13 +92,29 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, ""};
   }
 
+  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  auto in_child = [&](const Scenario& s) {
+    return s.optimal_control && jobs > 1 && !options.worker_executable.empty();
+  };
+  // Longest first, so no worker starts a long solve while the others run dry: optimal-control
+  // runs (by multistart × N), then simulations by steps. Rows stay in run-list order.
+  std::vector<size_t> order(runs.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto cost = [&](size_t i) {
+    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+    const double steps = s.duration / s.timestep;
+    return s.optimal_control ? 1e12 + s.optimal_control->multistart * s.optimal_control->N : steps;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+
   Progress progress(runs.size(), options.live_progress);
   std::atomic<size_t> next{0};
   auto worker = [&] {
     for (;;) {
       if (Interrupted()) return;
-      const size_t i = next++;
-      if (i >= runs.size()) return;
+      const size_t k = next++;
+      if (k >= runs.size()) return;
+      const size_t i = order[k];
       const Scenario& s = files[runs[i].file].variants[runs[i].variant];
       const auto t0 = std::chrono::steady_clock::now();
       BatchRow& row = result.rows[i];
@@ -110,10 +129,17 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
             continue;
           }
         }
-        VariantOutcome o = RunVariant(s);
-        if (options.out_dir) WriteVariantOutputs(VariantDir(*options.out_dir, s), o);
-        if (options.out_dir) kept[i] = WriteRunRenders(VariantDir(*options.out_dir, s), o, render);
-        o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+        VariantOutcome o;
+        if (in_child(s)) {
+          // its figures are written by the child; the scenario's pictures read its CSV back
+          o = RunInChildProcess(options.worker_executable, s, options.out_dir ? VariantDir(*options.out_dir, s) : "",
+                                options.out_dir.has_value(), render);
+        } else {
+          o = RunVariant(s);
+          if (options.out_dir) WriteVariantOutputs(VariantDir(*options.out_dir, s), o);
+          if (options.out_dir) kept[i] = WriteRunRenders(VariantDir(*options.out_dir, s), o, render);
+          o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+        }
         row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         outcomes[i] = std::move(o);
       } catch (const std::exception& e) {
@@ -126,7 +152,6 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
       progress.Finished(line.str(), row.status == RunStatus::kPassed);
     }
   };
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (int t = 0; t < std::min<int>(jobs, static_cast<int>(std::max<size_t>(runs.size(), 1))); ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
@@ -139,8 +164,12 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   }
   if (options.out_dir && options.comparisons && !result.interrupted) {
     for (size_t f = 0; f < files.size(); ++f) {
-      if (!result.files[f].empty()) WriteComparison((fs::path(*options.out_dir) / files[f].name).string(), files[f], result.files[f]);
+      if (result.files[f].empty()) continue;
+      const std::string scenario_dir = (fs::path(*options.out_dir) / files[f].name).string();
+      WriteComparison(scenario_dir, files[f], result.files[f]);
+      WriteSweepPlots(scenario_dir, files[f], result.files[f]);
     }
+    ReleaseThreadRenderers();  // the sweep plots' GL context on this thread
     WriteScenarioRenders(*options.out_dir, files, kept, render, jobs);  // phase_compare.png, compare frames
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

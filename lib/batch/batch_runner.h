@@ -20,6 +20,10 @@ struct BatchOptions {
   bool live_progress = false;          // terminal bar instead of one line per run
   bool render_frames = false;          // --render: video frames as each render: section says (lib/render)
   bool video = false;                  // --video: frames, then video.mp4 where ffmpeg is installed
+  // The xstiff binary: with more than one worker, optimal-control runs go to child processes
+  // (`xstiff worker`, lib/batch/child_run.h) so Ipopt solves run in parallel. Empty: all in
+  // process (library users, tests of the in-process path). Outputs are the same either way.
+  std::string worker_executable;
 };
 
 enum class RunStatus { kPassed, kFailed, kDiverged, kError, kSkipped, kNotRun };

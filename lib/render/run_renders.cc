@@ -164,7 +164,9 @@ std::optional<RenderKeep> KeepFromOutputs(const std::string& out_dir, const Scen
     keep.scenario = s.name;
     keep.variant = s.variant;
     const ModelPtr m = PrepareModel(s);
-    keep.phase = Decimate(TrajectoryFromRecording(m.get(), ReadRecordingCsv((dir / csv).string())), kKeptSamples);
+    StateTrajectory traj = TrajectoryFromRecording(m.get(), ReadRecordingCsv((dir / csv).string()));
+    keep.phase = Decimate(traj, kKeptSamples);
+    if (SpecOf(s).layout == RenderLayout::kCompare) keep.full = std::move(traj);  // compare frames (--render)
     return keep;
   }
   return std::nullopt;
@@ -227,7 +229,8 @@ void WriteScenarioRenders(const std::string& out_dir, const std::vector<Scenario
     }
     if (keeps.size() != file.variants.size() || keeps.empty()) continue;
     const std::string scenario_dir = (fs::path(out_dir) / file.name).string();
-    tasks.push_back([=, &file] { WritePhaseCompare(scenario_dir, file, keeps); });
+    // a sweep's runs differ by their parameters, not as coupled vs uncoupled: sweep_*.png
+    if (file.sweep.empty()) tasks.push_back([=, &file] { WritePhaseCompare(scenario_dir, file, keeps); });
 
     if (!request.frames && !request.video) continue;
     for (const Scenario& s : file.variants) {

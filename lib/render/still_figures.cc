@@ -229,4 +229,34 @@ Image FigureRenderer::TimeSeries(const std::vector<TimeSeriesPlot>& plots) {
   return Finish();
 }
 
+Image FigureRenderer::LinePlot(const std::string& title, const std::string& xlabel,
+                               const std::vector<XYLine>& lines) {
+  if (lines.empty() || static_cast<int>(lines.size()) > kPaletteSize) {
+    throw InputError("plot '" + title + "' needs 1 to " + std::to_string(kPaletteSize) + " lines");
+  }
+  std::vector<double> xs, ys;
+  for (const XYLine& line : lines) {
+    if (line.x.size() != line.y.size() || line.x.empty()) {
+      throw InputError("line '" + line.name + "' has mismatched or empty x and y");
+    }
+    xs.insert(xs.end(), line.x.begin(), line.x.end());
+    ys.insert(ys.end(), line.y.begin(), line.y.end());
+  }
+  const Axis x_axis = AxisOf(xs.data(), xs.size(), 1, 7);
+  const Axis y_axis = AxisOf(ys.data(), ys.size(), 1, 6);
+
+  mjvFigure& fig = *figure_;
+  PaperStyle(fig, false);
+  SetAxes(fig, x_axis, y_axis, title.c_str(), xlabel.c_str());
+  for (size_t i = 0; i < lines.size(); ++i) {
+    SetLine(fig, static_cast<int>(i), lines[i].x.data(), 1, lines[i].y.data(), 1, lines[i].x.size(), kPalette[i],
+            lines[i].name.c_str());
+  }
+  fig.flg_legend = 1;
+  context_.Bind();
+  mjr_rectangle(context_.FullViewport(), 1, 1, 1, 1);
+  mjr_figure(context_.FullViewport(), &fig, context_.Con());
+  return Finish();
+}
+
 }  // namespace xstiff

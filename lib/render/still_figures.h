@@ -41,6 +41,12 @@ struct TimeSeriesPlot {
   double y_hi = 1;
 };
 
+// One line of a plot of a metric across a sweep axis.
+struct XYLine {
+  std::string name;        // legend entry, e.g. "c, T=0.5"
+  std::vector<double> x, y;
+};
+
 class FigureRenderer {
  public:
   // Figures get 4x multisampling: they are kept, and smooth curves are worth the time.
@@ -63,6 +69,9 @@ class FigureRenderer {
 
   // The plots stacked top to bottom, sharing the time axis range.
   Image TimeSeries(const std::vector<TimeSeriesPlot>& plots);
+
+  // y against x, one line per entry (at most kPaletteSize), axes covering every point.
+  Image LinePlot(const std::string& title, const std::string& xlabel, const std::vector<XYLine>& lines);
 
  private:
   Image Finish();

@@ -12,6 +12,7 @@
 #include "record/atomic_file.h"
 #include "report/claims.h"
 #include "report/provenance.h"
+#include "report/sweep_table.h"
 
 namespace xstiff {
 namespace {
@@ -53,8 +54,10 @@ Section Build(const std::string& out_dir, const ScenarioFile& file, const std::v
   std::error_code ec;
   if (fs::is_directory(root, ec)) {
     for (const auto& e : fs::recursive_directory_iterator(root)) {
-      // figures, not video frames
-      if (e.path().extension() == ".png" && e.path().parent_path().filename() != "frames") {
+      // figures, not video frames; for a sweep the plots across it, not every run's figures
+      const bool run_figure = e.path().parent_path() != root;
+      if (e.path().extension() == ".png" && e.path().parent_path().filename() != "frames" &&
+          !(run_figure && !file.sweep.empty())) {
         s.images.push_back(fs::relative(e.path(), out_dir).string());
       }
     }
@@ -88,6 +91,50 @@ std::string Cell(const VariantOutcome& o, const std::string& metric) {
   return it == o.metrics.end() ? "—" : Number(it->second);
 }
 
+// Metric × variant, or for a sweep one table per metric along the grid.
+std::string MetricTableMarkdown(const Section& s) {
+  std::ostringstream md;
+  if (!s.file->sweep.empty()) {
+    for (const std::string& metric : SweepMetrics(*s.file, *s.outcomes)) {
+      md << "\n" << SweepTableMarkdown(MakeSweepTable(*s.file, *s.outcomes, metric));
+    }
+    return md.str();
+  }
+  const auto columns = Columns(s);
+  md << "\n| metric |";
+  for (const VariantOutcome* o : columns) md << " " << o->scenario.variant << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << "\n";
+  for (const std::string& metric : Rows(s, columns)) {
+    md << "| " << metric << " |";
+    for (const VariantOutcome* o : columns) md << " " << Cell(*o, metric) << " |";
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string MetricTableHtml(const Section& s) {
+  std::ostringstream h;
+  if (!s.file->sweep.empty()) {
+    for (const std::string& metric : SweepMetrics(*s.file, *s.outcomes)) {
+      h << SweepTableHtml(MakeSweepTable(*s.file, *s.outcomes, metric));
+    }
+    return h.str();
+  }
+  const auto columns = Columns(s);
+  h << "<table><tr><th>metric</th>";
+  for (const VariantOutcome* o : columns) h << "<th>" << o->scenario.variant << "</th>";
+  h << "</tr>\n";
+  for (const std::string& metric : Rows(s, columns)) {
+    h << "<tr><td>" << metric << "</td>";
+    for (const VariantOutcome* o : columns) h << "<td>" << Cell(*o, metric) << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+  return h.str();
+}
+
 std::string Markdown(const std::vector<Section>& sections) {
   std::ostringstream md;
   md << "# Reproduction of Ossadnik & Haddadin, \"Cross-coupling stiffness for natural goal-directed robot "
@@ -116,17 +163,7 @@ std::string Markdown(const std::vector<Section>& sections) {
       for (const std::string& e : c.evidence) md << "  - " << e << "\n";
     }
     if (!r.note.empty()) md << "\n" << r.note << "\n";
-    const auto columns = Columns(s);
-    md << "\n| metric |";
-    for (const VariantOutcome* o : columns) md << " " << o->scenario.variant << " |";
-    md << "\n|---|";
-    for (size_t i = 0; i < columns.size(); ++i) md << "---|";
-    md << "\n";
-    for (const std::string& metric : Rows(s, columns)) {
-      md << "| " << metric << " |";
-      for (const VariantOutcome* o : columns) md << " " << Cell(*o, metric) << " |";
-      md << "\n";
-    }
+    md << MetricTableMarkdown(s);
     md << "\nExpectations: " << s.passed << " passed, " << s.failed << " failed (`" << s.file->name
        << "/comparison.md`).\n";
     for (const std::string& image : s.images) md << "\n![" << image << "](" << image << ")\n";
@@ -176,16 +213,7 @@ std::string Html(const std::vector<Section>& sections) {
     }
     h << "</ul>\n";
     if (!r.note.empty()) h << "<p>" << Escape(r.note) << "</p>\n";
-    const auto columns = Columns(s);
-    h << "<table><tr><th>metric</th>";
-    for (const VariantOutcome* o : columns) h << "<th>" << o->scenario.variant << "</th>";
-    h << "</tr>\n";
-    for (const std::string& metric : Rows(s, columns)) {
-      h << "<tr><td>" << metric << "</td>";
-      for (const VariantOutcome* o : columns) h << "<td>" << Cell(*o, metric) << "</td>";
-      h << "</tr>\n";
-    }
-    h << "</table>\n";
+    h << MetricTableHtml(s);
     for (const std::string& image : s.images) h << "<p><img src=\"" << image << "\" alt=\"" << image << "\"></p>\n";
   }
   h << "<hr><p>xstiff " << XSTIFF_VERSION << ", MuJoCo " << mj_versionString() << ", " << CpuArchitecture()

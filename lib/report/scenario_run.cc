@@ -9,6 +9,7 @@
 #include "record/atomic_file.h"
 #include "record/csv_writer.h"
 #include "report/provenance.h"
+#include "report/sweep_table.h"
 
 namespace xstiff {
 namespace {
@@ -58,6 +59,25 @@ std::string Cell(const VariantOutcome& o, const std::string& metric) {
     if (c.expectation.metric == metric) s << (c.pass ? " ✓" : " ✗") << " (" << DescribeBound(c.expectation) << ")";
   }
   return s.str();
+}
+
+// {"axes": [{name, labels}], "metrics": {metric: [{"at": {axis: label}, variant: value}]}}
+Json SweepJson(const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
+  Json j;
+  for (const SweepAxis& a : file.sweep) j["axes"].push_back({{"name", a.name}, {"labels", a.labels}});
+  j["metrics"] = Json::object();
+  for (const std::string& metric : SweepMetrics(file, outcomes)) {
+    const SweepTable t = MakeSweepTable(file, outcomes, metric);
+    Json rows = Json::array();
+    for (size_t row = 0; row < t.points.size(); ++row) {
+      Json r;
+      for (const SweepCoordinate& c : t.points[row]) r["at"][c.axis] = c.label;
+      for (size_t col = 0; col < t.variants.size(); ++col) r[t.variants[col]] = t.values[row][col];  // NaN → null
+      rows.push_back(r);
+    }
+    j["metrics"][metric] = rows;
+  }
+  return j;
 }
 
 }  // namespace
@@ -128,6 +148,7 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
     variants[o.scenario.variant] = v;
   }
   j["variants"] = variants;
+  if (!file.sweep.empty()) j["sweep"] = SweepJson(file, outcomes);
   Json provenance;
   provenance["xstiff_version"] = XSTIFF_VERSION;
   provenance["mujoco_version"] = mj_versionString();
@@ -142,6 +163,12 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
   md << "# " << file.name << "\n\n";
   if (!outcomes.empty() && !outcomes.front().scenario.description.empty()) {
     md << outcomes.front().scenario.description << "\n\n";
+  }
+  if (!file.sweep.empty()) {
+    for (const std::string& metric : SweepMetrics(file, outcomes)) {
+      md << SweepTableMarkdown(MakeSweepTable(file, outcomes, metric)) << "\n";
+    }
+    md << "Every run, with its expectations:\n\n";
   }
   md << "| metric |";
   for (const VariantOutcome& o : outcomes) md << " " << o.scenario.variant << " |";

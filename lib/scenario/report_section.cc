@@ -5,44 +5,68 @@
 namespace xstiff {
 namespace {
 
-void RequireVariant(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                    const std::vector<Scenario>& variants) {
+// The runs a variant name in the report means: itself, or with a sweep, the variant as
+// written at every grid point (in grid order).
+std::vector<std::string> RunsNamed(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                   const ScenarioFile& file) {
   const std::string name = r.String(node, path);
-  std::vector<std::string> names;
-  for (const Scenario& s : variants) names.push_back(s.variant);
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    r.Fail(node, path, "unknown variant '" + name + "'; expected one of: " + Join(names, ", "));
+  std::vector<std::string> names, runs;
+  for (const Scenario& s : file.variants) {
+    names.push_back(s.variant);
+    if (s.variant == name || (!file.sweep.empty() && s.base_variant == name)) runs.push_back(s.variant);
   }
+  if (runs.empty()) {
+    const std::vector<std::string>& known = file.sweep.empty() ? names : file.base_variants;
+    r.Fail(node, path, "unknown variant '" + name + "'; expected one of: " + Join(known, ", "));
+  }
+  return runs;
 }
 
-ClaimCheck ParseCheck(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                      const std::vector<Scenario>& variants) {
+// The run of variant `base` at the grid point of run `at` (a check's other side).
+std::string AtSamePoint(const ScenarioFile& file, const std::string& at, const std::string& base) {
+  for (const Scenario& s : file.variants) {
+    if (s.variant == at && !s.sweep.empty()) return SweepRunName(base, SweepPointLabel(s.sweep));
+  }
+  return base;
+}
+
+std::vector<ClaimCheck> ParseCheck(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                   const ScenarioFile& file) {
   r.RejectUnknownKeys(node, path, {"variant", "metric", "min", "max", "below", "above", "factor"});
   ClaimCheck c;
   if (!node["variant"] || !node["metric"]) r.Fail(node, path, "a check needs variant and metric");
-  RequireVariant(r, node["variant"], path + ".variant", variants);
-  c.variant = node["variant"].Scalar();
+  const std::vector<std::string> runs = RunsNamed(r, node["variant"], path + ".variant", file);
+  const bool per_point = runs.size() > 1 || runs.front() != node["variant"].Scalar();
   c.metric = r.String(node["metric"], path + ".metric");
   if (node["min"]) c.min = r.Number(node["min"], path + ".min");
   if (node["max"]) c.max = r.Number(node["max"], path + ".max");
-  if (node["below"]) {
-    RequireVariant(r, node["below"], path + ".below", variants);
-    c.below = node["below"].Scalar();
-  }
-  if (node["above"]) {
-    RequireVariant(r, node["above"], path + ".above", variants);
-    c.above = node["above"].Scalar();
+  for (const char* key : {"below", "above"}) {
+    if (!node[key]) continue;
+    const std::vector<std::string> others = RunsNamed(r, node[key], path + "." + key, file);
+    const bool other_per_point = others.size() > 1 || others.front() != node[key].Scalar();
+    if (per_point != other_per_point) {
+      r.Fail(node[key], path + "." + key, "compare a variant as written with another as written (at every grid point), or two runs");
+    }
+    (std::string(key) == "below" ? c.below : c.above) = node[key].Scalar();
   }
   if (node["factor"]) c.factor = r.PositiveNumber(node["factor"], path + ".factor");
   if (!c.min && !c.max && c.below.empty() && c.above.empty()) {
     r.Fail(node, path, "a check needs min, max, below or above");
   }
-  return c;
+  std::vector<ClaimCheck> checks;
+  for (const std::string& run : runs) {
+    ClaimCheck at = c;
+    at.variant = run;
+    if (per_point && !c.below.empty()) at.below = AtSamePoint(file, run, c.below);
+    if (per_point && !c.above.empty()) at.above = AtSamePoint(file, run, c.above);
+    checks.push_back(at);
+  }
+  return checks;
 }
 
 }  // namespace
 
-ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const std::vector<Scenario>& variants) {
+ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file) {
   r.RejectUnknownKeys(node, "report", {"figures", "title", "variants", "metrics", "claims", "note"});
   ReportSpec spec;
   if (node["figures"]) {
@@ -54,9 +78,9 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
   if (node["title"]) spec.title = r.String(node["title"], "report.title");
   if (node["note"]) spec.note = r.String(node["note"], "report.note");
   if (node["variants"]) {
-    spec.variants = r.Strings(node["variants"], "report.variants");
-    for (size_t i = 0; i < spec.variants.size(); ++i) {
-      RequireVariant(r, node["variants"][i], "report.variants", variants);
+    r.Strings(node["variants"], "report.variants");  // type check
+    for (size_t i = 0; i < node["variants"].size(); ++i) {
+      for (const std::string& run : RunsNamed(r, node["variants"][i], "report.variants", file)) spec.variants.push_back(run);
     }
   }
   if (node["metrics"]) spec.metrics = r.Strings(node["metrics"], "report.metrics");
@@ -72,7 +96,9 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
       const YAML::Node& checks = claims[i]["checks"];
       if (!checks.IsSequence() || checks.size() == 0) r.Fail(checks, path + ".checks", "expected a list of checks");
       for (size_t k = 0; k < checks.size(); ++k) {
-        claim.checks.push_back(ParseCheck(r, checks[k], path + ".checks[" + std::to_string(k) + "]", variants));
+        for (const ClaimCheck& c : ParseCheck(r, checks[k], path + ".checks[" + std::to_string(k) + "]", file)) {
+          claim.checks.push_back(c);
+        }
       }
       spec.claims.push_back(claim);
     }

@@ -10,7 +10,9 @@
 namespace xstiff {
 
 // Variant and metric names are checked against the file's variants (metrics by name only,
-// because kinds of run report different ones).
-ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const std::vector<Scenario>& variants);
+// because kinds of run report different ones). In a file with a `sweep:`, a check that names
+// variants as written applies at every grid point (c above u → c_λ=10 above u_λ=10, ...), and
+// `report.variants` may name them too.
+ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file);
 
 }  // namespace xstiff

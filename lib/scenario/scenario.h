@@ -11,6 +11,7 @@
 #include "scenario/virtual_coupling_spec.h"
 #include "scenario/report_spec.h"
 #include "scenario/render_spec.h"
+#include "scenario/sweep_spec.h"
 #include "stiffness/stiffness_spec.h"
 
 namespace xstiff {
@@ -42,6 +43,8 @@ struct Expectation {
 struct Scenario {
   std::string name;            // file stem unless `name:` is given
   std::string variant = "default";
+  std::string base_variant = "default";  // the variant before `sweep:` expansion (= variant without one)
+  std::vector<SweepCoordinate> sweep;    // where this run sits on the file's sweep grid; empty = none
   std::string description;
   std::string source_file;     // the YAML file
   std::string source_hash;     // FNV-1a 64 of the file's bytes, hex
@@ -68,7 +71,10 @@ struct ScenarioFile {
   std::string path;
   std::string name;
   std::string hash;
-  std::vector<Scenario> variants;  // in file order; one "default" if the file has none
+  std::vector<Scenario> variants;  // in file order; one "default" if the file has none; with a
+                                   // sweep, every variant at every grid point (first axis slowest)
+  std::vector<std::string> base_variants;  // the variants as written, before sweep expansion
+  std::vector<SweepAxis> sweep;    // top-level `sweep:` axes; empty = none
   ReportSpec report;               // top-level `report:`: figures and claims for the report
 };
 

@@ -18,6 +18,7 @@
 #include "scenario/report_section.h"
 #include "scenario/render_section.h"
 #include "scenario/scenario_model.h"
+#include "scenario/sweep_section.h"
 #include "scenario/yaml_reader.h"
 #include "stiffness/law_registry.h"
 #include "stiffness/model_custom_stiffness.h"
@@ -37,7 +38,7 @@ const std::vector<std::string> kStiffnessCommonKeys = {"law", "joints", "q_ref",
 constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
 
 std::vector<std::string> TopKeys() {
-  std::vector<std::string> keys = {"name", "variants", "report"};
+  std::vector<std::string> keys = {"name", "variants", "sweep", "report"};
   keys.insert(keys.end(), kVariantKeys.begin(), kVariantKeys.end());
   return keys;
 }
@@ -56,6 +57,15 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
     if (!base[item.first.Scalar()]) out[item.first.Scalar()] = item.second;
   }
   return out;
+}
+
+// `doc` with the values of grid point `point` from axis `a` on. Built by returning new
+// handles, never by assigning one: a yaml-cpp assignment rebinds the node shared with `doc`.
+YAML::Node DocumentAt(const YamlReader& r, const YAML::Node& doc, const std::string& variant,
+                      const std::vector<SweepAxisNodes>& axes, const std::vector<size_t>& point, size_t a) {
+  if (a == axes.size()) return doc;
+  const YAML::Node& value = axes[a].values[point[a]];
+  return DocumentAt(r, WithValueAt(r, doc, axes[a].PathFor(variant), value, value), variant, axes, point, a + 1);
 }
 
 class ScenarioParser {
@@ -314,7 +324,7 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
   YAML::Node base(YAML::NodeType::Map);
   for (const auto& item : root) {
     const std::string key = item.first.Scalar();
-    if (key != "name" && key != "variants" && key != "report") base[key] = item.second;
+    if (key != "name" && key != "variants" && key != "sweep" && key != "report") base[key] = item.second;
   }
   ScenarioParser parser(r, fs::path(path).parent_path().string());
   Scenario defaults;
@@ -322,25 +332,41 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
   defaults.source_file = path;
   defaults.source_hash = file.hash;
 
+  // the variants as written: (name, document merged over the base)
+  std::vector<std::pair<std::string, YAML::Node>> documents;
   const YAML::Node variants = root["variants"];
   if (!variants) {
-    file.variants.push_back(parser.Parse(base, defaults));
-    if (root["report"]) file.report = ParseReportSection(r, root["report"], file.variants);
-    return file;
-  }
-  r.RequireMap(variants, "variants");
-  if (variants.size() == 0) r.Fail(variants, "variants", "expected at least one variant");
-  for (const auto& item : variants) {
-    Scenario s = defaults;
-    s.variant = r.String(item.first, "variants");
-    if (!std::regex_match(s.variant, safe_name)) {
-      r.Fail(item.first, "variants." + s.variant, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
+    documents.emplace_back("default", base);
+  } else {
+    r.RequireMap(variants, "variants");
+    if (variants.size() == 0) r.Fail(variants, "variants", "expected at least one variant");
+    for (const auto& item : variants) {
+      const std::string name = r.String(item.first, "variants");
+      if (!std::regex_match(name, safe_name)) {
+        r.Fail(item.first, "variants." + name, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
+      }
+      if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + name, kVariantKeys);
+      documents.emplace_back(name, item.second.IsNull() ? base : Merge(base, item.second));
     }
-    if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + s.variant, kVariantKeys);
-    const YAML::Node merged = item.second.IsNull() ? base : Merge(base, item.second);
-    file.variants.push_back(parser.Parse(merged, s));
   }
-  if (root["report"]) file.report = ParseReportSection(r, root["report"], file.variants);
+  for (const auto& [name, doc] : documents) file.base_variants.push_back(name);
+
+  std::vector<SweepAxisNodes> axes;
+  if (root["sweep"]) axes = ParseSweepSection(r, root["sweep"], file.base_variants, kVariantKeys);
+  for (const SweepAxisNodes& axis : axes) file.sweep.push_back(axis.axis);
+  const std::vector<std::vector<size_t>> grid = SweepGrid(axes);  // one empty point without a sweep
+  for (const auto& [name, doc] : documents) {
+    for (const std::vector<size_t>& point : grid) {
+      Scenario s = defaults;
+      s.base_variant = name;
+      for (size_t a = 0; a < axes.size(); ++a) {
+        s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
+      }
+      s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
+      file.variants.push_back(parser.Parse(DocumentAt(r, doc, name, axes, point, 0), s));
+    }
+  }
+  if (root["report"]) file.report = ParseReportSection(r, root["report"], file);
   return file;
 }
 

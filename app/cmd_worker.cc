@@ -1,0 +1,42 @@
+// xstiff worker FILE --variant NAME --out VARIANT_DIR [--no-figures] [--render] [--video]:
+// internal, started by `batch` (lib/batch/child_run.h): one run with the outputs and figures a
+// batch worker thread writes for it, into VARIANT_DIR. The status is in metrics.json; the exit
+// code is non-zero only when the run could not be done.
+#include "batch/interrupt.h"
+#include "commands.h"
+#include "common/errors.h"
+#include "render/run_renders.h"
+#include "report/scenario_run.h"
+
+namespace xstiff::cli {
+
+Command AddWorker(CLI::App& app) {
+  auto* cmd = app.add_subcommand("worker", "internal: one run of a batch in its own process");
+  cmd->group("");  // not listed in --help: users call `batch`
+  struct Options {
+    std::string file, variant, out;
+    bool no_figures = false, render = false, video = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("file", o->file, "scenario YAML file")->required();
+  cmd->add_option("--variant", o->variant, "the run's variant name")->required();
+  cmd->add_option("--out", o->out, "the run's output folder")->required();
+  cmd->add_flag("--no-figures", o->no_figures, "write no still figures");
+  cmd->add_flag("--render", o->render, "video frames");
+  cmd->add_flag("--video", o->video, "frames and video.mp4");
+  return [o] {
+    InstallInterruptHandlers();  // as a worker thread: the run in flight finishes
+    const ScenarioFile file = LoadScenarioFiles({o->file}, "").front();
+    for (const Scenario& s : file.variants) {
+      if (s.variant != o->variant) continue;
+      VariantOutcome outcome = RunVariant(s);
+      WriteVariantOutputs(o->out, outcome);
+      if (!o->no_figures) WriteRunRenders(o->out, outcome, RenderRequest{o->render || o->video, o->video});
+      ReleaseThreadRenderers();
+      return 0;
+    }
+    throw InputError(o->file + ": no variant named '" + o->variant + "'");
+  };
+}
+
+}  // namespace xstiff::cli

@@ -1,0 +1,113 @@
+#include "batch/child_run.h"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "batch/batch_runner.h"
+#include "batch/interrupt.h"
+#include "common/errors.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The last lines of the child's output, for the run's error detail.
+std::string Tail(const std::string& path, size_t max_chars) {
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return text.size() > max_chars ? "…" + text.substr(text.size() - max_chars) : text;
+}
+
+// A unique temporary folder (removed by the caller).
+fs::path MakeTempDir(const char* prefix) {
+  std::string pattern = (fs::temp_directory_path() / (std::string(prefix) + "XXXXXX")).string();
+  if (!::mkdtemp(pattern.data())) throw RunError("cannot create a temporary folder: " + std::string(std::strerror(errno)));
+  return pattern;
+}
+
+struct TempDir {
+  fs::path path;
+  ~TempDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
+std::string SelfExecutable() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : self.string();
+}
+
+VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                                 bool figures, const RenderRequest& request) {
+  TempDir scratch{MakeTempDir("xstiff_worker_")};
+  const std::string out = variant_dir.empty() ? (scratch.path / "run").string() : variant_dir;
+  const std::string log = (scratch.path / "worker.log").string();
+
+  std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", out};
+  if (!figures) args.push_back("--no-figures");
+  if (request.frames) args.push_back("--render");
+  if (request.video) args.push_back("--video");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (log_fd < 0) throw RunError(log + ": cannot create the worker log: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(log_fd);
+    throw RunError("cannot start a worker process: " + std::string(std::strerror(errno)));
+  }
+  if (pid == 0) {
+    // child: only async-signal-safe calls until exec (the parent has other threads)
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // a killed batch takes its workers with it
+    ::dup2(log_fd, STDOUT_FILENO);
+    ::dup2(log_fd, STDERR_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(log_fd);
+  // A signal to the batch alone (SIGTERM from a scheduler) reaches the worker too, so it stops
+  // as a run in a worker thread would; Ctrl-C on a terminal reaches both anyway.
+  int status = 0;
+  bool forwarded = false;
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw RunError("waiting for the worker process: " + std::string(std::strerror(errno)));
+    if (Interrupted() && !forwarded) {
+      ::kill(pid, InterruptSignal());
+      forwarded = true;
+    }
+    ::usleep(10000);  // 10 ms: a run takes seconds, a signal is answered within a step
+  }
+
+  const std::string who = "worker process for " + s.name + "/" + s.variant;
+  if (WIFSIGNALED(status)) {
+    throw RunError(who + " was killed by signal " + std::to_string(WTERMSIG(status)) + ": " + Tail(log, 400));
+  }
+  if (WEXITSTATUS(status) != 0) {
+    throw RunError(who + " exited with code " + std::to_string(WEXITSTATUS(status)) + ": " + Tail(log, 400));
+  }
+  std::optional<VariantOutcome> o = LoadRecordedOutcome(out, s);
+  if (!o) throw RunError(who + " left no complete outputs of this scenario in " + out);
+  return std::move(*o);
+}
+
+}  // namespace xstiff

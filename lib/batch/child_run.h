@@ -1,0 +1,26 @@
+// One run of a batch in its own process: `xstiff worker FILE --variant V --out DIR` (the same
+// RunVariant, outputs and figures as a worker thread), for runs that solve an optimal control
+// problem. Debian's Ipopt/MUMPS is not thread-safe, so in-process solves are serialised
+// (lib/ocp/solve_throw.cc); in processes they run side by side and `--jobs 2` pays off.
+// A crash inside the solver then also costs one run, not the batch.
+#pragma once
+
+#include <string>
+
+#include "render/run_renders.h"
+#include "report/scenario_run.h"
+
+namespace xstiff {
+
+// Runs scenario `s` (loaded from s.source_file) in a child process of `executable`, which
+// writes DIR's outputs (figures when `figures`), and returns the outcome read back from them
+// (metrics, expectations, status; no recording). With `variant_dir` empty the outputs go to a
+// temporary folder that is removed. Throws RunError when the child fails, is killed, or its
+// outputs are not those of the same resolved scenario.
+VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                                 bool figures, const RenderRequest& request);
+
+// The running program's own path (/proc/self/exe), for BatchOptions::worker_executable.
+std::string SelfExecutable();
+
+}  // namespace xstiff

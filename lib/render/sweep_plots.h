@@ -1,0 +1,20 @@
+// DIR/<scenario>/sweep_<metric>.png for a scenario file with a `sweep:`: the metric against
+// the first numeric sweep axis, one line per variant as written and value of the other axes
+// ("c, T=0.5"), so a trend such as directedness vs λ, coupled and uncoupled, is one picture.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/scenario_run.h"
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+// Writes one plot per SweepMetrics(file) on the calling thread's GL context; a metric without
+// a value anywhere is left out, and a grid needing more lines than colours writes none (a
+// note on stderr says so: the tables in comparison.md hold the numbers).
+void WriteSweepPlots(const std::string& scenario_dir, const ScenarioFile& file,
+                     const std::vector<VariantOutcome>& outcomes);
+
+}  // namespace xstiff
