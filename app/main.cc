@@ -1,5 +1,6 @@
 #include <mujoco/mujoco.h>
 
+#include <csignal>
 #include <iostream>
 #include <map>
 
@@ -9,6 +10,9 @@
 
 int main(int argc, char** argv) {
   xstiff::InstallMujocoHandlers();
+  // a file-size limit (ulimit -f) must fail the write with EFBIG and a message naming the
+  // file, not kill the process with SIGXFSZ and leave its temporary file behind
+  std::signal(SIGXFSZ, SIG_IGN);
 
   CLI::App app{"xstiff: cross-coupling stiffness testbed (Ossadnik & Haddadin) on MuJoCo"};
   app.require_subcommand(1);

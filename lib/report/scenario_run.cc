@@ -91,6 +91,12 @@ VariantOutcome RunVariant(const Scenario& s) {
 void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& o) {
   const fs::path dir(variant_dir);
   const std::string csv = o.run.diverged ? "timeseries.diverged.csv" : "timeseries.csv";
+  // an earlier run's metrics.json (the completion marker, written last) and its time series of
+  // the other name go first: if a write below fails (full disk), no marker vouches for a mix of
+  // old and new files. Failures to remove are left to the writes, which name the reason.
+  std::error_code ignored;
+  fs::remove(dir / "metrics.json", ignored);
+  fs::remove(dir / (o.run.diverged ? "timeseries.csv" : "timeseries.diverged.csv"), ignored);
   WriteFileAtomic((dir / csv).string(), RecordingCsv(o.run.recording));
   WriteFileAtomic((dir / "scenario.yaml").string(), ResolvedScenarioYaml(o.scenario));
 
