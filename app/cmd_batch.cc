@@ -20,7 +20,7 @@ int Finish(const BatchResult& result, const std::string& out) {
   WriteBatchSummary(out, result);
   std::cout << BatchSummaryTable(result, 5) << "summary in " << out << "/summary.md\n";
   if (result.interrupted) {
-    std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight finished, the rest not run\n";
+    std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight stopped within a step and were not written, the rest not run\n";
   }
   return result.Failed() == 0 && !result.interrupted ? 0 : 1;
 }

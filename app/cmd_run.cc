@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "batch/interrupt.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
@@ -25,7 +26,13 @@ std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& path
 }
 
 BatchResult RunAndReport(const std::vector<ScenarioFile>& files, const BatchOptions& options) {
+  // SIGINT/SIGTERM stop the run in flight within a step (batch/interrupt.h); exit code 1
+  InstallInterruptHandlers();
   const BatchResult result = RunBatch(files, AllRuns(files), options);
+  if (result.interrupted) {
+    std::cerr << "interrupted by signal " << InterruptSignal()
+              << ": the run in flight stopped and was not written, no comparison written\n";
+  }
   for (size_t f = 0; f < files.size(); ++f) std::cout << ComparisonTable(files[f], result.files[f]);
   std::cout << std::flush;
   return result;

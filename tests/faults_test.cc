@@ -222,5 +222,60 @@ TEST(Faults, FileSizeLimitFailsTheWriteWithItsPathAndLeavesNothingPartial) {
   std::cerr << "[measured] " << ErrorLine(r.output, "cannot write") << "\n";
 }
 
+class SignalDuringRun : public ::testing::TestWithParam<int> {};
+
+// SIGINT/SIGTERM while `xstiff run` is stepping a long simulation (~2·10⁷ steps, about a minute
+// undisturbed): it stops within a step, exits 1 (as `batch` does), and writes nothing.
+TEST_P(SignalDuringRun, StopsPromptlyWithExitCode1AndWritesNothing) {
+  const int signal = GetParam();
+  const fs::path dir = test::TempDir("faults_signal_" + std::to_string(signal));
+  const fs::path out = dir / "out";
+  test::WriteText(dir / "long.yaml", Pendulum(20000, "record: {rate: 1}\n"));
+  const Child c = Spawn({"run", (dir / "long.yaml").string(), "--out", out.string()});
+  ASSERT_GT(c.pid, 0);
+  // loading takes well under a second; the child must still be stepping when signalled
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  int status = 0;
+  ASSERT_EQ(waitpid(c.pid, &status, WNOHANG), 0) << "the run ended before the signal";
+  const auto sent = Clock::now();
+  ASSERT_EQ(kill(c.pid, signal), 0);
+  const Finished f = Wait(c);
+  const double seconds = std::chrono::duration<double>(Clock::now() - sent).count();
+  std::cerr << "[measured] signal " << signal << " -> exit after " << seconds << " s\n";
+  // the bound is about the response to the signal (the loop polls a flag every step), not
+  // speed: 5 s allows a loaded 2-core machine; ignoring the signal would take about a minute
+  EXPECT_LT(seconds, 5.0);
+  ASSERT_TRUE(f.exited()) << "killed by signal " << WTERMSIG(f.status) << "\n" << f.output;
+  EXPECT_EQ(f.code(), 1) << f.output;
+  EXPECT_NE(f.output.find("interrupted by signal " + std::to_string(signal) + " at t = "), std::string::npos) << f.output;
+  EXPECT_EQ(CountFiles(out), 0u) << "an interrupted run writes nothing";
+  EXPECT_EQ(TemporaryFiles(out), std::vector<fs::path>{});
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, SignalDuringRun, ::testing::Values(SIGINT, SIGTERM),
+                         [](const ::testing::TestParamInfo<int>& p) { return p.param == SIGINT ? "SIGINT" : "SIGTERM"; });
+
+// SIGINT while Ipopt iterates (a throw with 8 starts, many seconds undisturbed): Ipopt's
+// intermediate callback stops it; the run is not written as a failed solve.
+TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
+  const fs::path dir = test::TempDir("faults_signal_ocp");
+  const fs::path out = dir / "out";
+  const Child c = Spawn({"run", test::SourcePath("scenarios/fig10_11_double_pendulum_throw.yaml"), "--variant",
+                         "coupled", "--out", out.string()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  int status = 0;
+  ASSERT_EQ(waitpid(c.pid, &status, WNOHANG), 0) << "the solve ended before the signal";
+  const auto sent = Clock::now();
+  ASSERT_EQ(kill(c.pid, SIGINT), 0);
+  const Finished f = Wait(c);
+  const double seconds = std::chrono::duration<double>(Clock::now() - sent).count();
+  std::cerr << "[measured] SIGINT during Ipopt -> exit after " << seconds << " s\n";
+  EXPECT_LT(seconds, 5.0);  // one Ipopt iteration (~ms) plus the signal response; see above
+  ASSERT_TRUE(f.exited()) << f.output;
+  EXPECT_EQ(f.code(), 1) << f.output;
+  EXPECT_NE(f.output.find("interrupted by signal 2"), std::string::npos) << f.output;
+  EXPECT_EQ(CountFiles(out), 0u);
+}
+
 }  // namespace
 }  // namespace xstiff

@@ -1,6 +1,10 @@
 #include "batch/interrupt.h"
 
 #include <csignal>
+#include <sstream>
+#include <string>
+
+#include "common/errors.h"
 
 namespace xstiff {
 namespace {
@@ -21,5 +25,16 @@ void InstallInterruptHandlers() {
 
 bool Interrupted() { return g_signal != 0; }
 int InterruptSignal() { return g_signal; }
+
+void ThrowIfInterrupted(const char* where) {
+  if (g_signal != 0) throw RunError("interrupted by signal " + std::to_string(g_signal) + where);
+}
+
+void ThrowIfInterrupted(double sim_time) {
+  if (g_signal == 0) return;
+  std::ostringstream where;
+  where << " at t = " << sim_time << " s; nothing written for this run";
+  ThrowIfInterrupted(where.str().c_str());
+}
 
 }  // namespace xstiff

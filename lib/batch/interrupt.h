@@ -1,6 +1,8 @@
-// SIGINT / SIGTERM during a batch: the handler only sets a flag; workers stop taking new runs,
-// runs in flight finish and write atomically, and the command exits non-zero. A second signal
-// restores the default action, so a user can always force an exit.
+// SIGINT / SIGTERM during `run`, `check` or `batch`: the handler only sets a flag. Workers stop
+// taking new runs; the stepping loops (core, replay, virtual coupling), Ipopt's iteration
+// callback and the frame loop poll it, so a run in flight stops within one step or iteration
+// and is not written (a run is written only when it completed, atomically). The command exits
+// with code 1. A second signal restores the default action, so a user can always force an exit.
 #pragma once
 
 namespace xstiff {
@@ -8,5 +10,10 @@ namespace xstiff {
 void InstallInterruptHandlers();
 bool Interrupted();
 int InterruptSignal();  // the signal received, 0 if none
+
+// Throws RunError("interrupted by signal N<where>") once a signal arrived; `where` says how far
+// the run got (e.g. " at t = 1.2 s"). Cheap: one flag read.
+void ThrowIfInterrupted(const char* where = "");
+void ThrowIfInterrupted(double sim_time);
 
 }  // namespace xstiff

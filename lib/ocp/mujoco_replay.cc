@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "batch/interrupt.h"
 #include "common/errors.h"
 #include "ocp/throw_energies.h"
 #include "ocp/trajectory_rollout.h"
@@ -170,6 +171,7 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     }
     // MuJoCo accumulates time; the step count is the exact clock
     d->time = step * dt;
+    ThrowIfInterrupted(d->time);
     const std::string reason = DivergenceReason(m, d);
     if (!reason.empty()) {
       out.diverged = true;

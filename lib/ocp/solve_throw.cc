@@ -10,6 +10,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include "batch/interrupt.h"
 #include "common/errors.h"
 #include "ocp/throw_nlp.h"
 #include "ocp/trajectory_rollout.h"
@@ -111,6 +112,7 @@ ThrowResult SolveThrow(const ThrowProblem& problem) {
     }
     Eigen::VectorXd z;
     SolveStats stats = SolveOnce(problem, transcription, transcription.Pack(guess), z);
+    ThrowIfInterrupted(" during Ipopt; nothing written for this run");  // not a failed solve
     stats.seed = seed;
     result.starts.push_back(stats);
     // successful starts beat failed ones; then the lower objective

@@ -1,6 +1,7 @@
 // Forwarding of Ipopt's TNLP calls to ThrowTranscription, with the sizes checked.
 #include "ocp/throw_nlp.h"
 
+#include "batch/interrupt.h"
 #include "common/errors.h"
 
 namespace xstiff {
@@ -79,6 +80,12 @@ void ThrowNlp::finalize_solution(Ipopt::SolverReturn status, Index n, const Numb
                                  Ipopt::IpoptCalculatedQuantities*) {
   solver_return_ = status;
   z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+}
+
+bool ThrowNlp::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                                     Number, Number, Index, const Ipopt::IpoptData*,
+                                     Ipopt::IpoptCalculatedQuantities*) {
+  return !Interrupted();
 }
 
 }  // namespace xstiff

@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "batch/interrupt.h"
 #include "common/errors.h"
 #include "render/png_queue.h"
 
@@ -24,6 +25,7 @@ size_t RunFrames(FrameRenderer& renderer, double t0, double t1, const SequenceOp
   // frame times by index, not by accumulation, so the count does not drift with rounding
   const size_t frames = static_cast<size_t>(std::floor((t1 - t0) * options.fps + 1e-9)) + 1;
   for (size_t k = 0; k < frames; ++k) {
+    ThrowIfInterrupted(" while drawing frames; the frames folder is incomplete");
     draw(t0 + k / options.fps);
     Image image = queue.TakeBuffer();
     renderer.Read(image);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "batch/interrupt.h"
+
 #include "common/errors.h"
 #include "ocp/run_optimal_control.h"
 #include "virtual/virtual_coupling_run.h"
@@ -118,6 +120,7 @@ RunResult RunScenario(const Scenario& s) {
   result.recording.Append(row.data());
   for (long step = 1; step <= steps; ++step) {
     sim.Step();
+    ThrowIfInterrupted(sim.time());
     const std::string reason = sim.DivergenceReason();
     if (!reason.empty()) {
       result.diverged = true;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "batch/interrupt.h"
 #include "common/errors.h"
 #include "interaction/interaction.h"
 #include "robot/velocity_interface.h"
@@ -172,6 +173,7 @@ RunResult RunVirtualCoupling(const Scenario& s) {
     }
     if (facts.aborted || k == steps) break;
     mj_step2(m, d);
+    ThrowIfInterrupted(d->time);
 
     result.reason = DivergenceReason(m, d);
     if (!result.reason.empty()) {
