@@ -277,5 +277,27 @@ TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
   EXPECT_EQ(CountFiles(out), 0u);
 }
 
+// An energy blow-up (RK4 at ωh ≈ 3.6, past its stability limit 2.83) is caught as such before
+// any NaN, kept in timeseries.diverged.csv, and the batch's other runs still pass.
+TEST(Faults, EnergyBlowUpInABatchIsADivergedRunAndTheOthersStillRun) {
+  const fs::path dir = test::TempDir("faults_energy");
+  test::WriteText(dir / "e.yaml", Pendulum(1, "variants:\n  fine: {}\n  blows_up:\n    timestep: 0.01\n"
+                                              "    record: {rate: 100}\n    stiffness: {law: diagonal, k: 5000}\n"));
+  const Finished r = RunLimited({"batch", (dir / "e.yaml").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.code(), 1) << r.output;
+  const std::string summary = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"passed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"status\": \"diverged\""), std::string::npos) << summary;
+  const fs::path blown = dir / "out" / "e" / "blows_up";
+  const std::string metrics = test::ReadText(blown / "metrics.json");
+  EXPECT_NE(metrics.find("\"reason\": \"energy blow-up: E_total rose "), std::string::npos) << metrics;
+  const std::string csv = test::ReadText(blown / "timeseries.diverged.csv");
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+  EXPECT_FALSE(fs::exists(blown / "timeseries.csv"));
+  std::cerr << "[measured] " << ErrorLine(metrics, "\"reason\"") << "\n";
+}
+
 }  // namespace
 }  // namespace xstiff

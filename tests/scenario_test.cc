@@ -74,6 +74,26 @@ TEST_F(ScenarioLoader, ResolvedScenarioWritesEveryDefault) {
   }
 }
 
+TEST_F(ScenarioLoader, DivergenceEnergyGrowthIsParsedWrittenAndRejectedWhereMotorsAddEnergy) {
+  const ScenarioFile plain = Load("stiffness: {law: diagonal, k: 50}\n");
+  EXPECT_EQ(plain.variants[0].divergence.energy_growth, 10);
+  EXPECT_NE(ResolvedScenarioYaml(plain.variants[0]).find("divergence:\n  energy_growth: 10\n"), std::string::npos)
+      << ResolvedScenarioYaml(plain.variants[0]);
+  const ScenarioFile set = Load("stiffness: {law: diagonal, k: 50}\ndivergence: {energy_growth: 0}\n");
+  EXPECT_EQ(set.variants[0].divergence.energy_growth, 0);
+  EXPECT_NE(ResolvedScenarioYaml(set.variants[0]).find("energy_growth: 0\n"), std::string::npos);
+  EXPECT_TRUE(std::regex_search(Error("stiffness: {law: none}\ndivergence: {energy_growth: -1}\n"),
+                                std::regex(R"(3:29: divergence\.energy_growth: expected a number >= 0)")))
+      << Error("stiffness: {law: none}\ndivergence: {energy_growth: -1}\n");
+  EXPECT_TRUE(std::regex_search(Error("stiffness: {law: none}\ndivergence: {energy: 5}\n"),
+                                std::regex(R"(3:14: divergence\.energy: unknown key; expected one of: energy_growth)")));
+  const std::string ocp = "initial: {q: [0, 0]}\nstiffness: {law: scaled_inertia, lambda: 50, mode: fixed}\n"
+                          "optimal_control: {T: 0.5}\ndivergence: {energy_growth: 5}\n";
+  EXPECT_TRUE(std::regex_search(Error(ocp), std::regex(R"(5:13: divergence: only for free simulations)"))) << Error(ocp);
+  EXPECT_EQ(ResolvedScenarioYaml(Load(ocp.substr(0, ocp.find("divergence"))).variants[0]).find("divergence"),
+            std::string::npos);
+}
+
 struct BadCase {
   const char* yaml;
   const char* message;  // regex the error must match

@@ -1,11 +1,13 @@
 // Physics of whole runs: harmonic motion under Eq. (1), modal frequencies, energy, threads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "analysis/modes.h"
 #include "dynamics/rigid_body.h"
 #include "metrics/single_frequency.h"
+#include "scenario/scenario_model.h"
 #include "sim/simulation.h"
 #include "stiffness/stiffness_builder.h"
 #include "test_support.h"
@@ -140,6 +142,58 @@ TEST(Simulation, DivergenceIsReported) {
   EXPECT_TRUE(r.diverged);
   EXPECT_FALSE(r.reason.empty());
   EXPECT_LT(r.stop_time, s.duration);
+}
+
+// RK4 at ωh ≈ 3.6 (k = 5000, h = 10 ms; RK4 is stable up to 2.83): the fast mode's energy grows
+// ~20× per step. The energy check stops the run while every recorded value is still finite;
+// with the check off the same run goes on until the state is no longer finite.
+TEST(Simulation, EnergyBlowUpIsCaughtBeforeTheStateTurnsNonFinite) {
+  Scenario s = PendulumScenario("diagonal", 5000);
+  s.gravity = true;
+  s.timestep = 0.01;
+  s.record.rate = 100;
+  s.initial.qd = {1, -1};
+  const RunResult r = RunScenario(s);
+  ASSERT_TRUE(r.diverged);
+  EXPECT_EQ(r.reason.rfind("energy blow-up: E_total rose ", 0), 0u) << r.reason;
+  EXPECT_NE(r.reason.find("divergence.energy_growth = 10 x the energy scale"), std::string::npos) << r.reason;
+  ASSERT_GT(r.recording.rows(), 1u);
+  for (size_t i = 0; i < r.recording.rows(); ++i) {
+    for (size_t c = 0; c < r.recording.columns().size(); ++c) ASSERT_TRUE(std::isfinite(r.recording.at(i, c)));
+  }
+  EXPECT_NEAR(r.recording.at(r.recording.rows() - 1, 0), r.stop_time, 1e-9);  // the blow-up sample is kept
+
+  s.divergence.energy_growth = 0;  // off
+  const RunResult unchecked = RunScenario(s);
+  ASSERT_TRUE(unchecked.diverged);
+  EXPECT_EQ(unchecked.reason.find("energy"), std::string::npos) << unchecked.reason;
+  EXPECT_GT(unchecked.stop_time, r.stop_time);
+  std::cerr << "[measured] energy check stops at t = " << r.stop_time << " s (" << r.reason << "); without it: t = "
+            << unchecked.stop_time << " s, " << unchecked.reason << "\n";
+}
+
+// The default energy_growth = 10 against the repository's free-simulation scenarios: the
+// largest (E − E(0)) / S over every sample stays far below it (measured value printed).
+TEST(Simulation, PaperScenariosStayFarBelowTheEnergyGrowthLimit) {
+  double worst = -1e300;
+  std::string worst_run;
+  for (const char* file : {"scenarios/fig02_free_oscillation.yaml", "scenarios/fig02_gravity.yaml"}) {
+    for (const Scenario& s : LoadScenarioFile(test::SourcePath(file)).variants) {
+      const RunResult r = RunScenario(s);
+      ASSERT_FALSE(r.diverged) << s.name << "/" << s.variant << ": " << r.reason;
+      ModelPtr m = PrepareModel(s);
+      const Eigen::VectorXd E = r.recording.Column("E:total");
+      Simulation::Energies e0{r.recording.Column("E:kin")[0], r.recording.Column("E:spring")[0],
+                              r.recording.Column("E:gravity")[0]};
+      const double growth = (E.array() - E[0]).maxCoeff() / EnergyScale(m.get(), e0);
+      if (growth > worst) {
+        worst = growth;
+        worst_run = s.name + "/" + s.variant;
+      }
+    }
+  }
+  std::cerr << "[measured] largest energy growth / scale: " << worst << " (" << worst_run << ")\n";
+  EXPECT_LT(worst, 0.1 * DivergenceSpec().energy_growth);
 }
 
 }  // namespace

@@ -32,6 +32,17 @@ struct MetricsSpec {
   double skip = 0;           // s of the start left out of the metrics
 };
 
+// When a free simulation counts as diverged besides a non-finite state or MuJoCo's bad-qacc
+// warning. Only for runs without motors: optimal_control replays and robot runs are driven by
+// actuators that add energy legitimately, so the loader rejects `divergence:` there.
+struct DivergenceSpec {
+  // stop when E(t) − E(0) > energy_growth · S, checked at every recorded sample, with the energy
+  // scale S = E_kin(0) + |E_spring(0)| + m_total·|g|·2·extent (J; extent = MuJoCo's model size,
+  // so the last term bounds any fall under gravity). A passive run never gains energy; 10 × S
+  // leaves room for integrator drift and configuration-dependent K. 0 = off.
+  double energy_growth = 10;
+};
+
 struct Expectation {
   std::string metric;          // a name from docs/metrics.md
   std::optional<double> min;   // inclusive
@@ -58,6 +69,7 @@ struct Scenario {
   StiffnessSpec stiffness;
   RecordSpec record;
   MetricsSpec metrics;
+  DivergenceSpec divergence;
   std::vector<Expectation> expect;
   std::optional<OptimalControlSpec> optimal_control;  // a throw to solve and replay (lib/ocp)
   std::optional<VirtualCouplingSpec> virtual_coupling;  // robot:, virtual:, interactions: (lib/virtual)

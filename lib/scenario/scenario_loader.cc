@@ -32,7 +32,8 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kVariantKeys = {"description", "model",   "duration", "timestep", "integrator",
                                                "gravity",     "cancel_bias", "damping", "initial", "stiffness",
                                                "record",      "metrics", "expect", "optimal_control",
-                                               "robot", "virtual", "interactions", "render"};
+                                               "robot", "virtual", "interactions", "render",
+                                               "divergence"};
 const std::vector<std::string> kStiffnessCommonKeys = {"law", "joints", "q_ref", "allow_indefinite"};
 constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
 
@@ -104,6 +105,7 @@ class ScenarioParser {
     if (doc["optimal_control"]) ParseOptimalControl(r_, doc["optimal_control"], label_, m.get(), names, s);
     ParseVirtualCoupling(r_, doc, label_, m.get(), names, s);  // robot:, virtual:, interactions:
     ParseRenderSection(r_, doc, label_, m.get(), s);  // render: (after record:, for the trace site)
+    if (doc["divergence"]) ParseDivergence(doc["divergence"], s);  // after the run kind is known
     if (doc["expect"]) ParseExpectations(doc["expect"], names, s);
     return s;
   }
@@ -219,6 +221,18 @@ class ScenarioParser {
     if (node["omega_nominal"]) s.metrics.omega_nominal = r_.PositiveNumber(node["omega_nominal"], Path("metrics.omega_nominal"));
     if (node["skip"]) s.metrics.skip = r_.NonNegativeNumber(node["skip"], Path("metrics.skip"));
     if (s.metrics.skip >= s.duration) r_.Fail(node["skip"], Path("metrics.skip"), "must be shorter than the duration");
+  }
+
+  void ParseDivergence(const YAML::Node& node, Scenario& s) {
+    if (s.optimal_control || s.virtual_coupling) {
+      r_.Fail(node, Path("divergence"),
+              "only for free simulations: optimal_control and robot runs are driven by motors that add energy, "
+              "so only a non-finite state, MuJoCo's bad-qacc warning (and the robot's limits) stop them");
+    }
+    r_.RejectUnknownKeys(node, Path("divergence"), {"energy_growth"});
+    if (node["energy_growth"]) {
+      s.divergence.energy_growth = r_.NonNegativeNumber(node["energy_growth"], Path("divergence.energy_growth"));
+    }
   }
 
   void ParseExpectations(const YAML::Node& node, const std::vector<std::string>& joints, Scenario& s) {

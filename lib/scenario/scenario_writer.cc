@@ -76,6 +76,12 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   out << YAML::Key << "skip" << YAML::Value << s.metrics.skip;
   out << YAML::EndMap;
 
+  if (!s.optimal_control && !s.virtual_coupling) {  // the loader allows it for free simulations only
+    out << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "energy_growth" << YAML::Value << s.divergence.energy_growth;
+    out << YAML::EndMap;
+  }
+
   out << YAML::Key << "expect" << YAML::Value << YAML::BeginMap;
   for (const Expectation& e : s.expect) {
     out << YAML::Key << e.metric << YAML::Value << YAML::Flow << YAML::BeginMap;

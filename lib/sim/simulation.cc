@@ -1,6 +1,9 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "batch/interrupt.h"
 
@@ -71,6 +74,23 @@ std::string DivergenceReason(const mjModel* m, const mjData* d) {
   return "";
 }
 
+double EnergyScale(const mjModel* m, const Simulation::Energies& e0) {
+  constexpr double kFloor = 1e-9;  // J: a run that starts with nothing to trade (at rest, no gravity)
+  double mass = 0;
+  for (int b = 1; b < m->nbody; ++b) mass += m->body_mass[b];
+  const double fall = mass * mju_norm3(m->opt.gravity) * 2 * m->stat.extent;
+  return std::max(kFloor, e0.kinetic + std::abs(e0.spring) + fall);
+}
+
+std::string EnergyGrowthReason(double e_total, double e0_total, double scale, double energy_growth) {
+  // written so that a NaN energy is not taken for growth: that is DivergenceReason's case
+  if (energy_growth <= 0 || !(e_total - e0_total > energy_growth * scale)) return "";
+  std::ostringstream out;
+  out << std::setprecision(4) << "energy blow-up: E_total rose " << e_total - e0_total << " J above E(0) = " << e0_total
+      << " J, more than divergence.energy_growth = " << energy_growth << " x the energy scale " << scale << " J";
+  return out.str();
+}
+
 std::string Simulation::DivergenceReason() const { return xstiff::DivergenceReason(m_.get(), d_.get()); }
 
 std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints) {
@@ -83,7 +103,7 @@ std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints
 
 namespace {
 
-void Sample(Simulation& sim, int site, std::vector<double>& row) {
+Simulation::Energies Sample(Simulation& sim, int site, std::vector<double>& row) {
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   sim.UpdatePositionStage();
@@ -98,7 +118,10 @@ void Sample(Simulation& sim, int site, std::vector<double>& row) {
   row[c++] = e.gravity;
   row[c++] = e.kinetic + e.spring + e.gravity;
   (void)m;
+  return e;
 }
+
+double Total(const Simulation::Energies& e) { return e.kinetic + e.spring + e.gravity; }
 
 }  // namespace
 
@@ -116,23 +139,28 @@ RunResult RunScenario(const Scenario& s) {
   result.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
   std::vector<double> row(result.recording.columns().size());
 
-  Sample(sim, site, row);
+  const Simulation::Energies e0 = Sample(sim, site, row);
   result.recording.Append(row.data());
+  // energy growth is checked on the samples (their energies are computed anyway); the sample
+  // that shows the blow-up is kept as the last row
+  const double scale = EnergyScale(sim.model(), e0);
   for (long step = 1; step <= steps; ++step) {
     sim.Step();
     ThrowIfInterrupted(sim.time());
-    const std::string reason = sim.DivergenceReason();
+    std::string reason = sim.DivergenceReason();
+    if (reason.empty() && step % steps_per_sample == 0) {
+      const Simulation::Energies e = Sample(sim, site, row);
+      result.recording.Append(row.data());
+      reason = EnergyGrowthReason(Total(e), Total(e0), scale, s.divergence.energy_growth);
+    }
     if (!reason.empty()) {
       result.diverged = true;
       result.reason = reason;
+      result.stop_time = step * s.timestep;  // not sim.time(): a bad qacc made MuJoCo reset it
       break;
     }
-    if (step % steps_per_sample == 0) {
-      Sample(sim, site, row);
-      result.recording.Append(row.data());
-    }
   }
-  result.stop_time = sim.time();
+  if (!result.diverged) result.stop_time = sim.time();
   for (int w = 0; w < mjNWARNING; ++w) {
     const int count = sim.data()->warning[w].number;
     if (count > 0) {

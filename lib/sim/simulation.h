@@ -66,6 +66,13 @@ struct RunResult {
   std::map<std::string, double> extra_metrics;
 };
 
+// The energy a passive run may trade (J): E_kin(0) + |E_spring(0)| + m_total·|g|·2·extent, at
+// least 1e-9 J (scenario.h, DivergenceSpec).
+double EnergyScale(const mjModel* m, const Simulation::Energies& e0);
+
+// Non-empty if E − E(0) exceeds energy_growth × scale (energy_growth 0: never): the reason.
+std::string EnergyGrowthReason(double e_total, double e0_total, double scale, double energy_growth);
+
 // Recording columns: time, q:<joint>…, qd:<joint>…, ee:x|y|z, E:kin, E:spring, E:gravity, E:total.
 std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints);
 
