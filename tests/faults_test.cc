@@ -299,5 +299,30 @@ TEST(Faults, EnergyBlowUpInABatchIsADivergedRunAndTheOthersStillRun) {
   std::cerr << "[measured] " << ErrorLine(metrics, "\"reason\"") << "\n";
 }
 
+// A solve stopped by max_iter is a failed run: exit 1, status not ok, Ipopt's status name and
+// the kept point's objective and constraint violation in metrics.json, its replay kept.
+TEST(Faults, FailedIpoptSolveIsReportedWithItsStatusAndTheKeptPoint) {
+  const fs::path dir = test::TempDir("faults_ipopt");
+  test::WriteText(dir / "t.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") +
+                                      "\ninitial: {q: [0, 0]}\nstiffness: {law: scaled_inertia, lambda: 50, mode: fixed}\n"
+                                      "optimal_control: {T: 0.5, N: 30, seed: 3, max_iter: 2}\n");
+  const Finished r = RunLimited({"run", (dir / "t.yaml").string(), "--out", (dir / "out").string()});
+  EXPECT_EQ(r.code(), 1) << r.output;
+  const fs::path variant = dir / "out" / "t" / "default";
+  const std::string metrics = test::ReadText(variant / "metrics.json");
+  EXPECT_NE(metrics.find("\"status\": \"diverged\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"passed\": false"), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"reason\": \"Ipopt: Maximum_Iterations_Exceeded (best of 1 start(s): 2 iterations, "
+                         "objective "),
+            std::string::npos)
+      << metrics;
+  for (const char* key : {"\"ipopt_status\": -1", "\"ipopt_iterations\": 2", "\"objective\":", "\"constraint_violation\":"}) {
+    EXPECT_NE(metrics.find(key), std::string::npos) << key;
+  }
+  EXPECT_TRUE(fs::exists(variant / "timeseries.diverged.csv"));
+  EXPECT_NE(r.output.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.output;
+  std::cerr << "[measured] " << ErrorLine(metrics, "\"reason\"") << "\n";
+}
+
 }  // namespace
 }  // namespace xstiff

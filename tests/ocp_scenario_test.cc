@@ -128,7 +128,9 @@ TEST_F(OcpRun, SameScenarioGivesBitIdenticalResults) {
 TEST_F(OcpRun, FailedSolveIsAFailedRun) {
   const RunResult r = RunScenario(Small("  max_iter: 2\n"));
   EXPECT_TRUE(r.diverged);
-  EXPECT_EQ(r.reason, "Ipopt: Maximum_Iterations_Exceeded");
+  EXPECT_EQ(r.reason.rfind("Ipopt: Maximum_Iterations_Exceeded (best of 1 start(s): 2 iterations, objective ", 0), 0u)
+      << r.reason;
+  EXPECT_NE(r.reason.find("constraint violation "), std::string::npos) << r.reason;
   EXPECT_EQ(r.extra_metrics.at("ipopt_status"), -1);
   EXPECT_EQ(r.extra_metrics.at("ipopt_iterations"), 2);
   EXPECT_GT(r.recording.rows(), 0u);  // the returned point is still replayed and kept

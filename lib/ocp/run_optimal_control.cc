@@ -2,6 +2,8 @@
 #include "ocp/run_optimal_control.h"
 
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 #include "common/errors.h"
 #include "ocp/mujoco_replay.h"
@@ -71,7 +73,12 @@ RunResult RunOptimalControl(const Scenario& s) {
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
   if (!result.success()) {
     run.diverged = true;
-    run.reason = "Ipopt: " + result.stats.status_name;
+    // the status name first (tests and readers match on it), then the point that was kept
+    std::ostringstream reason;
+    reason << std::setprecision(4) << "Ipopt: " << result.stats.status_name << " (best of " << result.starts.size()
+           << " start(s): " << result.stats.iterations << " iterations, objective " << result.stats.objective
+           << ", constraint violation " << result.stats.constraint_violation << "; the replay of that point is kept)";
+    run.reason = reason.str();
   }
   return run;
 }

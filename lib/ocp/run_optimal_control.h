@@ -3,7 +3,8 @@
 // MuJoCo through the stiffness plugin (mujoco_replay.h). The replay is the recording; solver,
 // speed, sequence and energy readings are the extra metrics (throw_metrics.h).
 //
-// A failed solve is a failed run: RunResult.diverged = true with reason "Ipopt: <status>",
+// A failed solve is a failed run: RunResult.diverged = true with reason "Ipopt: <status> (...)"
+// naming the kept point's iterations, objective and constraint violation,
 // and the recording is the replay of the point Ipopt returned. Ipopt's wall time goes to
 // stderr only, so outputs stay byte-identical from run to run.
 #pragma once
