@@ -1,0 +1,2 @@
+model: models/massless_geoms.xml
+stiffness: {law: diagonal, k: 50}

@@ -1,0 +1,2 @@
+model: models/negative_mass.xml
+stiffness: {law: diagonal, k: 50}

@@ -1,0 +1,2 @@
+model: models/zero_inertia.xml
+stiffness: {law: diagonal, k: 50}
