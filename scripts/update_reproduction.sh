@@ -10,7 +10,9 @@ build/bin/xstiff batch scenarios/ --out "$out" || true   # failures are findings
 build/bin/xstiff report "$out" --scenarios scenarios/
 rm -rf docs/reproduction
 mkdir -p docs/reproduction
-(cd "$out" && find . -name '*.png' -not -path '*/frames/*' -exec cp --parents {} "$OLDPWD/docs/reproduction/" \;)
+# only the images the report shows (a sweep shows its plots, not every run's figures)
+(cd "$out" && grep -oE '\]\([^)#]+\.png\)' report.md | sed -E 's/^\]\((.*)\)$/\1/' | sort -u |
+  while read -r png; do cp --parents "$png" "$OLDPWD/docs/reproduction/"; done)
 # image links are relative to the batch folder; in docs/ they live under reproduction/
 sed -E 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' "$out/report.md" > docs/reproduction.md
 echo "docs/reproduction.md updated"
