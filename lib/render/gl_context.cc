@@ -11,6 +11,7 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -57,6 +58,10 @@ Fn Symbol(GlBackend backend, void* library, const char* name) {
 // The backend this process committed to (see GlContext::Create).
 std::mutex process_backend_mutex;
 std::optional<GlBackend> process_backend;
+
+// GlContext objects constructed / destroyed (ProcessCounts).
+std::atomic<long> contexts_created{0};
+std::atomic<long> contexts_destroyed{0};
 
 // The context current on this thread, so MakeCurrent can skip the driver call.
 thread_local const GlContext* current_context = nullptr;
@@ -227,9 +232,14 @@ void GlContext::MakeCurrent() {
   current_context = this;
 }
 
+GlContext::GlContext(GlBackend backend) : backend_(backend) { ++contexts_created; }
+
 GlContext::~GlContext() {
   if (current_context == this) current_context = nullptr;
+  ++contexts_destroyed;
 }
+
+GlContext::Counts GlContext::ProcessCounts() { return {contexts_created.load(), contexts_destroyed.load()}; }
 
 void GlContext::InitializeState(void* (*get_proc)(const char*)) {
   using GetString = const GLubyte* (*)(GLenum);

@@ -42,6 +42,15 @@ class GlContext {
   // Drops this thread's reference now; the context goes when its last renderer does.
   static void ReleaseThread();
 
+  // GlContext objects constructed and destroyed so far in this process, all threads (a
+  // backend that failed to start counts in both). live() > 0 after every renderer and thread
+  // is gone is a leak; `xstiff bench --load` reports it.
+  struct Counts {
+    long created = 0, destroyed = 0;
+    long live() const { return created - destroyed; }
+  };
+  static Counts ProcessCounts();
+
   virtual ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
@@ -56,7 +65,7 @@ class GlContext {
   int MaxRenderbufferSize() const { return max_renderbuffer_size_; }
 
  protected:
-  explicit GlContext(GlBackend backend) : backend_(backend) {}
+  explicit GlContext(GlBackend backend);
   // Called by a backend once its context is current: description and limits.
   void InitializeState(void* (*get_proc)(const char*));
   virtual bool MakeCurrentImpl() = 0;
