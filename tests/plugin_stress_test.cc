@@ -90,7 +90,7 @@ std::vector<ScenarioFile> StressFiles(const fs::path& dir) {
 }
 
 // Runs in the interleaved order i = 0..199 (file i % 3, variant i / 3).
-std::vector<RunRef> InterleavedRuns(const std::vector<ScenarioFile>& files) {
+std::vector<RunRef> InterleavedRuns() {
   std::vector<RunRef> runs;
   for (int i = 0; i < kRuns; ++i) runs.push_back({static_cast<size_t>(i % 3), static_cast<size_t>(i / 3)});
   return runs;
@@ -125,12 +125,13 @@ const Scenario& ScenarioOf(const std::vector<ScenarioFile>& files, const RunRef&
   return files.at(r.file).variants.at(r.variant);
 }
 
-// The reference, computed once for the suite: every run alone on this thread, one after another.
+// The reference, computed once per test process (ctest runs each test in its own): every run
+// alone on this thread, one after another.
 class PluginStress : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     files_ = StressFiles(test::TempDir("plugin_stress"));
-    runs_ = InterleavedRuns(files_);
+    runs_ = InterleavedRuns();
     for (const RunRef& r : runs_) {
       const VariantOutcome o = RunVariant(ScenarioOf(files_, r));
       sequential_ok_.push_back(!o.run.diverged && o.run.recording.rows() > 100);
@@ -138,9 +139,23 @@ class PluginStress : public ::testing::Test {
       sequential_metrics_.push_back(Bytes(o.metrics));
     }
   }
+  // Every test first checks that it could fail: all 200 sequential results differ from each
+  // other. Sprung runs of one model share their initial state, so they differ only through the
+  // forces the plugin adds -- equal results under threads are not trivially true.
   void SetUp() override {
     ASSERT_EQ(sequential_ok_.size(), static_cast<size_t>(kRuns));
     for (int i = 0; i < kRuns; ++i) ASSERT_TRUE(sequential_ok_[i]) << "r" << i << " diverged or stopped early";
+    ASSERT_EQ(std::set<std::string>(sequential_recordings_.begin(), sequential_recordings_.end()).size(),
+              static_cast<size_t>(kRuns));
+    // e.g. r3 and r33: pendulum, diagonal, same start, k = 11.5 vs 26.5 N·m/rad
+    const Scenario& a = ScenarioOf(files_, runs_[3]);
+    const Scenario& b = ScenarioOf(files_, runs_[33]);
+    ASSERT_EQ(a.stiffness.law, "diagonal");
+    ASSERT_EQ(b.stiffness.law, "diagonal");
+    ASSERT_EQ(a.cancel_bias, b.cancel_bias);
+    ASSERT_EQ(a.initial.q, b.initial.q);
+    ASSERT_EQ(a.initial.qd, b.initial.qd);
+    ASSERT_NE(sequential_recordings_[3], sequential_recordings_[33]);
   }
 
   static inline std::vector<ScenarioFile> files_;
@@ -148,23 +163,6 @@ class PluginStress : public ::testing::Test {
   static inline std::vector<bool> sequential_ok_;
   static inline std::vector<std::string> sequential_recordings_, sequential_metrics_;
 };
-
-// The test could fail: all 200 sequential results differ from each other. Sprung runs of one
-// model share their initial state, so they differ only through the forces the plugin adds --
-// equal results under threads are not trivially true.
-TEST_F(PluginStress, EveryRunIsDistinctSoCrossTalkWouldShow) {
-  EXPECT_EQ(std::set<std::string>(sequential_recordings_.begin(), sequential_recordings_.end()).size(),
-            static_cast<size_t>(kRuns));
-  // e.g. r3 and r33: pendulum, diagonal, same start, k = 11.5 vs 26.5 N·m/rad
-  const Scenario& a = ScenarioOf(files_, runs_[3]);
-  const Scenario& b = ScenarioOf(files_, runs_[33]);
-  ASSERT_EQ(a.stiffness.law, "diagonal");
-  ASSERT_EQ(b.stiffness.law, "diagonal");
-  ASSERT_EQ(a.cancel_bias, b.cancel_bias);
-  ASSERT_EQ(a.initial.qd, b.initial.qd);
-  ASSERT_EQ(a.initial.q, b.initial.q);
-  EXPECT_NE(sequential_recordings_[3], sequential_recordings_[33]);
-}
 
 // The batch path: RunBatch on 8 workers, metrics (computed from each whole recording) bit for
 // bit equal to the sequential runs'.

@@ -33,7 +33,9 @@ TEST(ResourceUsage, TouchedMemoryShowsInRssAndThePeak) {
   EXPECT_GE(during.rss_kib - before.rss_kib, 60 << 10) << block[block.size() / 2];
   EXPECT_GE(during.hwm_kib, during.rss_kib);
   block = std::vector<char>();
-  EXPECT_GE(ReadProcessResources().hwm_kib, during.rss_kib);  // a peak stays a peak
+  // a peak stays a peak; the kernel's RSS counters are per-thread caches synced lazily (a few
+  // hundred KiB either way), so the comparison allows 1 MiB of slack
+  EXPECT_GE(ReadProcessResources().hwm_kib, during.rss_kib - 1024);
 }
 
 // A thread's context is counted when made and when its thread ends.
