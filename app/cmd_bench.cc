@@ -1,5 +1,6 @@
 // xstiff bench: the stiffness plugin's cost as a ratio against a bare MuJoCo step measured in
 // the same run (interleaved blocks, median of repeats: single timings swing ±30 % here).
+// xstiff bench --load N: a sweep of N short runs through RunBatch instead (bench_load.h).
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "bench_load.h"
 #include "commands.h"
 #include "common/errors.h"
 #include "model/model.h"
@@ -124,7 +126,15 @@ Command AddBench(CLI::App& app) {
   cmd->add_option("--steps", *steps, "steps per timing block")->check(CLI::PositiveNumber);
   cmd->add_option("--repeats", *repeats, "interleaved repeats")->check(CLI::PositiveNumber);
   cmd->add_option("--scenario", *scenario, "scenario timed end to end (run + metrics + CSV text)");
+  auto load = std::make_shared<LoadBenchOptions>();
+  load->runs = 0;
+  cmd->add_option("--load", load->runs, "instead: N short runs through batch, memory/fds/GL contexts per chunk")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--chunks", load->chunks, "--load: RunBatch chunks (default 10)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", load->jobs, "--load: worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--render", load->render, "--load: every run also writes 160x120 video frames");
   return [=] {
+    if (load->runs > 0) return RunLoadBench(*load);
     for (const std::string& model : *models) BenchModel(model, *steps, *repeats);
     const ScenarioFile file = LoadScenarioFile(*scenario);
     const std::string out = (std::filesystem::temp_directory_path() / ("xstiff_bench_" + std::to_string(::getpid())))
