@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <sstream>
 
 #include <thread>
 
@@ -79,6 +82,61 @@ sweep:
   ExpectSameFiles(dir / "j1", dir / "j2");
   EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "timeseries.png"));  // the worker drew it
   EXPECT_TRUE(fs::is_empty(dir / "tmp"));  // no worker scratch folder left behind
+}
+
+// The pids of the running children of `parent` whose command line contains `word`.
+std::vector<pid_t> ChildrenRunning(pid_t parent, const std::string& word) {
+  std::vector<pid_t> found;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::istringstream stat(test::ReadText(e.path() / "stat"));
+    std::string pid, comm, state;
+    pid_t ppid = 0;
+    stat >> pid >> comm >> state >> ppid;
+    std::string cmdline = test::ReadText(e.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (ppid == parent && cmdline.find(word) != std::string::npos) found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+// A worker process that dies (here SIGKILL, standing in for a crash inside the solver) costs
+// its own run only: the batch reports it as an error with the signal and runs the rest.
+TEST(Batch, AKilledWorkerProcessFailsItsRunAloneWithTheSignal) {
+  const fs::path dir = test::TempDir("batch_killed_worker");
+  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
+initial: {q: [0, 0]}
+stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
+optimal_control: {T: 1.0, N: 100, theta_dot_max: 2, multistart: 40, guess: random, seed: 1}
+)");
+  test::WriteText(dir / "many.yaml", ManyVariants(3, 1, false));
+  const std::string command = std::string(XSTIFF_CLI) + " batch " + (dir / "throw.yaml").string() + " " +
+                              (dir / "many.yaml").string() + " --jobs 2 --out " + (dir / "out").string();
+  const pid_t batch = ::fork();
+  ASSERT_GE(batch, 0);
+  if (batch == 0) {
+    ::freopen("/dev/null", "w", stdout);
+    ::freopen("/dev/null", "w", stderr);
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::vector<pid_t> workers;
+  for (int i = 0; i < 600 && workers.empty(); ++i) {  // up to 60 s on a loaded machine
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    workers = ChildrenRunning(batch, " worker ");
+  }
+  ASSERT_EQ(workers.size(), 1u) << "no worker process appeared";
+  ::kill(workers.front(), SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(batch, &status, 0), batch);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string summary = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"status\": \"error\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("was killed by signal 9"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"status\": \"passed\""), std::string::npos) << summary;  // the others ran
+  EXPECT_FALSE(fs::exists(dir / "out" / "throw" / "default" / "metrics.json"));
 }
 
 TEST(Batch, WorkerVerbRejectsAnUnknownVariant) {
