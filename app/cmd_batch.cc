@@ -96,7 +96,8 @@ Command AddMerge(CLI::App& app) {
       }
       result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"};
       if (auto recorded = LoadRecordedOutcome(target.string(), s)) {
-        result.rows[i].status = recorded->run.diverged ? RunStatus::kDiverged
+        result.rows[i].status = recorded->run.solver_failed ? RunStatus::kSolverFailed
+                                : recorded->run.diverged ? RunStatus::kDiverged
                                 : recorded->passed()   ? RunStatus::kPassed
                                                        : RunStatus::kFailed;
         result.rows[i].detail = "";

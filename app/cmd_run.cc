@@ -64,7 +64,7 @@ Command AddRun(CLI::App& app) {
     std::cout << "outputs in " << *out << "/\n";
     // `run` reports expectations, `check` gates on them; a run that diverged or errored failed
     int broken = 0;
-    for (const BatchRow& r : result.rows) broken += r.status == RunStatus::kDiverged || r.status == RunStatus::kError;
+    for (const BatchRow& r : result.rows) broken += r.status == RunStatus::kDiverged || r.status == RunStatus::kSolverFailed || r.status == RunStatus::kError;
     if (broken > 0) std::cerr << "error: " << broken << " run(s) diverged or failed to run\n";
     return broken > 0 || result.interrupted ? 1 : 0;
   };

@@ -310,7 +310,7 @@ TEST(Faults, FailedIpoptSolveIsReportedWithItsStatusAndTheKeptPoint) {
   EXPECT_EQ(r.code(), 1) << r.output;
   const fs::path variant = dir / "out" / "t" / "default";
   const std::string metrics = test::ReadText(variant / "metrics.json");
-  EXPECT_NE(metrics.find("\"status\": \"diverged\""), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find("\"status\": \"solver_failed\""), std::string::npos) << metrics;
   EXPECT_NE(metrics.find("\"passed\": false"), std::string::npos) << metrics;
   EXPECT_NE(metrics.find("\"reason\": \"Ipopt: Maximum_Iterations_Exceeded (best of 1 start(s): 2 iterations, "
                          "objective "),

@@ -128,6 +128,7 @@ TEST_F(OcpRun, SameScenarioGivesBitIdenticalResults) {
 TEST_F(OcpRun, FailedSolveIsAFailedRun) {
   const RunResult r = RunScenario(Small("  max_iter: 2\n"));
   EXPECT_TRUE(r.diverged);
+  EXPECT_TRUE(r.solver_failed);
   EXPECT_EQ(r.reason.rfind("Ipopt: Maximum_Iterations_Exceeded (best of 1 start(s): 2 iterations, objective ", 0), 0u)
       << r.reason;
   EXPECT_NE(r.reason.find("constraint violation "), std::string::npos) << r.reason;

@@ -27,7 +27,10 @@ std::string VariantDir(const std::string& out, const Scenario& s) { return (fs::
 
 BatchRow RowFor(const VariantOutcome& o, double wall) {
   BatchRow row{o.scenario.name, o.scenario.variant, RunStatus::kPassed, wall, ""};
-  if (o.run.diverged) {
+  if (o.run.solver_failed) {
+    row.status = RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up (its status is in the reason)
+    row.detail = o.run.reason;
+  } else if (o.run.diverged) {
     row.status = RunStatus::kDiverged;
     row.detail = "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
   } else if (!o.passed()) {
@@ -46,6 +49,7 @@ const char* RunStatusName(RunStatus status) {
     case RunStatus::kPassed: return "passed";
     case RunStatus::kFailed: return "failed";
     case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kSolverFailed: return "solver_failed";
     case RunStatus::kError: return "error";
     case RunStatus::kSkipped: return "skipped";
     case RunStatus::kNotRun: return "not run";
@@ -69,7 +73,8 @@ std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir
   if (!fs::exists(fs::path(variant_dir) / j.value("timeseries", "timeseries.csv"))) return std::nullopt;
   VariantOutcome o;
   o.scenario = s;
-  o.run.diverged = j.value("status", "") == "diverged";
+  o.run.solver_failed = j.value("status", "") == "solver_failed";
+  o.run.diverged = o.run.solver_failed || j.value("status", "") == "diverged";
   o.run.reason = j.value("reason", "");
   o.run.stop_time = j.value("stop_time", 0.0);
   for (const auto& [name, value] : j["metrics"].items()) {

@@ -26,7 +26,7 @@ struct BatchOptions {
   std::string worker_executable;
 };
 
-enum class RunStatus { kPassed, kFailed, kDiverged, kError, kSkipped, kNotRun };
+enum class RunStatus { kPassed, kFailed, kDiverged, kSolverFailed, kError, kSkipped, kNotRun };
 const char* RunStatusName(RunStatus status);
 
 struct BatchRow {

@@ -73,6 +73,7 @@ RunResult RunOptimalControl(const Scenario& s) {
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
   if (!result.success()) {
     run.diverged = true;
+    run.solver_failed = true;
     // the status name first (tests and readers match on it), then the point that was kept
     std::ostringstream reason;
     reason << std::setprecision(4) << "Ipopt: " << result.stats.status_name << " (best of " << result.starts.size()

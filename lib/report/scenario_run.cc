@@ -82,6 +82,10 @@ Json SweepJson(const ScenarioFile& file, const std::vector<VariantOutcome>& outc
 
 }  // namespace
 
+const char* RunStatusText(const RunResult& run) {
+  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : "ok";
+}
+
 bool VariantOutcome::passed() const {
   if (run.diverged) return false;
   for (const ExpectationResult& c : checks) {
@@ -123,7 +127,7 @@ void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& o
   Json j;
   j["scenario"] = o.scenario.name;
   j["variant"] = o.scenario.variant;
-  j["status"] = o.run.diverged ? "diverged" : "ok";
+  j["status"] = RunStatusText(o.run);
   j["passed"] = o.passed();
   j["stop_time"] = o.run.stop_time;
   if (o.run.diverged) j["reason"] = o.run.reason;
@@ -146,7 +150,7 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
   Json variants = Json::object();
   for (const VariantOutcome& o : outcomes) {
     Json v;
-    v["status"] = o.run.diverged ? "diverged" : "ok";
+    v["status"] = RunStatusText(o.run);
     v["passed"] = o.passed();
     v["stiffness"] = o.scenario.stiffness.law;
     v["metrics"] = MetricsJson(o.metrics);
@@ -181,7 +185,7 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
   md << "\n|---|";
   for (size_t i = 0; i < outcomes.size(); ++i) md << "---|";
   md << "\n| status |";
-  for (const VariantOutcome& o : outcomes) md << " " << (o.run.diverged ? "diverged: " + o.run.reason : "ok") << " |";
+  for (const VariantOutcome& o : outcomes) md << " " << (o.run.diverged ? std::string(RunStatusText(o.run)) + ": " + o.run.reason : "ok") << " |";
   md << "\n";
   for (const std::string& metric : MetricOrder(outcomes)) {
     md << "| " << metric << " |";
@@ -199,7 +203,8 @@ std::string ComparisonTable(const ScenarioFile& file, const std::vector<VariantO
   out << file.name << "\n";
   for (const VariantOutcome& o : outcomes) {
     out << "  " << std::left << std::setw(18) << o.scenario.variant << (o.passed() ? "PASS" : "FAIL");
-    if (o.run.diverged) out << "  diverged at t = " << o.run.stop_time << " s: " << o.run.reason;
+    if (o.run.solver_failed) out << "  solver failed: " << o.run.reason;
+    else if (o.run.diverged) out << "  diverged at t = " << o.run.stop_time << " s: " << o.run.reason;
     out << "  (" << std::fixed << std::setprecision(2) << o.wall_seconds << " s)\n" << std::defaultfloat;
     for (const ExpectationResult& c : o.checks) {
       out << "      " << (c.pass ? "ok   " : "FAIL ") << DescribeBound(c.expectation) << "   value "

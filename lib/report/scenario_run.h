@@ -27,6 +27,9 @@ struct VariantOutcome {
 
 VariantOutcome RunVariant(const Scenario& s);
 
+// metrics.json's "status": "ok", "diverged", or "solver_failed" (Ipopt did not succeed).
+const char* RunStatusText(const RunResult& run);
+
 void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& outcome);
 void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes);

@@ -57,7 +57,8 @@ std::string DivergenceReason(const mjModel* m, const mjData* d);
 
 struct RunResult {
   Recording recording;
-  bool diverged = false;
+  bool diverged = false;      // stopped early: no complete, trustworthy motion
+  bool solver_failed = false; // ... because the optimiser failed (diverged is set too); status "solver_failed"
   double stop_time = 0;      // s, simulated time reached
   std::string reason;        // why the run stopped early
   std::vector<std::string> warnings;
