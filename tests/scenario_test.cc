@@ -147,5 +147,38 @@ TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {
   EXPECT_THROW(LoadScenarioFile((dir / "absent.yaml").string()), InputError);
 }
 
+TEST_F(ScenarioLoader, TextLoadsAsTheFileItPosesAsWithoutReadingIt) {
+  // a shipped scenario from memory: the same variants, name and hash as from its file
+  const std::string shipped = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
+  const ScenarioFile from_file = LoadScenarioFile(shipped);
+  const ScenarioFile from_text = LoadScenarioText(test::ReadText(shipped), shipped);
+  EXPECT_EQ(from_text.name, from_file.name);
+  EXPECT_EQ(from_text.hash, from_file.hash);
+  ASSERT_EQ(from_text.variants.size(), from_file.variants.size());
+  for (size_t i = 0; i < from_file.variants.size(); ++i) {
+    EXPECT_EQ(ResolvedScenarioYaml(from_text.variants[i]), ResolvedScenarioYaml(from_file.variants[i]));
+  }
+
+  // a path that does not exist: models resolve from its folder, and render.compare checks the
+  // variants of the text itself (it once read the file again)
+  const std::string absent = test::SourcePath("scenarios/no_such_file.yaml");
+  const ScenarioFile f = LoadScenarioText(
+      "model: ../models/double_pendulum.xml\nstiffness: {law: none}\nrender: {layout: compare}\n"
+      "variants: {a: {}, b: {}}\n",
+      absent);
+  EXPECT_EQ(f.name, "no_such_file");
+  EXPECT_EQ(f.variants[0].model, test::SourcePath("models/double_pendulum.xml"));
+  EXPECT_EQ(f.variants[0].render->compare, (std::vector<std::string>{"a", "b"}));
+
+  // the 1 MiB limit holds for text as for files
+  try {
+    LoadScenarioText("description: \"" + std::string(2 << 20, 'x') + "\"\n", absent);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(no_such_file\.yaml: the scenario file is 2097\d+ bytes; the limit is 1 MiB)")))
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace xstiff

@@ -18,16 +18,6 @@ int Side(const YamlReader& r, const YAML::Node& node, const std::string& path) {
   return static_cast<int>(v);
 }
 
-// The file's variant names, in file order. A variant's own node does not know its siblings, so
-// the compare layout's names are checked against the file itself (read again, it is small).
-std::vector<std::string> VariantNames(const YamlReader& r) {
-  std::vector<std::string> names;
-  const YAML::Node root = YAML::LoadFile(r.file());
-  if (!root["variants"] || !root["variants"].IsMap()) return {"default"};
-  for (const auto& item : root["variants"]) names.push_back(item.first.Scalar());
-  return names;
-}
-
 RenderFreeCamera ParseFreeCamera(const YamlReader& r, const YAML::Node& node, const std::string& label) {
   r.RejectUnknownKeys(node, "render.camera" + label, {"lookat", "distance", "azimuth", "elevation"});
   auto at = [&](const char* key) { return "render.camera." + std::string(key) + label; };
@@ -51,7 +41,7 @@ RenderFreeCamera ParseFreeCamera(const YamlReader& r, const YAML::Node& node, co
 const char* RenderLayoutName(RenderLayout layout) { return layout == RenderLayout::kCompare ? "compare" : "single"; }
 
 void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
-                        Scenario& s) {
+                        const std::vector<std::string>& variants, Scenario& s) {
   const YAML::Node node = doc["render"];
   if (!node) return;
   const std::string path = "render" + label;
@@ -102,7 +92,6 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
     r.Fail(node["compare"], at("compare"), "only meaningful with layout: compare");
   }
   if (spec.layout == RenderLayout::kCompare) {
-    const std::vector<std::string> variants = VariantNames(r);
     if (node["compare"]) {
       spec.compare = r.Strings(node["compare"], at("compare"));
       if (spec.compare.size() != 2 || spec.compare[0] == spec.compare[1]) {

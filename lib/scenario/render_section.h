@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 #include "scenario/yaml_reader.h"
@@ -17,9 +18,11 @@ namespace xstiff {
 constexpr int kMaxRenderSide = 8192;  // pixels; beyond this a size is a typo (and 200 MB a frame)
 
 // Fills s.render when `render:` is present in doc. Call after `record:` is parsed (the trace
-// site defaults to record.site). label: the " (variant x)" suffix of the key paths.
+// site defaults to record.site). label: the " (variant x)" suffix of the key paths. variants:
+// the file's variant names in file order ({"default"} without `variants:`), for `compare:`,
+// since a variant's own node does not know its siblings.
 void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
-                        Scenario& s);
+                        const std::vector<std::string>& variants, Scenario& s);
 
 // Writes the resolved `render` key into an open YAML map.
 void WriteRenderSection(YAML::Emitter& out, const RenderSpec& spec);

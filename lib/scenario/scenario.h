@@ -76,6 +76,11 @@ struct ScenarioFile {
 // file:line:column, the key path and what was expected.
 ScenarioFile LoadScenarioFile(const std::string& path);
 
+// The same from bytes already in memory, as if they were the file at `path`: errors name
+// `path`, the default name is its stem, and model paths resolve relative to its folder. The
+// file itself is never read (the fuzzer's entry point, fuzz/scenario_loader_fuzzer.cc).
+ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path);
+
 // The scenario with every default written out, as YAML (saved beside every run's output).
 std::string ResolvedScenarioYaml(const Scenario& s);
 

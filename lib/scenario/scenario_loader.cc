@@ -60,7 +60,8 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
 
 class ScenarioParser {
  public:
-  ScenarioParser(const YamlReader& r, std::string dir) : r_(r), dir_(std::move(dir)) {}
+  ScenarioParser(const YamlReader& r, std::string dir, std::vector<std::string> variant_names)
+      : r_(r), dir_(std::move(dir)), variant_names_(std::move(variant_names)) {}
 
   Scenario Parse(const YAML::Node& doc, Scenario s) {
     const std::string suffix = s.variant == "default" ? "" : " (variant " + s.variant + ")";
@@ -103,7 +104,7 @@ class ScenarioParser {
     if (doc["metrics"]) ParseMetrics(doc["metrics"], s);
     if (doc["optimal_control"]) ParseOptimalControl(r_, doc["optimal_control"], label_, m.get(), names, s);
     ParseVirtualCoupling(r_, doc, label_, m.get(), names, s);  // robot:, virtual:, interactions:
-    ParseRenderSection(r_, doc, label_, m.get(), s);  // render: (after record:, for the trace site)
+    ParseRenderSection(r_, doc, label_, m.get(), variant_names_, s);  // render: (after record:, for the trace site)
     if (doc["expect"]) ParseExpectations(doc["expect"], names, s);
     return s;
   }
@@ -246,20 +247,27 @@ class ScenarioParser {
 
   const YamlReader& r_;
   std::string dir_;
+  std::vector<std::string> variant_names_;  // the file's, in file order, for render.compare
   std::string label_;
 };
+
+// a hand-written scenario is a few kB; megabytes mean a wrong file, and would be copied into
+// every output's provenance
+constexpr std::uintmax_t kMaxBytes = 1 << 20;
+
+void RejectOversized(const std::string& path, std::uintmax_t size) {
+  if (size > kMaxBytes) {
+    throw InputError(path + ": the scenario file is " + std::to_string(size) + " bytes; the limit is 1 MiB");
+  }
+}
 
 std::string ReadFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
-  // a hand-written scenario is a few kB; megabytes mean a wrong file, and would be copied into
-  // every output's provenance
-  constexpr std::uintmax_t kMaxBytes = 1 << 20;
+  // checked before reading, so a huge file is never read into memory
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxBytes) {
-    throw InputError(path + ": the scenario file is " + std::to_string(size) + " bytes; the limit is 1 MiB");
-  }
+  if (!ec) RejectOversized(path, size);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the scenario file");
   std::ostringstream bytes;
@@ -289,8 +297,10 @@ const char* IntegratorName(Integrator integrator) {
   return "?";
 }
 
-ScenarioFile LoadScenarioFile(const std::string& path) {
-  const std::string bytes = ReadFile(path);
+ScenarioFile LoadScenarioFile(const std::string& path) { return LoadScenarioText(ReadFile(path), path); }
+
+ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path) {
+  RejectOversized(path, bytes.size());  // again here: text may not come from a file
   YamlReader r(path);
   YAML::Node root;
   try {
@@ -316,7 +326,13 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
     const std::string key = item.first.Scalar();
     if (key != "name" && key != "variants" && key != "report") base[key] = item.second;
   }
-  ScenarioParser parser(r, fs::path(path).parent_path().string());
+  // from the parsed root, never by reading `path` again: the bytes may not be that file's
+  std::vector<std::string> variant_names = {"default"};
+  if (root["variants"] && root["variants"].IsMap()) {
+    variant_names.clear();
+    for (const auto& item : root["variants"]) variant_names.push_back(item.first.Scalar());
+  }
+  ScenarioParser parser(r, fs::path(path).parent_path().string(), variant_names);
   Scenario defaults;
   defaults.name = file.name;
   defaults.source_file = path;
