@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 // file stem → the message the CLI must print (a regex, after "error: <file>")
 const std::map<std::string, std::string> kExpected = {
+    {"alias_cycle_in_variant", R"(:5:10: variants\.v: nested more than 64 levels deep where merged over the base; does an alias \(\*name\) refer to its own anchor\?)"},
     {"asymmetric_matrix", R"(:2:12: stiffness: stiffness matrix K is not symmetric)"},
     {"damping_negative", R"(:3:10: damping: expected damping >= 0)"},
     {"empty_file", R"(: the scenario file is empty)"},

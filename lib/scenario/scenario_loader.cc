@@ -42,15 +42,24 @@ std::vector<std::string> TopKeys() {
   return keys;
 }
 
+// Scenarios nest a few levels; yaml-cpp stops text nested 2000 deep, but an alias inside its
+// own anchor (`&a {x: *a}`) is a cycle, endlessly deep, and merging two would never end.
+constexpr int kMaxMergeDepth = 64;
+
 // Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
 // mapping whole: a different law has different keys. Nodes are shared, not cloned, so every
-// value keeps its line and column.
-YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
+// value keeps its line and column. path: the variant's, for the error.
+YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& over, const std::string& path,
+                 int depth = 0) {
   if (!base.IsMap() || !over.IsMap() || over["law"]) return over;
+  if (depth == kMaxMergeDepth) {
+    r.Fail(over, path, "nested more than " + std::to_string(kMaxMergeDepth) +
+                           " levels deep where merged over the base; does an alias (*name) refer to its own anchor?");
+  }
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& item : base) {
     const std::string key = item.first.Scalar();
-    out[key] = over[key] ? Merge(item.second, over[key]) : item.second;
+    out[key] = over[key] ? Merge(r, item.second, over[key], path, depth + 1) : item.second;
   }
   for (const auto& item : over) {
     if (!base[item.first.Scalar()]) out[item.first.Scalar()] = item.second;
@@ -353,7 +362,7 @@ ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path)
       r.Fail(item.first, "variants." + s.variant, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
     }
     if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + s.variant, kVariantKeys);
-    const YAML::Node merged = item.second.IsNull() ? base : Merge(base, item.second);
+    const YAML::Node merged = item.second.IsNull() ? base : Merge(r, base, item.second, "variants." + s.variant);
     file.variants.push_back(parser.Parse(merged, s));
   }
   if (root["report"]) file.report = ParseReportSection(r, root["report"], file.variants);
