@@ -11,7 +11,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(XSTIFF_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 if(XSTIFF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # no recovery: undefined behaviour fails the run instead of printing and going on
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
+
+# fuzz/: libFuzzer targets (docs/fuzzing.md). libFuzzer ships with clang only. Everything in
+# this build is instrumented for coverage and the sanitizers; only the fuzzer links libFuzzer.
+option(XSTIFF_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(XSTIFF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "XSTIFF_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
@@ -65,4 +78,10 @@ file(GLOB XSTIFF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cc)
 if(benchmark_FOUND AND XSTIFF_BENCH_SOURCES)
   add_executable(xstiff_bench ${XSTIFF_BENCH_SOURCES})
   target_link_libraries(xstiff_bench PRIVATE xstiff benchmark::benchmark)
+endif()
+
+if(XSTIFF_FUZZ)
+  add_executable(scenario_loader_fuzzer ${CMAKE_SOURCE_DIR}/fuzz/scenario_loader_fuzzer.cc)
+  target_link_libraries(scenario_loader_fuzzer PRIVATE xstiff)
+  target_link_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
