@@ -108,7 +108,7 @@ TEST(BadScenarios, GeneratedDeepNestingAndHugeFilesAreRejected) {
   const std::string head = "model: " + test::SourcePath("models/double_pendulum.xml") + "\nstiffness: {law: none}\n";
   const int depth = 100000;
   test::WriteText(dir / "deep.yaml", head + "duration: " + std::string(depth, '[') + std::string(depth, ']') + "\n");
-  ExpectRejected(dir / "deep.yaml", R"(:3:\d+: YAML syntax error)", dir / "out");
+  ExpectRejected(dir / "deep.yaml", R"(:3:\d+: YAML syntax error: nested too deeply for the YAML parser)", dir / "out");
   test::WriteText(dir / "huge.yaml", head + "description: \"" + std::string(10 << 20, 'x') + "\"\n");
   ExpectRejected(dir / "huge.yaml", R"(: the scenario file is 10485\d+ bytes; the limit is 1 MiB)", dir / "out");
 }

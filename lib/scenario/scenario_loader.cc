@@ -1,5 +1,6 @@
 // Parses a scenario file, merges each variant over the base, and validates the result against
 // the model: the one place where YAML becomes a Scenario.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -314,6 +315,10 @@ ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path)
   YAML::Node root;
   try {
     root = YAML::Load(bytes);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file"
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: nested too deeply for the YAML parser");
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
