@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 // file stem → the message the CLI must print (a regex, after "error: <file>")
 const std::map<std::string, std::string> kExpected = {
+    {"alias_cycle_in_variant", R"(:5:10: variants\.v: nested more than 64 levels deep where merged over the base; does an alias \(\*name\) refer to its own anchor\?)"},
     {"asymmetric_matrix", R"(:2:12: stiffness: stiffness matrix K is not symmetric)"},
     {"damping_negative", R"(:3:10: damping: expected damping >= 0)"},
     {"empty_file", R"(: the scenario file is empty)"},
@@ -113,7 +114,7 @@ TEST(BadScenarios, GeneratedDeepNestingAndHugeFilesAreRejected) {
   const std::string head = "model: " + test::SourcePath("models/double_pendulum.xml") + "\nstiffness: {law: none}\n";
   const int depth = 100000;
   test::WriteText(dir / "deep.yaml", head + "duration: " + std::string(depth, '[') + std::string(depth, ']') + "\n");
-  ExpectRejected(dir / "deep.yaml", R"(:3:\d+: YAML syntax error)", dir / "out");
+  ExpectRejected(dir / "deep.yaml", R"(:3:\d+: YAML syntax error: nested too deeply for the YAML parser)", dir / "out");
   test::WriteText(dir / "huge.yaml", head + "description: \"" + std::string(10 << 20, 'x') + "\"\n");
   ExpectRejected(dir / "huge.yaml", R"(: the scenario file is 10485\d+ bytes; the limit is 1 MiB)", dir / "out");
 }

@@ -1,5 +1,6 @@
 // Parses a scenario file, merges each variant over the base, and validates the result against
 // the model: the one place where YAML becomes a Scenario.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -44,15 +45,24 @@ std::vector<std::string> TopKeys() {
   return keys;
 }
 
+// Scenarios nest a few levels; yaml-cpp stops text nested 2000 deep, but an alias inside its
+// own anchor (`&a {x: *a}`) is a cycle, endlessly deep, and merging two would never end.
+constexpr int kMaxMergeDepth = 64;
+
 // Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
 // mapping whole: a different law has different keys. Nodes are shared, not cloned, so every
-// value keeps its line and column.
-YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
+// value keeps its line and column. path: the variant's, for the error.
+YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& over, const std::string& path,
+                 int depth = 0) {
   if (!base.IsMap() || !over.IsMap() || over["law"]) return over;
+  if (depth == kMaxMergeDepth) {
+    r.Fail(over, path, "nested more than " + std::to_string(kMaxMergeDepth) +
+                           " levels deep where merged over the base; does an alias (*name) refer to its own anchor?");
+  }
   YAML::Node out(YAML::NodeType::Map);
   for (const auto& item : base) {
     const std::string key = item.first.Scalar();
-    out[key] = over[key] ? Merge(item.second, over[key]) : item.second;
+    out[key] = over[key] ? Merge(r, item.second, over[key], path, depth + 1) : item.second;
   }
   for (const auto& item : over) {
     if (!base[item.first.Scalar()]) out[item.first.Scalar()] = item.second;
@@ -71,7 +81,8 @@ YAML::Node DocumentAt(const YamlReader& r, const YAML::Node& doc, const std::str
 
 class ScenarioParser {
  public:
-  ScenarioParser(const YamlReader& r, std::string dir) : r_(r), dir_(std::move(dir)) {}
+  ScenarioParser(const YamlReader& r, std::string dir, std::vector<std::string> variant_names)
+      : r_(r), dir_(std::move(dir)), variant_names_(std::move(variant_names)) {}
 
   Scenario Parse(const YAML::Node& doc, Scenario s) {
     const std::string suffix = s.variant == "default" ? "" : " (variant " + s.variant + ")";
@@ -114,7 +125,7 @@ class ScenarioParser {
     if (doc["metrics"]) ParseMetrics(doc["metrics"], s);
     if (doc["optimal_control"]) ParseOptimalControl(r_, doc["optimal_control"], label_, m.get(), names, s);
     ParseVirtualCoupling(r_, doc, label_, m.get(), names, s);  // robot:, virtual:, interactions:
-    ParseRenderSection(r_, doc, label_, m.get(), s);  // render: (after record:, for the trace site)
+    ParseRenderSection(r_, doc, label_, m.get(), variant_names_, s);  // render: (after record:, for the trace site)
     if (doc["divergence"]) ParseDivergence(doc["divergence"], s);  // after the run kind is known
     if (doc["expect"]) ParseExpectations(doc["expect"], names, s);
     return s;
@@ -270,20 +281,27 @@ class ScenarioParser {
 
   const YamlReader& r_;
   std::string dir_;
+  std::vector<std::string> variant_names_;  // the file's, in file order, for render.compare
   std::string label_;
 };
+
+// a hand-written scenario is a few kB; megabytes mean a wrong file, and would be copied into
+// every output's provenance
+constexpr std::uintmax_t kMaxBytes = 1 << 20;
+
+void RejectOversized(const std::string& path, std::uintmax_t size) {
+  if (size > kMaxBytes) {
+    throw InputError(path + ": the scenario file is " + std::to_string(size) + " bytes; the limit is 1 MiB");
+  }
+}
 
 std::string ReadFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
-  // a hand-written scenario is a few kB; megabytes mean a wrong file, and would be copied into
-  // every output's provenance
-  constexpr std::uintmax_t kMaxBytes = 1 << 20;
+  // checked before reading, so a huge file is never read into memory
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > kMaxBytes) {
-    throw InputError(path + ": the scenario file is " + std::to_string(size) + " bytes; the limit is 1 MiB");
-  }
+  if (!ec) RejectOversized(path, size);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the scenario file");
   std::ostringstream bytes;
@@ -313,12 +331,18 @@ const char* IntegratorName(Integrator integrator) {
   return "?";
 }
 
-ScenarioFile LoadScenarioFile(const std::string& path) {
-  const std::string bytes = ReadFile(path);
+ScenarioFile LoadScenarioFile(const std::string& path) { return LoadScenarioText(ReadFile(path), path); }
+
+ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path) {
+  RejectOversized(path, bytes.size());  // again here: text may not come from a file
   YamlReader r(path);
   YAML::Node root;
   try {
     root = YAML::Load(bytes);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file"
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: nested too deeply for the YAML parser");
   } catch (const YAML::Exception& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": YAML syntax error: " + e.msg);
@@ -340,7 +364,13 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
     const std::string key = item.first.Scalar();
     if (key != "name" && key != "variants" && key != "sweep" && key != "report") base[key] = item.second;
   }
-  ScenarioParser parser(r, fs::path(path).parent_path().string());
+  // from the parsed root, never by reading `path` again: the bytes may not be that file's
+  std::vector<std::string> variant_names = {"default"};
+  if (root["variants"] && root["variants"].IsMap()) {
+    variant_names.clear();
+    for (const auto& item : root["variants"]) variant_names.push_back(item.first.Scalar());
+  }
+  ScenarioParser parser(r, fs::path(path).parent_path().string(), variant_names);
   Scenario defaults;
   defaults.name = file.name;
   defaults.source_file = path;
@@ -360,7 +390,7 @@ ScenarioFile LoadScenarioFile(const std::string& path) {
         r.Fail(item.first, "variants." + name, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
       }
       if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + name, kVariantKeys);
-      documents.emplace_back(name, item.second.IsNull() ? base : Merge(base, item.second));
+      documents.emplace_back(name, item.second.IsNull() ? base : Merge(r, base, item.second, "variants." + name));
     }
   }
   for (const auto& [name, doc] : documents) file.base_variants.push_back(name);
