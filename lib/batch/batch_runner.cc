@@ -102,13 +102,17 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     return s.optimal_control && jobs > 1 && !options.worker_executable.empty();
   };
   // Longest first, so no worker starts a long solve while the others run dry: optimal-control
-  // runs (by multistart × N), then simulations by steps. Rows stay in run-list order.
+  // runs by multistart × N × joints³ (the finite-difference Hessian of each interval's block
+  // grows about cubically: measured 22 s for the 3-joint shoulder against 4 s for the double
+  // pendulum at the same multistart × N), then simulations by steps. Rows stay in run-list order.
   std::vector<size_t> order(runs.size());
   std::iota(order.begin(), order.end(), 0);
   auto cost = [&](size_t i) {
     const Scenario& s = files[runs[i].file].variants[runs[i].variant];
     const double steps = s.duration / s.timestep;
-    return s.optimal_control ? 1e12 + s.optimal_control->multistart * s.optimal_control->N : steps;
+    const double joints = static_cast<double>(s.initial.q.size());
+    return s.optimal_control ? 1e12 + s.optimal_control->multistart * s.optimal_control->N * joints * joints * joints
+                             : steps;
   };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
 
