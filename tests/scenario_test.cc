@@ -6,29 +6,15 @@
 
 #include "common/errors.h"
 #include "scenario/scenario.h"
+#include "scenario_fixture.h"
 #include "test_support.h"
 
 namespace xstiff {
 namespace {
 
-class ScenarioLoader : public ::testing::Test {
+class ScenarioLoader : public test::DoublePendulumScenario {
  protected:
-  std::filesystem::path dir = test::TempDir("loader");
-  // Writes a scenario beside a model reference and loads it.
-  ScenarioFile Load(const std::string& yaml) {
-    const auto path = dir / "s.yaml";
-    test::WriteText(path, "model: " + test::SourcePath("models/double_pendulum.xml") + "\n" + yaml);
-    return LoadScenarioFile(path.string());
-  }
-  // The InputError message of loading yaml ("" if it loads).
-  std::string Error(const std::string& yaml) {
-    try {
-      Load(yaml);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  ScenarioLoader() : DoublePendulumScenario("loader") {}
 };
 
 TEST_F(ScenarioLoader, VariantsMergeOverTheBaseAndALawReplacesTheWholeMapping) {

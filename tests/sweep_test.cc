@@ -9,6 +9,7 @@
 #include "common/errors.h"
 #include "report/sweep_table.h"
 #include "scenario/scenario.h"
+#include "scenario_fixture.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -21,22 +22,9 @@ namespace fs = std::filesystem;
   return ::testing::AssertionFailure() << "'" << text << "' does not match /" << pattern << "/";
 }
 
-class Sweep : public ::testing::Test {
+class Sweep : public test::DoublePendulumScenario {
  protected:
-  fs::path dir = test::TempDir("sweep");
-  ScenarioFile Load(const std::string& yaml) {
-    const auto path = dir / "s.yaml";
-    test::WriteText(path, "model: " + test::SourcePath("models/double_pendulum.xml") + "\n" + yaml);
-    return LoadScenarioFile(path.string());
-  }
-  std::string Error(const std::string& yaml) {
-    try {
-      Load(yaml);
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
+  Sweep() : DoublePendulumScenario("sweep") {}
 };
 
 constexpr const char* kCoupledUncoupled = R"(
