@@ -42,16 +42,54 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
-# lib/: the library, one folder per concern; every .cc in it belongs to it.
-file(GLOB_RECURSE XSTIFF_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cc)
-add_library(xstiff STATIC ${XSTIFF_LIB_SOURCES})
-target_include_directories(xstiff PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(xstiff PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
-                      nlohmann_json::nlohmann_json Threads::Threads
-                      PkgConfig::IPOPT PkgConfig::OSMESA PkgConfig::LIBPNG)
-target_link_libraries(xstiff PUBLIC ${CMAKE_DL_LIBS})
-target_compile_definitions(xstiff PUBLIC XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+# lib/: one static library per folder, in layers (docs/architecture.md). A folder links the
+# folders it builds on, which all sit in lower layers, and sees only their headers: each library
+# exports its folder alone, through build/layers/<folder>/<folder> -> lib/<folder>, so an include
+# of a folder that is not below it fails to compile. tests/layers_test.cc checks the table.
+function(xstiff_layer folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/${folder}/*.cc)
+  add_library(xstiff_${folder} STATIC ${sources})
+  set(root ${CMAKE_BINARY_DIR}/layers/${folder})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/lib/${folder} ${root}/${folder} SYMBOLIC)
+  target_include_directories(xstiff_${folder} PUBLIC ${root})
+  target_link_libraries(xstiff_${folder} PUBLIC ${ARGN})
+endfunction()
+
+# layer 0
+xstiff_layer(common mujoco::mujoco Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(xstiff_common PUBLIC XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            XSTIFF_VERSION="${PROJECT_VERSION}")
+# layer 1
+xstiff_layer(model xstiff_common)
+xstiff_layer(dynamics xstiff_common)
+xstiff_layer(record xstiff_common)
+# layer 2
+xstiff_layer(stiffness xstiff_model xstiff_dynamics)
+xstiff_layer(metrics xstiff_record)
+xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG)
+# layer 3
+xstiff_layer(analysis xstiff_common)
+xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
+# layer 4
+xstiff_layer(sim xstiff_scenario xstiff_record)
+xstiff_layer(robot xstiff_scenario)
+xstiff_layer(interaction xstiff_scenario)
+# layer 5
+xstiff_layer(virtual xstiff_sim xstiff_robot xstiff_interaction)
+xstiff_layer(ocp xstiff_sim PkgConfig::IPOPT)
+# layer 6
+xstiff_layer(run xstiff_sim xstiff_virtual xstiff_ocp)
+# layer 7
+xstiff_layer(output xstiff_run xstiff_render nlohmann_json::nlohmann_json)
+# layer 8
+xstiff_layer(report xstiff_output)
+# layer 9
+xstiff_layer(batch xstiff_report)
+
+# the whole library, for the CLI, the tests, the benchmarks and the fuzzer
+add_library(xstiff INTERFACE)
+target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis)
 
 # app/: the thin xstiff CLI.
 file(GLOB XSTIFF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)

@@ -5,13 +5,15 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "output/comparison.h"
 #include "batch/child_run.h"
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
+#include "signal_handlers.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
-#include "render/run_renders.h"
-#include "render/sweep_plots.h"
+#include "output/run_renders.h"
+#include "output/sweep_plots.h"
 
 namespace xstiff::cli {
 namespace {

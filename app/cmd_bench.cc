@@ -13,7 +13,7 @@
 #include "commands.h"
 #include "common/errors.h"
 #include "model/model.h"
-#include "report/scenario_run.h"
+#include "output/variant_outputs.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff::cli {

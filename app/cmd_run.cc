@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "output/comparison.h"
 #include "batch/child_run.h"
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
+#include "signal_handlers.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "common/errors.h"
@@ -28,7 +30,7 @@ std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& path
 
 BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions options) {
   options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
-  // SIGINT/SIGTERM stop the run in flight within a step (batch/interrupt.h); exit code 1
+  // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); exit code 1
   InstallInterruptHandlers();
   const BatchResult result = RunBatch(files, AllRuns(files), options);
   if (result.interrupted) {

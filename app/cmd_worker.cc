@@ -2,11 +2,12 @@
 // internal, started by `batch` (lib/batch/child_run.h): one run with the outputs and figures a
 // batch worker thread writes for it, into VARIANT_DIR. The status is in metrics.json; the exit
 // code is non-zero only when the run could not be done.
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
+#include "signal_handlers.h"
 #include "commands.h"
 #include "common/errors.h"
-#include "render/run_renders.h"
-#include "report/scenario_run.h"
+#include "output/run_renders.h"
+#include "output/variant_outputs.h"
 
 namespace xstiff::cli {
 

@@ -19,7 +19,7 @@
 #include "render/frame_renderer.h"
 #include "render/png_io.h"
 #include "render/png_queue.h"
-#include "render/run_renders.h"
+#include "output/run_renders.h"
 
 namespace xstiff {
 namespace {

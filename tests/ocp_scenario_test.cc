@@ -4,6 +4,8 @@
 
 #include <regex>
 
+#include "metrics/metric_names.h"
+#include "run/run_kinds.h"
 #include "ocp/throw_metrics.h"
 #include "ocp_support.h"
 #include "scenario/scenario.h"
@@ -39,12 +41,12 @@ std::string LoadError(const std::string& name, const std::string& yaml) {
 TEST(OcpScenario, SectionParsesWithDefaultsAndSetsTheDuration) {
   const ScenarioFile f = Load("parse", Yaml("  T: 0.5\n  theta_dot_max: 3\n  hessian: lbfgs\n  multistart: 2\n"));
   const Scenario& s = f.variants.at(0);
-  ASSERT_TRUE(s.optimal_control.has_value());
-  EXPECT_EQ(s.optimal_control->T, 0.5);
-  EXPECT_EQ(s.optimal_control->theta_dot_max, 3);
-  EXPECT_EQ(s.optimal_control->hessian, "lbfgs");
-  EXPECT_EQ(s.optimal_control->multistart, 2);
-  EXPECT_EQ(s.optimal_control->N, 100);
+  ASSERT_TRUE(s.optimal_control() != nullptr);
+  EXPECT_EQ(s.optimal_control()->T, 0.5);
+  EXPECT_EQ(s.optimal_control()->theta_dot_max, 3);
+  EXPECT_EQ(s.optimal_control()->hessian, "lbfgs");
+  EXPECT_EQ(s.optimal_control()->multistart, 2);
+  EXPECT_EQ(s.optimal_control()->N, 100);
   EXPECT_EQ(s.duration, 0.5);  // the replay over [0, T] is the run
   const std::string resolved = ResolvedScenarioYaml(s);
   EXPECT_NE(resolved.find("optimal_control:"), std::string::npos);
@@ -54,9 +56,9 @@ TEST(OcpScenario, SectionParsesWithDefaultsAndSetsTheDuration) {
 TEST(OcpScenario, VariantsMergeTheSectionKeyByKey) {
   const ScenarioFile f = Load("merge", Yaml("  T: 0.5\n  N: 40\n") +
                                            "variants:\n  a: {}\n  b: {optimal_control: {T: 0.75}}\n");
-  EXPECT_EQ(f.variants.at(0).optimal_control->T, 0.5);
-  EXPECT_EQ(f.variants.at(1).optimal_control->T, 0.75);
-  EXPECT_EQ(f.variants.at(1).optimal_control->N, 40);
+  EXPECT_EQ(f.variants.at(0).optimal_control()->T, 0.5);
+  EXPECT_EQ(f.variants.at(1).optimal_control()->T, 0.75);
+  EXPECT_EQ(f.variants.at(1).optimal_control()->N, 40);
 }
 
 TEST(OcpScenario, BadSectionsFailWithFileLineColumn) {

@@ -21,7 +21,7 @@
 #include "model/model.h"
 #include "render/frame_renderer.h"
 #include "render/image.h"
-#include "render/run_renders.h"
+#include "output/run_renders.h"
 #include "render/state_trajectory.h"
 #include "test_support.h"
 

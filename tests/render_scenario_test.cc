@@ -6,11 +6,12 @@
 #include <map>
 #include <regex>
 
+#include "model/model.h"
 #include "batch/batch_runner.h"
 #include "common/errors.h"
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
-#include "render/run_renders.h"
+#include "output/run_renders.h"
 #include "render/video.h"
 #include "scenario/scenario.h"
 #include "test_support.h"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "run/run_kinds.h"
 #include "analysis/modes.h"
 #include "dynamics/rigid_body.h"
 #include "metrics/single_frequency.h"

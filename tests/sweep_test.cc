@@ -7,7 +7,7 @@
 #include <regex>
 
 #include "common/errors.h"
-#include "report/sweep_table.h"
+#include "output/sweep_table.h"
 #include "scenario/scenario.h"
 #include "scenario_fixture.h"
 #include "test_support.h"

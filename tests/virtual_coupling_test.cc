@@ -7,7 +7,7 @@
 #include "common/errors.h"
 #include "metrics/ellipse_fit.h"
 #include "metrics/single_frequency.h"
-#include "report/scenario_run.h"
+#include "output/variant_outputs.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
 

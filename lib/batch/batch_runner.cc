@@ -12,11 +12,13 @@
 #include <thread>
 
 #include "batch/child_run.h"
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "batch/progress.h"
+#include "output/comparison.h"
+#include "run/run_kinds.h"
 #include "record/atomic_file.h"
-#include "render/run_renders.h"
-#include "render/sweep_plots.h"
+#include "output/run_renders.h"
+#include "output/sweep_plots.h"
 
 namespace xstiff {
 namespace {
@@ -26,62 +28,15 @@ namespace fs = std::filesystem;
 std::string VariantDir(const std::string& out, const Scenario& s) { return (fs::path(out) / s.name / s.variant).string(); }
 
 BatchRow RowFor(const VariantOutcome& o, double wall) {
-  BatchRow row{o.scenario.name, o.scenario.variant, RunStatus::kPassed, wall, ""};
-  if (o.run.solver_failed) {
-    row.status = RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up (its status is in the reason)
-    row.detail = o.run.reason;
-  } else if (o.run.diverged) {
-    row.status = RunStatus::kDiverged;
-    row.detail = "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
-  } else if (!o.passed()) {
-    row.status = RunStatus::kFailed;
-    for (const ExpectationResult& c : o.checks) {
-      if (!c.pass) row.detail += (row.detail.empty() ? "" : "; ") + DescribeBound(c.expectation);
-    }
-  }
-  return row;
+  return {o.scenario.name, o.scenario.variant, StatusOf(o), wall, StatusDetail(o)};
 }
 
 }  // namespace
-
-const char* RunStatusName(RunStatus status) {
-  switch (status) {
-    case RunStatus::kPassed: return "passed";
-    case RunStatus::kFailed: return "failed";
-    case RunStatus::kDiverged: return "diverged";
-    case RunStatus::kSolverFailed: return "solver_failed";
-    case RunStatus::kError: return "error";
-    case RunStatus::kSkipped: return "skipped";
-    case RunStatus::kNotRun: return "not run";
-  }
-  return "?";
-}
 
 int BatchResult::Failed() const {
   return static_cast<int>(std::count_if(rows.begin(), rows.end(), [](const BatchRow& r) {
     return r.status != RunStatus::kPassed && r.status != RunStatus::kSkipped;
   }));
-}
-
-std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
-
-std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir, const Scenario& s) {
-  std::ifstream in(fs::path(variant_dir) / "metrics.json");
-  if (!in) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s)) return std::nullopt;
-  if (!fs::exists(fs::path(variant_dir) / j.value("timeseries", "timeseries.csv"))) return std::nullopt;
-  VariantOutcome o;
-  o.scenario = s;
-  o.run.solver_failed = j.value("status", "") == "solver_failed";
-  o.run.diverged = o.run.solver_failed || j.value("status", "") == "diverged";
-  o.run.reason = j.value("reason", "");
-  o.run.stop_time = j.value("stop_time", 0.0);
-  for (const auto& [name, value] : j["metrics"].items()) {
-    o.metrics[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
-  }
-  o.checks = EvaluateExpectations(s.expect, o.metrics);
-  return o;
 }
 
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
@@ -99,20 +54,15 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
 
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   auto in_child = [&](const Scenario& s) {
-    return s.optimal_control && jobs > 1 && !options.worker_executable.empty();
+    return KindOf(s).child_process && jobs > 1 && !options.worker_executable.empty();
   };
-  // Longest first, so no worker starts a long solve while the others run dry: optimal-control
-  // runs by multistart × N × joints³ (the finite-difference Hessian of each interval's block
-  // grows about cubically: measured 22 s for the 3-joint shoulder against 4 s for the double
-  // pendulum at the same multistart × N), then simulations by steps. Rows stay in run-list order.
+  // longest first (RunKind::cost), so no worker starts a long solve while the others run dry;
+  // rows stay in run-list order
   std::vector<size_t> order(runs.size());
   std::iota(order.begin(), order.end(), 0);
   auto cost = [&](size_t i) {
     const Scenario& s = files[runs[i].file].variants[runs[i].variant];
-    const double steps = s.duration / s.timestep;
-    const double joints = static_cast<double>(s.initial.q.size());
-    return s.optimal_control ? 1e12 + s.optimal_control->multistart * s.optimal_control->N * joints * joints * joints
-                             : steps;
+    return KindOf(s).cost(s);
   };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
 

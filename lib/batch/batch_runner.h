@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "batch/run_list.h"
-#include "report/scenario_run.h"
+#include "output/variant_outputs.h"
 
 namespace xstiff {
 
@@ -26,9 +26,6 @@ struct BatchOptions {
   std::string worker_executable;
 };
 
-enum class RunStatus { kPassed, kFailed, kDiverged, kSolverFailed, kError, kSkipped, kNotRun };
-const char* RunStatusName(RunStatus status);
-
 struct BatchRow {
   std::string scenario, variant;
   RunStatus status = RunStatus::kNotRun;
@@ -45,13 +42,6 @@ struct BatchResult {
 };
 
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options);
-
-// Identifies a run's resolved scenario: written into metrics.json, compared by --resume.
-std::string ResolvedHash(const Scenario& s);
-
-// The outcome recorded in DIR/<scenario>/<variant>/metrics.json if it is complete and was made
-// from the same resolved scenario (recording not loaded); nullopt otherwise.
-std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir, const Scenario& s);
 
 // DIR/summary.json and summary.md: one row per run with status, wall time, detail.
 void WriteBatchSummary(const std::string& out_dir, const BatchResult& result);

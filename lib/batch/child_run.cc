@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "batch/batch_runner.h"
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 
 namespace xstiff {

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "render/run_renders.h"
-#include "report/scenario_run.h"
+#include "output/run_renders.h"
+#include "output/variant_outputs.h"
 
 namespace xstiff {
 

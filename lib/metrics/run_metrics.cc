@@ -8,17 +8,6 @@
 
 namespace xstiff {
 
-std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
-  std::vector<std::string> names;
-  for (const std::string& j : joints) names.push_back("fit:" + j);
-  for (const std::string& j : joints) names.push_back("omega:" + j);
-  for (const char* name : {"fit_min", "freq_spread", "directedness_q", "directedness_ee", "orbit_closure",
-                           "energy_drift"}) {
-    names.push_back(name);
-  }
-  return names;
-}
-
 MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
   MetricValues values;
   if (full.rows() < 2) return values;

@@ -19,7 +19,4 @@ using MetricValues = std::map<std::string, double>;
 
 MetricValues ComputeMetrics(const Recording& rec, const MetricInputs& in);
 
-// Every metric name a run of a model with these joints reports (for validating expectations).
-std::vector<std::string> MetricNames(const std::vector<std::string>& joints);
-
 }  // namespace xstiff

@@ -5,11 +5,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 #include "ocp/throw_energies.h"
 #include "ocp/trajectory_rollout.h"
 #include "scenario/scenario_model.h"
+#include "sim/recording_row.h"
 #include "sim/simulation.h"
 #include "stiffness/passive_dispatch.h"
 #include "stiffness/spring_force.h"
@@ -110,7 +111,6 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
   out.warnings = built.warnings;
   ElasticJointData ocp_data = MakeElasticJointData(ocp_model);
   std::vector<double> row(out.recording.columns().size());
-  std::vector<mjtNum> Mqd(m->nv);
   Eigen::VectorXd theta(n), q(n);
 
   auto sample = [&] {
@@ -123,25 +123,13 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
       theta[i] = d->act[act_adr[i]];
       q[i] = d->qpos[joints[i].qpos_adr];
     }
-    mj_mulM(m, d, Mqd.data(), d->qvel);
-    const double kinetic = 0.5 * mju_dot(Mqd.data(), d->qvel, m->nv);
-    double gravity = 0;
-    for (int b = 1; b < m->nbody; ++b) gravity -= m->body_mass[b] * mju_dot3(m->opt.gravity, d->xipos + 3 * b);
-    const double spring_energy = spring->Energy(m, d);
+    const RunEnergies energies = ComputeRunEnergies(m, d, spring->Energy(m, d));
     mjtNum vel[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, site, vel, 0);
     const Eigen::VectorXd x_ocp = StateAt(ocp_model, ocp_data, traj, d->time);
     const Eigen::VectorXd u = ControlAt(traj, d->time);
 
-    size_t c = 0;
-    row[c++] = d->time;
-    for (const ScalarJoint& j : joints) row[c++] = d->qpos[j.qpos_adr];
-    for (const ScalarJoint& j : joints) row[c++] = d->qvel[j.dof_adr];
-    for (int k = 0; k < 3; ++k) row[c++] = d->site_xpos[3 * site + k];
-    row[c++] = kinetic;
-    row[c++] = spring_energy;
-    row[c++] = gravity;
-    row[c++] = kinetic + spring_energy + gravity;
+    size_t c = FillRecordingRow(d, joints, site, energies, row.data());
     for (int i = 0; i < n; ++i) row[c++] = theta[i];
     for (int i = 0; i < n; ++i) row[c++] = u[i];
     row[c++] = mju_norm3(vel + 3);

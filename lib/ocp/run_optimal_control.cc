@@ -15,8 +15,8 @@
 namespace xstiff {
 
 ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::MatrixXd& K) {
-  if (!s.optimal_control) throw InputError(s.name + "/" + s.variant + ": the scenario has no optimal_control section");
-  const OptimalControlSpec& spec = *s.optimal_control;
+  if (!s.optimal_control()) throw InputError(s.name + "/" + s.variant + ": the scenario has no optimal_control section");
+  const OptimalControlSpec& spec = *s.optimal_control();
   auto vec = [](const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()).eval(); };
   ThrowProblem p;
   p.model = m;

@@ -11,7 +11,7 @@
 
 #include "ocp/throw_problem.h"
 #include "scenario/scenario.h"
-#include "sim/simulation.h"
+#include "record/run_result.h"
 
 namespace xstiff {
 

@@ -10,7 +10,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 #include "ocp/throw_nlp.h"
 #include "ocp/trajectory_rollout.h"

@@ -29,8 +29,6 @@
 
 namespace xstiff {
 
-std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints);
-
 std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& problem, const ThrowResult& result,
                                                   const ElasticJointModel& model, const ReplayOutcome& replay,
                                                   const std::vector<std::string>& joints);

@@ -1,7 +1,7 @@
 // Forwarding of Ipopt's TNLP calls to ThrowTranscription, with the sizes checked.
 #include "ocp/throw_nlp.h"
 
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 
 namespace xstiff {

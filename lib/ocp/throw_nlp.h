@@ -45,7 +45,7 @@ class ThrowNlp : public Ipopt::TNLP {
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
-  // false once SIGINT/SIGTERM arrived (batch/interrupt.h): Ipopt stops with User_Requested_Stop
+  // false once SIGINT/SIGTERM arrived (common/cancellation.h): Ipopt stops with User_Requested_Stop
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
                              Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,

@@ -6,7 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 #include "render/png_queue.h"
 

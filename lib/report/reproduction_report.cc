@@ -11,8 +11,8 @@
 
 #include "record/atomic_file.h"
 #include "report/claims.h"
-#include "report/provenance.h"
-#include "report/sweep_table.h"
+#include "output/provenance.h"
+#include "output/sweep_table.h"
 
 namespace xstiff {
 namespace {

@@ -56,9 +56,4 @@ class JointVelocityInterface {
   long saturations_ = 0;
 };
 
-// The model's <custom><numeric name=...> of length nv, or the given values (one or nv);
-// InputError naming the key if neither exists.
-Eigen::VectorXd PerJointValues(const mjModel* m, const std::vector<double>& given, const char* numeric,
-                               const char* key);
-
 }  // namespace xstiff

@@ -126,8 +126,8 @@ void Numbers(YAML::Emitter& out, const std::vector<double>& values) {
 
 void ParseOptimalControl(const YamlReader& r, const YAML::Node& node, const std::string& label,
                          const mjModel* m, const std::vector<std::string>& joints, Scenario& s) {
-  s.optimal_control = SectionParser(r, label, m, joints).Parse(node, s);
-  s.duration = s.optimal_control->T;
+  s.kind = SectionParser(r, label, m, joints).Parse(node, s);
+  s.duration = s.optimal_control()->T;
 }
 
 void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "scenario/optimal_control_spec.h"
@@ -44,6 +45,12 @@ struct DivergenceSpec {
   double energy_growth = 10;
 };
 
+// The closed set of run kinds. A scenario is a free simulation unless it has an
+// `optimal_control:` section (a throw solved with Ipopt and replayed in MuJoCo, lib/ocp) or a
+// `virtual:` section (the Panda running the virtual system of Eq. (6)-(7), lib/virtual).
+struct FreeSimulationSpec {};  // the model stepping under its stiffness law (lib/sim)
+using RunKindSpec = std::variant<FreeSimulationSpec, OptimalControlSpec, VirtualCouplingSpec>;
+
 struct Expectation {
   std::string metric;          // a name from docs/metrics.md
   std::optional<double> min;   // inclusive
@@ -74,9 +81,12 @@ struct Scenario {
   MetricsSpec metrics;
   DivergenceSpec divergence;
   std::vector<Expectation> expect;
-  std::optional<OptimalControlSpec> optimal_control;  // a throw to solve and replay (lib/ocp)
-  std::optional<VirtualCouplingSpec> virtual_coupling;  // robot:, virtual:, interactions: (lib/virtual)
+  RunKindSpec kind;  // which run this is (lib/run/run_kinds.h runs it); one section at most
   std::optional<RenderSpec> render;  // render: frames for --render (lib/render); none = defaults
+
+  // the kind's section, or nullptr for another kind
+  const OptimalControlSpec* optimal_control() const { return std::get_if<OptimalControlSpec>(&kind); }
+  const VirtualCouplingSpec* virtual_coupling() const { return std::get_if<VirtualCouplingSpec>(&kind); }
 };
 
 struct ScenarioFile {

@@ -11,8 +11,7 @@
 #include <sstream>
 
 #include "common/errors.h"
-#include "metrics/run_metrics.h"
-#include "ocp/throw_metrics.h"
+#include "metrics/metric_names.h"
 #include "scenario/scenario.h"
 #include "scenario/optimal_control_section.h"
 #include "scenario/virtual_coupling_section.h"
@@ -24,7 +23,6 @@
 #include "stiffness/law_registry.h"
 #include "stiffness/model_custom_stiffness.h"
 #include "stiffness/stiffness_builder.h"
-#include "virtual/virtual_metrics.h"
 
 namespace xstiff {
 namespace {
@@ -123,6 +121,11 @@ class ScenarioParser {
     ParseRecord(doc["record"], m.get(), s);
     ParseStiffness(doc["stiffness"], m.get(), names, s);
     if (doc["metrics"]) ParseMetrics(doc["metrics"], s);
+    if (doc["optimal_control"] && doc["virtual"]) {
+      r_.Fail(doc["virtual"], Path("virtual"),
+              "a scenario runs one kind of run: optimal_control (a throw) or virtual (the coupled robot), not both; "
+              "put them in separate scenario files");
+    }
     if (doc["optimal_control"]) ParseOptimalControl(r_, doc["optimal_control"], label_, m.get(), names, s);
     ParseVirtualCoupling(r_, doc, label_, m.get(), names, s);  // robot:, virtual:, interactions:
     ParseRenderSection(r_, doc, label_, m.get(), variant_names_, s);  // render: (after record:, for the trace site)
@@ -245,7 +248,7 @@ class ScenarioParser {
   }
 
   void ParseDivergence(const YAML::Node& node, Scenario& s) {
-    if (s.optimal_control || s.virtual_coupling) {
+    if (!std::holds_alternative<FreeSimulationSpec>(s.kind)) {
       r_.Fail(node, Path("divergence"),
               "only for free simulations: optimal_control and robot runs are driven by motors that add energy, "
               "so only a non-finite state, MuJoCo's bad-qacc warning (and the robot's limits) stop them");
@@ -259,8 +262,8 @@ class ScenarioParser {
   void ParseExpectations(const YAML::Node& node, const std::vector<std::string>& joints, Scenario& s) {
     r_.RequireMap(node, Path("expect"));
     std::vector<std::string> known = MetricNames(joints);
-    if (s.optimal_control) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
-    if (s.virtual_coupling) for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
+    if (s.optimal_control()) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
+    if (s.virtual_coupling()) for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
     for (const auto& item : node) {
       const std::string metric = r_.String(item.first, Path("expect"));
       const std::string path = Path("expect." + metric);

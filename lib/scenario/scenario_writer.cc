@@ -76,7 +76,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   out << YAML::Key << "skip" << YAML::Value << s.metrics.skip;
   out << YAML::EndMap;
 
-  if (!s.optimal_control && !s.virtual_coupling) {  // the loader allows it for free simulations only
+  if (std::holds_alternative<FreeSimulationSpec>(s.kind)) {  // the loader allows it for free simulations only
     out << YAML::Key << "divergence" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "energy_growth" << YAML::Value << s.divergence.energy_growth;
     out << YAML::EndMap;
@@ -90,11 +90,11 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
-  if (s.optimal_control) {
+  if (s.optimal_control()) {
     out << YAML::Key << "optimal_control" << YAML::Value;
-    WriteOptimalControl(out, *s.optimal_control);
+    WriteOptimalControl(out, *s.optimal_control());
   }
-  if (s.virtual_coupling) WriteVirtualCoupling(out, *s.virtual_coupling);
+  if (s.virtual_coupling()) WriteVirtualCoupling(out, *s.virtual_coupling());
   if (s.render) WriteRenderSection(out, *s.render);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "common/errors.h"
-#include "robot/velocity_interface.h"
+#include "model/model_numerics.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff {
@@ -126,7 +126,7 @@ void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std:
   ParseRobot(r, doc["robot"], label, m, s, vc.robot);
   ParseVirtual(r, node, label, s, vc.virtual_system);
   if (doc["interactions"]) ParseInteractions(r, doc["interactions"], label, m, names, s.stiffness.joints, vc.interactions);
-  s.virtual_coupling = vc;
+  s.kind = vc;
 }
 
 void WriteVirtualCoupling(YAML::Emitter& out, const VirtualCouplingSpec& vc) {

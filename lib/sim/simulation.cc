@@ -5,11 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "batch/interrupt.h"
-
 #include "common/errors.h"
-#include "ocp/run_optimal_control.h"
-#include "virtual/virtual_coupling_run.h"
 #include "stiffness/bias_cancellation.h"
 #include "stiffness/stiffness_builder.h"
 #include "scenario/scenario_model.h"
@@ -50,17 +46,7 @@ void Simulation::UpdatePositionStage() {
 }
 
 Simulation::Energies Simulation::ComputeEnergies() {
-  // computed here rather than by mj_energyPos/Vel, which MuJoCo 2.2.2 leaves at zero unless
-  // the energy flag makes every step pay for them
-  const mjModel* m = m_.get();
-  mjData* d = d_.get();
-  Energies e;
-  std::vector<mjtNum> Mqd(m->nv);
-  mj_mulM(m, d, Mqd.data(), d->qvel);
-  e.kinetic = 0.5 * mju_dot(Mqd.data(), d->qvel, m->nv);
-  for (int b = 1; b < m->nbody; ++b) e.gravity -= m->body_mass[b] * mju_dot3(m->opt.gravity, d->xipos + 3 * b);
-  e.spring = spring_->Energy(m, d);
-  return e;
+  return ComputeRunEnergies(m_.get(), d_.get(), spring_->Energy(m_.get(), d_.get()));
 }
 
 std::string DivergenceReason(const mjModel* m, const mjData* d) {
@@ -92,83 +78,5 @@ std::string EnergyGrowthReason(double e_total, double e0_total, double scale, do
 }
 
 std::string Simulation::DivergenceReason() const { return xstiff::DivergenceReason(m_.get(), d_.get()); }
-
-std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints) {
-  std::vector<std::string> columns = {"time"};
-  for (const ScalarJoint& j : joints) columns.push_back("q:" + j.name);
-  for (const ScalarJoint& j : joints) columns.push_back("qd:" + j.name);
-  for (const char* c : {"ee:x", "ee:y", "ee:z", "E:kin", "E:spring", "E:gravity", "E:total"}) columns.push_back(c);
-  return columns;
-}
-
-namespace {
-
-Simulation::Energies Sample(Simulation& sim, int site, std::vector<double>& row) {
-  const mjModel* m = sim.model();
-  mjData* d = sim.data();
-  sim.UpdatePositionStage();
-  const Simulation::Energies e = sim.ComputeEnergies();
-  size_t c = 0;
-  row[c++] = d->time;
-  for (const ScalarJoint& j : sim.joints()) row[c++] = d->qpos[j.qpos_adr];
-  for (const ScalarJoint& j : sim.joints()) row[c++] = d->qvel[j.dof_adr];
-  for (int k = 0; k < 3; ++k) row[c++] = d->site_xpos[3 * site + k];
-  row[c++] = e.kinetic;
-  row[c++] = e.spring;
-  row[c++] = e.gravity;
-  row[c++] = e.kinetic + e.spring + e.gravity;
-  (void)m;
-  return e;
-}
-
-double Total(const Simulation::Energies& e) { return e.kinetic + e.spring + e.gravity; }
-
-}  // namespace
-
-RunResult RunScenario(const Scenario& s) {
-  if (s.optimal_control) return RunOptimalControl(s);
-  if (s.virtual_coupling) return RunVirtualCoupling(s);
-  Simulation sim(s);
-  const int site = RequireSite(sim.model(), s.record.site);
-  RunResult result;
-  result.recording = Recording(RecordingColumns(sim.joints()));
-  result.warnings = sim.warnings();
-
-  const long steps = std::lround(s.duration / s.timestep);
-  const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * s.timestep)));
-  result.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
-  std::vector<double> row(result.recording.columns().size());
-
-  const Simulation::Energies e0 = Sample(sim, site, row);
-  result.recording.Append(row.data());
-  // energy growth is checked on the samples (their energies are computed anyway); the sample
-  // that shows the blow-up is kept as the last row
-  const double scale = EnergyScale(sim.model(), e0);
-  for (long step = 1; step <= steps; ++step) {
-    sim.Step();
-    ThrowIfInterrupted(sim.time());
-    std::string reason = sim.DivergenceReason();
-    if (reason.empty() && step % steps_per_sample == 0) {
-      const Simulation::Energies e = Sample(sim, site, row);
-      result.recording.Append(row.data());
-      reason = EnergyGrowthReason(Total(e), Total(e0), scale, s.divergence.energy_growth);
-    }
-    if (!reason.empty()) {
-      result.diverged = true;
-      result.reason = reason;
-      result.stop_time = step * s.timestep;  // not sim.time(): a bad qacc made MuJoCo reset it
-      break;
-    }
-  }
-  if (!result.diverged) result.stop_time = sim.time();
-  for (int w = 0; w < mjNWARNING; ++w) {
-    const int count = sim.data()->warning[w].number;
-    if (count > 0) {
-      result.warnings.push_back("MuJoCo warning type " + std::to_string(w) + " raised " + std::to_string(count) +
-                                " times (last info " + std::to_string(sim.data()->warning[w].lastinfo) + ")");
-    }
-  }
-  return result;
-}
 
 }  // namespace xstiff

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <sstream>
 
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
 #include "interaction/interaction.h"
 #include "robot/velocity_interface.h"
 #include "scenario/scenario_model.h"
+#include "sim/recording_row.h"
 #include "sim/simulation.h"
 #include "stiffness/stiffness_builder.h"
 #include "virtual/torque_estimate.h"
@@ -49,8 +50,8 @@ Eigen::Vector3d MobilityDirection(const mjModel* m, const mjData* d, int site, c
 }  // namespace
 
 RunResult RunVirtualCoupling(const Scenario& s) {
-  XSTIFF_CHECK(s.virtual_coupling.has_value());
-  const VirtualCouplingSpec& vc = *s.virtual_coupling;
+  XSTIFF_CHECK(s.virtual_coupling() != nullptr);
+  const VirtualCouplingSpec& vc = *s.virtual_coupling();
   ModelPtr model = PrepareModel(s);
   mjModel* m = model.get();
   DataPtr data = MakeData(m);
@@ -100,7 +101,7 @@ RunResult RunVirtualCoupling(const Scenario& s) {
   human.force.setZero();
   Eigen::VectorXd tau_meas = Eigen::VectorXd::Zero(nv), tau_a(n), qd_des = Eigen::VectorXd::Zero(nv), tau_ctrl(nv);
   Eigen::MatrixXd M_full(nv, nv), M_a(n, n);
-  std::vector<mjtNum> M_rowmajor(nv * nv), Mqd(nv);
+  std::vector<mjtNum> M_rowmajor(nv * nv);
   InteractionContext context{m, d, &q_equilibrium};
 
   for (long k = 0; k <= steps; ++k) {
@@ -150,20 +151,8 @@ RunResult RunVirtualCoupling(const Scenario& s) {
     }
 
     if (k % steps_per_sample == 0) {
-      size_t c = 0;
-      row[c++] = d->time;
-      for (const ScalarJoint& j : joints) row[c++] = d->qpos[j.qpos_adr];
-      for (const ScalarJoint& j : joints) row[c++] = d->qvel[j.dof_adr];
-      for (int a = 0; a < 3; ++a) row[c++] = d->site_xpos[3 * site + a];
-      mj_mulM(m, d, Mqd.data(), d->qvel);
-      const double kinetic = 0.5 * mju_dot(Mqd.data(), d->qvel, nv);
-      double gravity = 0;
-      for (int b = 1; b < m->nbody; ++b) gravity -= m->body_mass[b] * mju_dot3(m->opt.gravity, d->xipos + 3 * b);
-      const double spring = virtual_system.SpringEnergy();
-      row[c++] = kinetic;
-      row[c++] = spring;
-      row[c++] = gravity;
-      row[c++] = kinetic + spring + gravity;
+      const RunEnergies energies = ComputeRunEnergies(m, d, virtual_system.SpringEnergy());
+      size_t c = FillRecordingRow(d, joints, site, energies, row.data());
       for (int i = 0; i < n; ++i) row[c++] = virtual_system.q_hat()[i];
       for (int i = 0; i < n; ++i) row[c++] = virtual_system.qd_hat()[i];
       for (int i = 0; i < nv; ++i) row[c++] = qd_des[i];

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "scenario/scenario.h"
-#include "sim/simulation.h"
+#include "record/run_result.h"
 
 namespace xstiff {
 

@@ -34,16 +34,6 @@ double DistalShare(const Recording& rec, const VirtualRunFacts& f, Eigen::Index 
 
 }  // namespace
 
-std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {
-  std::vector<std::string> names = {"ee_straightness", "ee_planarity", "ee_align_push", "ee_align_mobility",
-                                    "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",
-                                    "ellipse_repeatability", "distal_share_before", "distal_share_after",
-                                    "track_err_rms", "track_err_max", "track_err_rel", "limit_violations",
-                                    "torque_saturations", "aborted", "free_from"};
-  for (const std::string& j : active) names.push_back("closure:" + j);
-  return names;
-}
-
 std::map<std::string, double> VirtualCouplingMetrics(const Recording& rec, const VirtualRunFacts& f) {
   std::map<std::string, double> out;
   out["limit_violations"] = static_cast<double>(f.limit_violations);

@@ -40,7 +40,4 @@ struct VirtualRunFacts {
 
 std::map<std::string, double> VirtualCouplingMetrics(const Recording& rec, const VirtualRunFacts& facts);
 
-// Every name VirtualCouplingMetrics can report (for validating expectations).
-std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active);
-
 }  // namespace xstiff

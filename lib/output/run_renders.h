@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "report/scenario_run.h"
+#include "output/variant_outputs.h"
 #include "render/state_trajectory.h"
 #include "scenario/scenario.h"
 

@@ -1,4 +1,4 @@
-#include "render/run_renders.h"
+#include "output/run_renders.h"
 
 #include <algorithm>
 #include <atomic>

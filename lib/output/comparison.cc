@@ -1,42 +1,22 @@
-#include "report/scenario_run.h"
+#include "output/comparison.h"
 
-#include <chrono>
+#include <mujoco/mujoco.h>
+
 #include <filesystem>
 #include <iomanip>
 #include <set>
 #include <sstream>
 
+#include "output/outcome_json.h"
+#include "output/provenance.h"
+#include "output/sweep_table.h"
 #include "record/atomic_file.h"
 #include "record/csv_writer.h"
-#include "report/provenance.h"
-#include "report/sweep_table.h"
 
 namespace xstiff {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
-
-Json MetricsJson(const MetricValues& values) {
-  Json j = Json::object();
-  for (const auto& [name, value] : values) j[name] = value;  // NaN/Inf become null
-  return j;
-}
-
-Json ChecksJson(const std::vector<ExpectationResult>& checks) {
-  Json list = Json::array();
-  for (const ExpectationResult& c : checks) {
-    Json e;
-    e["metric"] = c.expectation.metric;
-    if (c.expectation.min) e["min"] = *c.expectation.min;
-    if (c.expectation.max) e["max"] = *c.expectation.max;
-    e["value"] = c.has_value ? Json(c.value) : Json(nullptr);
-    e["pass"] = c.pass;
-    e["defined_at"] = c.expectation.location;
-    list.push_back(e);
-  }
-  return list;
-}
 
 // Metric names in the order of the first variant's map, then any others.
 std::vector<std::string> MetricOrder(const std::vector<VariantOutcome>& outcomes) {
@@ -81,63 +61,6 @@ Json SweepJson(const ScenarioFile& file, const std::vector<VariantOutcome>& outc
 }
 
 }  // namespace
-
-const char* RunStatusText(const RunResult& run) {
-  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : "ok";
-}
-
-bool VariantOutcome::passed() const {
-  if (run.diverged) return false;
-  for (const ExpectationResult& c : checks) {
-    if (!c.pass) return false;
-  }
-  return true;
-}
-
-VariantOutcome RunVariant(const Scenario& s) {
-  const auto start = std::chrono::steady_clock::now();
-  VariantOutcome o;
-  o.scenario = s;
-  o.run = RunScenario(s);
-  MetricInputs in;
-  for (const std::string& column : o.run.recording.columns()) {
-    if (column.rfind("q:", 0) == 0) in.joints.push_back(column.substr(2));
-  }
-  in.omega_nominal = s.metrics.omega_nominal;
-  in.skip = s.metrics.skip;
-  if (!o.run.diverged) o.metrics = ComputeMetrics(o.run.recording, in);
-  for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
-  o.checks = EvaluateExpectations(s.expect, o.metrics);
-  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return o;
-}
-
-void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& o) {
-  const fs::path dir(variant_dir);
-  const std::string csv = o.run.diverged ? "timeseries.diverged.csv" : "timeseries.csv";
-  // an earlier run's metrics.json (the completion marker, written last) and its time series of
-  // the other name go first: if a write below fails (full disk), no marker vouches for a mix of
-  // old and new files. Failures to remove are left to the writes, which name the reason.
-  std::error_code ignored;
-  fs::remove(dir / "metrics.json", ignored);
-  fs::remove(dir / (o.run.diverged ? "timeseries.csv" : "timeseries.diverged.csv"), ignored);
-  WriteFileAtomic((dir / csv).string(), RecordingCsv(o.run.recording));
-  WriteFileAtomic((dir / "scenario.yaml").string(), ResolvedScenarioYaml(o.scenario));
-
-  Json j;
-  j["scenario"] = o.scenario.name;
-  j["variant"] = o.scenario.variant;
-  j["status"] = RunStatusText(o.run);
-  j["passed"] = o.passed();
-  j["stop_time"] = o.run.stop_time;
-  if (o.run.diverged) j["reason"] = o.run.reason;
-  j["timeseries"] = csv;
-  j["warnings"] = o.run.warnings;
-  j["metrics"] = MetricsJson(o.metrics);
-  j["expectations"] = ChecksJson(o.checks);
-  j["provenance"] = Provenance(o.scenario);
-  WriteFileAtomic((dir / "metrics.json").string(), j.dump(2) + "\n");
-}
 
 void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes) {

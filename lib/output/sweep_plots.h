@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/scenario_run.h"
+#include "output/variant_outputs.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {

@@ -1,4 +1,4 @@
-#include "report/expectations.h"
+#include "run/expectations.h"
 
 #include "record/csv_writer.h"
 

@@ -1,4 +1,4 @@
-#include "report/provenance.h"
+#include "output/provenance.h"
 
 #include <mujoco/mujoco.h>
 

@@ -1,4 +1,4 @@
-#include "render/sweep_plots.h"
+#include "output/sweep_plots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include "render/plot.h"
 #include "render/png_io.h"
-#include "render/run_renders.h"
+#include "output/run_renders.h"
 #include "render/still_figures.h"
-#include "report/sweep_table.h"
+#include "output/sweep_table.h"
 
 namespace xstiff {
 namespace {

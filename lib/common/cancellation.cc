@@ -1,4 +1,4 @@
-#include "batch/interrupt.h"
+#include "common/cancellation.h"
 
 #include <csignal>
 #include <sstream>
@@ -11,16 +11,10 @@ namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void OnSignal(int signal) {
-  g_signal = signal;
-  std::signal(signal, SIG_DFL);
-}
-
 }  // namespace
 
-void InstallInterruptHandlers() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+void RequestCancellation(int signal) {
+  if (g_signal == 0) g_signal = signal;
 }
 
 bool Interrupted() { return g_signal != 0; }

@@ -1,0 +1,22 @@
+#include "signal_handlers.h"
+
+#include <csignal>
+
+#include "common/cancellation.h"
+
+namespace xstiff::cli {
+namespace {
+
+extern "C" void OnSignal(int signal) {
+  RequestCancellation(signal);
+  std::signal(signal, SIG_DFL);
+}
+
+}  // namespace
+
+void InstallInterruptHandlers() {
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+}
+
+}  // namespace xstiff::cli

@@ -1,0 +1,39 @@
+#include "metrics/metric_names.h"
+
+namespace xstiff {
+
+std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
+  std::vector<std::string> names;
+  for (const std::string& j : joints) names.push_back("fit:" + j);
+  for (const std::string& j : joints) names.push_back("omega:" + j);
+  for (const char* name : {"fit_min", "freq_spread", "directedness_q", "directedness_ee", "orbit_closure",
+                           "energy_drift"}) {
+    names.push_back(name);
+  }
+  return names;
+}
+
+std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints) {
+  std::vector<std::string> names = {
+      "ipopt_status",      "ipopt_iterations",       "objective",          "constraint_violation",
+      "multistart_successes", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
+      "replay_state_error", "replay_q_error_max",    "ee_speed_rigid_bound", "ee_speed_ratio",
+      "control_at_bound_fraction", "control_switches", "proximo_distal",   "kinetic_fraction_final"};
+  for (const char* prefix : {"u_at_bound:", "u_switches:", "qd_peak_time:", "link_speed_peak_time:",
+                             "e_cross_last_quarter:", "e_cross_last_quarter_mean:", "e_cross_last_quarter_ratio:"}) {
+    for (const std::string& j : joints) names.push_back(prefix + j);
+  }
+  return names;
+}
+
+std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {
+  std::vector<std::string> names = {"ee_straightness", "ee_planarity", "ee_align_push", "ee_align_mobility",
+                                    "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",
+                                    "ellipse_repeatability", "distal_share_before", "distal_share_after",
+                                    "track_err_rms", "track_err_max", "track_err_rel", "limit_violations",
+                                    "torque_saturations", "aborted", "free_from"};
+  for (const std::string& j : active) names.push_back("closure:" + j);
+  return names;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,21 @@
+// The names of the metrics each kind of run reports, for checking `expect:`, `metrics:` and
+// `report:` at load time. The values are computed where the run is: ComputeMetrics
+// (run_metrics.h) for every run, the throw metrics in ocp/throw_metrics.cc, the virtual-coupling
+// metrics in virtual/virtual_metrics.cc. docs/metrics.md defines them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace xstiff {
+
+// Every run: the single-frequency fit, spread, directedness, closure and drift.
+std::vector<std::string> MetricNames(const std::vector<std::string>& joints);
+
+// An optimal-control run (Eq. 8-14): solver, throw speed, replay, switches, E_cross.
+std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints);
+
+// A virtual-coupling run (Eq. 6-7) with these active joints: path shape, tracking, limits.
+std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active);
+
+}  // namespace xstiff

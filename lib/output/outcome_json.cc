@@ -1,0 +1,26 @@
+#include "output/outcome_json.h"
+
+namespace xstiff {
+
+Json MetricsJson(const MetricValues& values) {
+  Json j = Json::object();
+  for (const auto& [name, value] : values) j[name] = value;  // NaN/Inf become null
+  return j;
+}
+
+Json ChecksJson(const std::vector<ExpectationResult>& checks) {
+  Json list = Json::array();
+  for (const ExpectationResult& c : checks) {
+    Json e;
+    e["metric"] = c.expectation.metric;
+    if (c.expectation.min) e["min"] = *c.expectation.min;
+    if (c.expectation.max) e["max"] = *c.expectation.max;
+    e["value"] = c.has_value ? Json(c.value) : Json(nullptr);
+    e["pass"] = c.pass;
+    e["defined_at"] = c.expectation.location;
+    list.push_back(e);
+  }
+  return list;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,18 @@
+// The JSON of a run's metrics and expectation checks, shared by metrics.json and
+// comparison.json (NaN and Inf become null).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "metrics/run_metrics.h"
+#include "run/expectations.h"
+
+namespace xstiff {
+
+using Json = nlohmann::ordered_json;
+
+Json MetricsJson(const MetricValues& values);
+Json ChecksJson(const std::vector<ExpectationResult>& checks);
+
+}  // namespace xstiff

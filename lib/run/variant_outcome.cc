@@ -1,0 +1,78 @@
+#include "run/variant_outcome.h"
+
+#include <chrono>
+
+#include "run/run_kinds.h"
+
+namespace xstiff {
+
+bool VariantOutcome::passed() const {
+  if (run.diverged) return false;
+  for (const ExpectationResult& c : checks) {
+    if (!c.pass) return false;
+  }
+  return true;
+}
+
+VariantOutcome RunVariant(const Scenario& s) {
+  const auto start = std::chrono::steady_clock::now();
+  VariantOutcome o;
+  o.scenario = s;
+  o.run = RunScenario(s);
+  MetricInputs in;
+  for (const std::string& column : o.run.recording.columns()) {
+    if (column.rfind("q:", 0) == 0) in.joints.push_back(column.substr(2));
+  }
+  in.omega_nominal = s.metrics.omega_nominal;
+  in.skip = s.metrics.skip;
+  if (!o.run.diverged) o.metrics = ComputeMetrics(o.run.recording, in);
+  for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
+  o.checks = EvaluateExpectations(s.expect, o.metrics);
+  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return o;
+}
+
+const char* RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kPassed: return "passed";
+    case RunStatus::kFailed: return "failed";
+    case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kSolverFailed: return "solver_failed";
+    case RunStatus::kError: return "error";
+    case RunStatus::kSkipped: return "skipped";
+    case RunStatus::kNotRun: return "not run";
+  }
+  return "?";
+}
+
+RunStatus StatusOf(const VariantOutcome& o) {
+  if (o.run.solver_failed) return RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up
+  if (o.run.diverged) return RunStatus::kDiverged;
+  return o.passed() ? RunStatus::kPassed : RunStatus::kFailed;
+}
+
+std::string StatusDetail(const VariantOutcome& o) {
+  switch (StatusOf(o)) {
+    case RunStatus::kSolverFailed: return o.run.reason;  // Ipopt's status is in the reason
+    case RunStatus::kDiverged: return "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
+    case RunStatus::kFailed: {
+      std::string detail;
+      for (const ExpectationResult& c : o.checks) {
+        if (!c.pass) detail += (detail.empty() ? "" : "; ") + DescribeBound(c.expectation);
+      }
+      return detail;
+    }
+    default: return "";
+  }
+}
+
+const char* RunStatusText(const RunResult& run) {
+  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : "ok";
+}
+
+void SetRunEnding(const std::string& status_text, RunResult& run) {
+  run.solver_failed = status_text == "solver_failed";
+  run.diverged = run.solver_failed || status_text == "diverged";
+}
+
+}  // namespace xstiff

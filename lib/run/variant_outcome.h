@@ -1,0 +1,48 @@
+// One run of a scenario variant and what it came to: the run (recording, how it ended), its
+// metrics (every run's, plus the kind's own) and its expectations checked. The one mapping from
+// an outcome to its status lives here too, for metrics.json, the comparison and the batch summary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "metrics/run_metrics.h"
+#include "record/run_result.h"
+#include "run/expectations.h"
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+struct VariantOutcome {
+  Scenario scenario;
+  RunResult run;
+  MetricValues metrics;
+  std::vector<ExpectationResult> checks;
+  double wall_seconds = 0;  // console only: never written, outputs stay byte-identical
+
+  bool passed() const;
+};
+
+VariantOutcome RunVariant(const Scenario& s);
+
+// How a run of a batch ended. passed/failed/diverged/solver_failed come from an outcome
+// (StatusOf); error (an exception), skipped (resumed) and not run from the batch.
+enum class RunStatus { kPassed, kFailed, kDiverged, kSolverFailed, kError, kSkipped, kNotRun };
+
+// "passed", "failed", "diverged", "solver_failed", "error", "skipped", "not run"
+const char* RunStatusName(RunStatus status);
+
+RunStatus StatusOf(const VariantOutcome& o);
+
+// What went wrong, for the summary: the solver's reason, "t = T s: <reason>" for a divergence,
+// or the failed expectations; "" for a passed run.
+std::string StatusDetail(const VariantOutcome& o);
+
+// metrics.json's "status": how the run itself ended, "ok", "diverged", or "solver_failed"
+// (Ipopt did not succeed); expectations are reported apart from it.
+const char* RunStatusText(const RunResult& run);
+
+// The inverse of RunStatusText, for an outcome read back from metrics.json.
+void SetRunEnding(const std::string& status_text, RunResult& run);
+
+}  // namespace xstiff
