@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int Finish(const BatchResult& result, const std::string& out) {
-  WriteBatchSummary(out, result);
+  WriteBatchSummary(OutputLayout(out), result);
   std::cout << BatchSummaryTable(result, 5) << "summary in " << out << "/summary.md\n";
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight stopped within a step and were not written, the rest not run\n";
@@ -82,22 +82,23 @@ Command AddMerge(CLI::App& app) {
     // each run's complete outputs come from the first shard that has them (none are copied when a
     // shard is --out itself, as on a shared file system); a run no shard has is "not run"
     const std::vector<RunRef> runs = AllRuns(loaded);
+    const OutputLayout layout(*out);
     BatchResult result;
     result.rows.resize(runs.size());
     result.files.resize(loaded.size());
     for (size_t i = 0; i < runs.size(); ++i) {
       const Scenario& s = loaded[runs[i].file].variants[runs[i].variant];
-      const fs::path target = fs::path(*out) / s.name / s.variant;
+      const VariantFolder target = layout.VariantDir(s);
       for (const std::string& shard : *shards) {
-        const fs::path source = fs::path(shard) / s.name / s.variant;
+        const VariantFolder source = OutputLayout(shard).VariantDir(s);
         std::error_code ec;
-        if (fs::equivalent(source, target, ec) || !LoadRecordedOutcome(source.string(), s)) continue;
-        fs::create_directories(target);
-        fs::copy(source, target, fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+        if (fs::equivalent(source.dir(), target.dir(), ec) || !LoadRecordedOutcome(source, s)) continue;
+        fs::create_directories(target.dir());
+        fs::copy(source.dir(), target.dir(), fs::copy_options::overwrite_existing | fs::copy_options::recursive);
         break;
       }
       result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"};
-      if (auto recorded = LoadRecordedOutcome(target.string(), s)) {
+      if (auto recorded = LoadRecordedOutcome(target, s)) {
         result.rows[i].status = recorded->run.solver_failed ? RunStatus::kSolverFailed
                                 : recorded->run.diverged ? RunStatus::kDiverged
                                 : recorded->passed()   ? RunStatus::kPassed
@@ -108,10 +109,10 @@ Command AddMerge(CLI::App& app) {
     }
     for (size_t f = 0; f < loaded.size(); ++f) {
       if (result.files[f].empty()) continue;
-      WriteComparison((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
-      WriteSweepPlots((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
+      WriteComparison(layout.ScenarioDir(loaded[f].name), loaded[f], result.files[f]);
+      WriteSweepPlots(layout.ScenarioDir(loaded[f].name), loaded[f], result.files[f]);
     }
-    WriteScenarioRendersFromOutputs(*out, loaded, 0);  // phase_compare.png, as a single batch draws it
+    WriteScenarioRendersFromOutputs(layout, loaded, 0);  // phase_compare.png, as a single batch draws it
     return Finish(result, *out);
   };
 }

@@ -142,7 +142,7 @@ Command AddBench(CLI::App& app) {
     for (const Scenario& s : file.variants) {
       const auto start = std::chrono::steady_clock::now();
       const VariantOutcome o = RunVariant(s);
-      WriteVariantOutputs(out + "/" + s.variant, o);
+      WriteVariantOutputs(VariantFolder(out + "/" + s.variant), o);  // a scratch folder, removed below
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::cout << "run " << file.name << "/" << s.variant << ": " << s.duration << " s simulated at "
                 << 1 / s.timestep << " Hz in " << std::fixed << std::setprecision(3) << wall

@@ -1,5 +1,4 @@
 // xstiff report DIR [--scenarios FILES|DIRS...]: the reproduction report from a batch's outputs.
-#include <filesystem>
 #include <iostream>
 
 #include "batch/batch_runner.h"
@@ -17,12 +16,12 @@ Command AddReport(CLI::App& app) {
   cmd->add_option("--scenarios", *scenarios, "the scenario files or folders that were run (default scenarios/)");
   return [=] {
     const std::vector<ScenarioFile> files = LoadScenarioFiles(*scenarios, "");
+    const OutputLayout out(*dir);
     std::vector<std::vector<VariantOutcome>> outcomes(files.size());
     int found = 0, missing = 0;
     for (size_t f = 0; f < files.size(); ++f) {
       for (const Scenario& s : files[f].variants) {
-        const auto dir_of_run = std::filesystem::path(*dir) / s.name / s.variant;
-        if (auto recorded = LoadRecordedOutcome(dir_of_run.string(), s)) {
+        if (auto recorded = LoadRecordedOutcome(out.VariantDir(s), s)) {
           outcomes[f].push_back(std::move(*recorded));
           ++found;
         } else {
@@ -32,7 +31,7 @@ Command AddReport(CLI::App& app) {
       }
     }
     if (found == 0) throw InputError(*dir + ": no run outputs for these scenarios; run `xstiff batch` first");
-    WriteReproductionReport(*dir, files, outcomes);
+    WriteReproductionReport(out, files, outcomes);
     std::cout << "report: " << *dir << "/report.md and report.html (" << found << " runs, " << missing
               << " missing)\n";
     return missing == 0 ? 0 : 1;

@@ -31,8 +31,8 @@ Command AddWorker(CLI::App& app) {
     for (const Scenario& s : file.variants) {
       if (s.variant != o->variant) continue;
       VariantOutcome outcome = RunVariant(s);
-      WriteVariantOutputs(o->out, outcome);
-      if (!o->no_figures) WriteRunRenders(o->out, outcome, RenderRequest{o->render || o->video, o->video});
+      WriteVariantOutputs(VariantFolder(o->out), outcome);
+      if (!o->no_figures) WriteRunRenders(VariantFolder(o->out), outcome, RenderRequest{o->render || o->video, o->video});
       ReleaseThreadRenderers();
       return 0;
     }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <numeric>
@@ -22,10 +21,6 @@
 
 namespace xstiff {
 namespace {
-
-namespace fs = std::filesystem;
-
-std::string VariantDir(const std::string& out, const Scenario& s) { return (fs::path(out) / s.name / s.variant).string(); }
 
 BatchRow RowFor(const VariantOutcome& o, double wall) {
   return {o.scenario.name, o.scenario.variant, StatusOf(o), wall, StatusDetail(o)};
@@ -52,6 +47,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, ""};
   }
 
+  const std::optional<OutputLayout> out =
+      options.out_dir ? std::optional<OutputLayout>(OutputLayout(*options.out_dir)) : std::nullopt;
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   auto in_child = [&](const Scenario& s) {
     return KindOf(s).child_process && jobs > 1 && !options.worker_executable.empty();
@@ -78,8 +75,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
       const auto t0 = std::chrono::steady_clock::now();
       BatchRow& row = result.rows[i];
       try {
-        if (options.resume && options.out_dir) {
-          if (auto recorded = LoadRecordedOutcome(VariantDir(*options.out_dir, s), s)) {
+        if (options.resume && out) {
+          if (auto recorded = LoadRecordedOutcome(out->VariantDir(s), s)) {
             row = RowFor(*recorded, 0);
             row.status = RunStatus::kSkipped;
             row.detail = "complete outputs exist";
@@ -91,12 +88,13 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
         VariantOutcome o;
         if (in_child(s)) {
           // its figures are written by the child; the scenario's pictures read its CSV back
-          o = RunInChildProcess(options.worker_executable, s, options.out_dir ? VariantDir(*options.out_dir, s) : "",
-                                options.out_dir.has_value(), render);
+          o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render);
         } else {
           o = RunVariant(s);
-          if (options.out_dir) WriteVariantOutputs(VariantDir(*options.out_dir, s), o);
-          if (options.out_dir) kept[i] = WriteRunRenders(VariantDir(*options.out_dir, s), o, render);
+          if (out) {
+            WriteVariantOutputs(out->VariantDir(s), o);
+            kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
+          }
           o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
         }
         row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -121,21 +119,20 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   for (size_t i = 0; i < runs.size(); ++i) {
     if (outcomes[i]) result.files[runs[i].file].push_back(std::move(*outcomes[i]));
   }
-  if (options.out_dir && options.comparisons && !result.interrupted) {
+  if (out && options.comparisons && !result.interrupted) {
     for (size_t f = 0; f < files.size(); ++f) {
       if (result.files[f].empty()) continue;
-      const std::string scenario_dir = (fs::path(*options.out_dir) / files[f].name).string();
-      WriteComparison(scenario_dir, files[f], result.files[f]);
-      WriteSweepPlots(scenario_dir, files[f], result.files[f]);
+      WriteComparison(out->ScenarioDir(files[f].name), files[f], result.files[f]);
+      WriteSweepPlots(out->ScenarioDir(files[f].name), files[f], result.files[f]);
     }
     ReleaseThreadRenderers();  // the sweep plots' GL context on this thread
-    WriteScenarioRenders(*options.out_dir, files, kept, render, jobs);  // phase_compare.png, compare frames
+    WriteScenarioRenders(*out, files, kept, render, jobs);  // phase_compare.png, compare frames
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
-void WriteBatchSummary(const std::string& out_dir, const BatchResult& result) {
+void WriteBatchSummary(const OutputLayout& out, const BatchResult& result) {
   nlohmann::ordered_json j;
   j["runs"] = result.rows.size();
   j["failed"] = result.Failed();
@@ -148,8 +145,8 @@ void WriteBatchSummary(const std::string& out_dir, const BatchResult& result) {
                          {"wall_seconds", r.wall_seconds},
                          {"detail", r.detail}});
   }
-  WriteFileAtomic((fs::path(out_dir) / "summary.json").string(), j.dump(2) + "\n");
-  WriteFileAtomic((fs::path(out_dir) / "summary.md").string(), "# Batch summary\n\n```\n" + BatchSummaryTable(result, 5) + "```\n");
+  WriteFileAtomic(out.SummaryJson(), j.dump(2) + "\n");
+  WriteFileAtomic(out.SummaryMd(), "# Batch summary\n\n```\n" + BatchSummaryTable(result, 5) + "```\n");
 }
 
 std::string BatchSummaryTable(const BatchResult& result, size_t slowest) {

@@ -44,7 +44,7 @@ struct BatchResult {
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options);
 
 // DIR/summary.json and summary.md: one row per run with status, wall time, detail.
-void WriteBatchSummary(const std::string& out_dir, const BatchResult& result);
+void WriteBatchSummary(const OutputLayout& out, const BatchResult& result);
 std::string BatchSummaryTable(const BatchResult& result, size_t slowest);
 
 }  // namespace xstiff

@@ -105,7 +105,7 @@ VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& 
   if (WEXITSTATUS(status) != 0) {
     throw RunError(who + " exited with code " + std::to_string(WEXITSTATUS(status)) + ": " + Tail(log, 400));
   }
-  std::optional<VariantOutcome> o = LoadRecordedOutcome(out, s);
+  std::optional<VariantOutcome> o = LoadRecordedOutcome(VariantFolder(out), s);
   if (!o) throw RunError(who + " left no complete outputs of this scenario in " + out);
   return std::move(*o);
 }

@@ -2,7 +2,6 @@
 
 #include <mujoco/mujoco.h>
 
-#include <filesystem>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -15,8 +14,6 @@
 
 namespace xstiff {
 namespace {
-
-namespace fs = std::filesystem;
 
 // Metric names in the order of the first variant's map, then any others.
 std::vector<std::string> MetricOrder(const std::vector<VariantOutcome>& outcomes) {
@@ -62,9 +59,8 @@ Json SweepJson(const ScenarioFile& file, const std::vector<VariantOutcome>& outc
 
 }  // namespace
 
-void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
+void WriteComparison(const ScenarioFolder& folder, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes) {
-  const fs::path dir(scenario_dir);
   Json j;
   j["scenario"] = file.name;
   bool all_passed = true;
@@ -90,7 +86,7 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
   provenance["scenario_hash"] = file.hash;
   provenance["resolved_scenarios"] = "see <variant>/scenario.yaml";
   j["provenance"] = provenance;
-  WriteFileAtomic((dir / "comparison.json").string(), j.dump(2) + "\n");
+  WriteFileAtomic(folder.ComparisonJson(), j.dump(2) + "\n");
 
   std::ostringstream md;
   md << "# " << file.name << "\n\n";
@@ -118,7 +114,7 @@ void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
   md << "\n**" << (all_passed ? "All expectations hold." : "Some expectations FAIL.") << "**\n\n";
   md << "Scenario file `" << file.path << "` (hash " << file.hash << "), xstiff " << XSTIFF_VERSION << ", MuJoCo "
      << mj_versionString() << ", " << CpuArchitecture() << ".\n";
-  WriteFileAtomic((dir / "comparison.md").string(), md.str());
+  WriteFileAtomic(folder.ComparisonMd(), md.str());
 }
 
 std::string ComparisonTable(const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {

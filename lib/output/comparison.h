@@ -5,12 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "output/output_layout.h"
 #include "run/variant_outcome.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {
 
-void WriteComparison(const std::string& scenario_dir, const ScenarioFile& file,
+void WriteComparison(const ScenarioFolder& folder, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes);
 
 // A plain-text table of the comparison for the terminal.

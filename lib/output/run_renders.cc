@@ -120,7 +120,7 @@ void WriteSequence(const std::string& folder, const std::string& video_path, dou
   }
 }
 
-void WritePhaseCompare(const std::string& scenario_dir, const ScenarioFile& file,
+void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
                        const std::vector<const RenderKeep*>& keeps) {
   const ModelPtr m = PrepareModel(file.variants.front());
   // the report's variants when it names them (its table's columns), else all; one colour each
@@ -131,10 +131,10 @@ void WritePhaseCompare(const std::string& scenario_dir, const ScenarioFile& file
     if (wanted && static_cast<int>(variants.size()) < kPaletteSize) variants.push_back({k->variant, &k->phase});
   }
   if (variants.empty()) return;
-  WriteFigure((fs::path(scenario_dir) / "phase_compare.png").string(), ThreadFigures().PhasePortrait(m.get(), variants));
+  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m.get(), variants));
 }
 
-void WriteCompareFrames(const std::string& scenario_dir, const ScenarioFile& file, const RenderSpec& spec,
+void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
                         const RenderKeep& left, const RenderKeep& right, const RenderRequest& request) {
   const Scenario* ls = nullptr;
   const Scenario* rs = nullptr;
@@ -147,24 +147,24 @@ void WriteCompareFrames(const std::string& scenario_dir, const ScenarioFile& fil
   FrameRenderer renderer(lm.get(), SettingsOf(spec));
   RenderView lv(lm.get(), left.full, ViewOf(spec, left.variant));
   RenderView rv(rm.get(), right.full, ViewOf(spec, right.variant));
-  const fs::path dir = fs::path(scenario_dir) / "compare";
-  WriteSequence((dir / "frames").string(), (dir / "video.mp4").string(), spec.fps, request,
+  WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
                 [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
 }
 
 // A variant this batch did not run (resumed, or another shard's): its CSV read back, which
 // gives exactly the recorded doubles, so the picture is the same bytes as from memory.
-std::optional<RenderKeep> KeepFromOutputs(const std::string& out_dir, const Scenario& s) {
-  const fs::path dir = fs::path(out_dir) / s.name / s.variant;
-  for (const char* csv : {"timeseries.csv", "timeseries.diverged.csv"}) {
-    if (!fs::exists(dir / csv) || !fs::exists(dir / "metrics.json")) continue;
+std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenario& s) {
+  const VariantFolder folder = out.VariantDir(s);
+  for (const bool diverged : {false, true}) {
+    const std::string csv = folder.Timeseries(diverged);
+    if (!fs::exists(csv) || !fs::exists(folder.Metrics())) continue;
     RenderKeep keep;
     keep.valid = true;
     keep.source_file = s.source_file;
     keep.scenario = s.name;
     keep.variant = s.variant;
     const ModelPtr m = PrepareModel(s);
-    StateTrajectory traj = TrajectoryFromRecording(m.get(), ReadRecordingCsv((dir / csv).string()));
+    StateTrajectory traj = TrajectoryFromRecording(m.get(), ReadRecordingCsv(csv));
     keep.phase = Decimate(traj, kKeptSamples);
     if (SpecOf(s).layout == RenderLayout::kCompare) keep.full = std::move(traj);  // compare frames (--render)
     return keep;
@@ -174,27 +174,26 @@ std::optional<RenderKeep> KeepFromOutputs(const std::string& out_dir, const Scen
 
 }  // namespace
 
-RenderKeep WriteRunRenders(const std::string& variant_dir, const VariantOutcome& outcome,
+RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
                            const RenderRequest& request) {
   const Scenario& s = outcome.scenario;
   const RenderSpec spec = SpecOf(s);
   const ModelPtr model = PrepareModel(s);
   const mjModel* m = model.get();
   StateTrajectory traj = TrajectoryFromRecording(m, outcome.run.recording);
-  const fs::path dir(variant_dir);
-  CheckWritableFolder(variant_dir);
+  CheckWritableFolder(folder.dir());
 
   // still figures, always: what the reproduction report shows
   FigureRenderer& figures = ThreadFigures();
   const std::vector<NamedTrajectory> self = {{s.variant, &traj}};
-  WriteFigure((dir / "phase_portrait.png").string(), figures.PhasePortrait(m, self));
-  WriteFigure((dir / "ee_path.png").string(), figures.SitePathFigure(m, self, spec.trace_site));
-  WriteFigure((dir / "timeseries.png").string(), figures.TimeSeries(RunPlots(m, outcome.run.recording)));
+  WriteFigure(folder.PhasePortrait(), figures.PhasePortrait(m, self));
+  WriteFigure(folder.EePath(), figures.SitePathFigure(m, self, spec.trace_site));
+  WriteFigure(folder.TimeseriesFigure(), figures.TimeSeries(RunPlots(m, outcome.run.recording)));
 
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
     RenderView view(m, traj, ViewOf(spec, s.variant));
-    WriteSequence((dir / "frames").string(), (dir / "video.mp4").string(), spec.fps, request,
+    WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
                   [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
   }
 
@@ -210,7 +209,7 @@ RenderKeep WriteRunRenders(const std::string& variant_dir, const VariantOutcome&
   return keep;
 }
 
-void WriteScenarioRenders(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                           const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs) {
   std::vector<std::function<void()>> tasks;
   std::deque<RenderKeep> from_disk;  // stable addresses for the tasks
@@ -223,14 +222,14 @@ void WriteScenarioRenders(const std::string& out_dir, const std::vector<Scenario
         if (k.valid && k.source_file == s.source_file && k.scenario == s.name && k.variant == s.variant) found = &k;
       }
       if (!found) {
-        if (std::optional<RenderKeep> k = KeepFromOutputs(out_dir, s)) found = &from_disk.emplace_back(std::move(*k));
+        if (std::optional<RenderKeep> k = KeepFromOutputs(out, s)) found = &from_disk.emplace_back(std::move(*k));
       }
       if (found) keeps.push_back(found);
     }
     if (keeps.size() != file.variants.size() || keeps.empty()) continue;
-    const std::string scenario_dir = (fs::path(out_dir) / file.name).string();
+    const ScenarioFolder folder = out.ScenarioDir(file.name);
     // a sweep's runs differ by their parameters, not as coupled vs uncoupled: sweep_*.png
-    if (file.sweep.empty()) tasks.push_back([=, &file] { WritePhaseCompare(scenario_dir, file, keeps); });
+    if (file.sweep.empty()) tasks.push_back([=, &file] { WritePhaseCompare(folder, file, keeps); });
 
     if (!request.frames && !request.video) continue;
     for (const Scenario& s : file.variants) {
@@ -244,7 +243,7 @@ void WriteScenarioRenders(const std::string& out_dir, const std::vector<Scenario
         if (k->variant == spec.compare[1]) right = k;
       }
       if (left && right && left->full.Size() > 0 && right->full.Size() > 0) {
-        tasks.push_back([=, &file] { WriteCompareFrames(scenario_dir, file, spec, *left, *right, request); });
+        tasks.push_back([=, &file] { WriteCompareFrames(folder, file, spec, *left, *right, request); });
       }
       break;
     }
@@ -272,8 +271,8 @@ void WriteScenarioRenders(const std::string& out_dir, const std::vector<Scenario
   if (error) std::rethrow_exception(error);
 }
 
-void WriteScenarioRendersFromOutputs(const std::string& out_dir, const std::vector<ScenarioFile>& files, int jobs) {
-  WriteScenarioRenders(out_dir, files, {}, RenderRequest{}, jobs);
+void WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files, int jobs) {
+  WriteScenarioRenders(out, files, {}, RenderRequest{}, jobs);
 }
 
 void ReleaseThreadRenderers() {

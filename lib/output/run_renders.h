@@ -38,19 +38,19 @@ struct RenderKeep {
 // Writes the run's still figures (always) and frames (request.frames, layout single), and
 // returns what WriteScenarioRenders needs. Throws InputError/RunError with a how-to-fix
 // message for a broken GL context, a frame too large for it or an unwritable folder.
-RenderKeep WriteRunRenders(const std::string& variant_dir, const VariantOutcome& outcome,
+RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
                            const RenderRequest& request);
 
 // phase_compare.png for every file, and the compare layout's frames; `jobs` threads, each
 // with its own GL context. A variant without a RenderKeep (resumed, another shard's) is read
-// back from its CSV in out_dir; a file with a variant in neither place is skipped. Throws the
+// back from its CSV in `out`; a file with a variant in neither place is skipped. Throws the
 // first error.
-void WriteScenarioRenders(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                           const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs);
 
 // After `merge`: phase_compare.png from the variants' CSVs alone, the same bytes a single
 // batch draws from memory.
-void WriteScenarioRendersFromOutputs(const std::string& out_dir, const std::vector<ScenarioFile>& files, int jobs);
+void WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files, int jobs);
 
 // Destroys the calling thread's cached figure renderer and drops its GL context now (they
 // otherwise go when the thread ends).

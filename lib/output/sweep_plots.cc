@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -14,8 +13,6 @@
 
 namespace xstiff {
 namespace {
-
-namespace fs = std::filesystem;
 
 // The axis plotted along x: the first whose values are all numbers, else the first (its
 // values then stand at 1, 2, ... in file order).
@@ -58,7 +55,7 @@ std::vector<XYLine> Lines(const SweepTable& t, size_t x_axis, const SweepAxis& x
 
 }  // namespace
 
-void WriteSweepPlots(const std::string& scenario_dir, const ScenarioFile& file,
+void WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes) {
   if (file.sweep.empty()) return;
   const size_t x_axis = XAxis(file);
@@ -72,7 +69,7 @@ void WriteSweepPlots(const std::string& scenario_dir, const ScenarioFile& file,
       continue;
     }
     const Image image = figures.LinePlot(metric + " over the sweep", file.sweep[x_axis].name, lines);
-    WritePng((fs::path(scenario_dir) / ("sweep_" + metric + ".png")).string(), image, PngOptions::Figures());
+    WritePng(folder.SweepPlot(metric), image, PngOptions::Figures());
   }
 }
 

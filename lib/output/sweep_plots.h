@@ -14,7 +14,7 @@ namespace xstiff {
 // Writes one plot per SweepMetrics(file) on the calling thread's GL context; a metric without
 // a value anywhere is left out, and a grid needing more lines than colours writes none (a
 // note on stderr says so: the tables in comparison.md hold the numbers).
-void WriteSweepPlots(const std::string& scenario_dir, const ScenarioFile& file,
+void WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
                      const std::vector<VariantOutcome>& outcomes);
 
 }  // namespace xstiff

@@ -13,17 +13,16 @@ namespace xstiff {
 
 namespace fs = std::filesystem;
 
-void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& o) {
-  const fs::path dir(variant_dir);
-  const std::string csv = o.run.diverged ? "timeseries.diverged.csv" : "timeseries.csv";
+void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
+  const std::string csv = VariantFolder::TimeseriesName(o.run.diverged);
   // an earlier run's metrics.json (the completion marker, written last) and its time series of
   // the other name go first: if a write below fails (full disk), no marker vouches for a mix of
   // old and new files. Failures to remove are left to the writes, which name the reason.
   std::error_code ignored;
-  fs::remove(dir / "metrics.json", ignored);
-  fs::remove(dir / (o.run.diverged ? "timeseries.csv" : "timeseries.diverged.csv"), ignored);
-  WriteFileAtomic((dir / csv).string(), RecordingCsv(o.run.recording));
-  WriteFileAtomic((dir / "scenario.yaml").string(), ResolvedScenarioYaml(o.scenario));
+  fs::remove(folder.Metrics(), ignored);
+  fs::remove(folder.Timeseries(!o.run.diverged), ignored);
+  WriteFileAtomic(folder.Timeseries(o.run.diverged), RecordingCsv(o.run.recording));
+  WriteFileAtomic(folder.ScenarioYaml(), ResolvedScenarioYaml(o.scenario));
 
   Json j;
   j["scenario"] = o.scenario.name;
@@ -37,20 +36,24 @@ void WriteVariantOutputs(const std::string& variant_dir, const VariantOutcome& o
   j["metrics"] = MetricsJson(o.metrics);
   j["expectations"] = ChecksJson(o.checks);
   j["provenance"] = Provenance(o.scenario);
-  WriteFileAtomic((dir / "metrics.json").string(), j.dump(2) + "\n");
+  WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
 }
 
 std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
 
-std::optional<VariantOutcome> LoadRecordedOutcome(const std::string& variant_dir, const Scenario& s) {
-  std::ifstream in(fs::path(variant_dir) / "metrics.json");
+std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
+  std::ifstream in(folder.Metrics());
   if (!in) return std::nullopt;
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s)) return std::nullopt;
-  if (!fs::exists(fs::path(variant_dir) / j.value("timeseries", "timeseries.csv"))) return std::nullopt;
   VariantOutcome o;
   o.scenario = s;
   SetRunEnding(j.value("status", ""), o.run);
+  // the time series this status is written under, and that metrics.json names
+  if (j.value("timeseries", "") != VariantFolder::TimeseriesName(o.run.diverged) ||
+      !fs::exists(folder.Timeseries(o.run.diverged))) {
+    return std::nullopt;
+  }
   o.run.reason = j.value("reason", "");
   o.run.stop_time = j.value("stop_time", 0.0);
   for (const auto& [name, value] : j["metrics"].items()) {

@@ -41,7 +41,7 @@ std::string Number(double x) {
   return s.str();
 }
 
-Section Build(const std::string& out_dir, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
+Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
   Section s{&file, &outcomes, {}, Verdict::kUnknown, 0, 0, {}};
   MetricsByVariant metrics;
   for (const VariantOutcome& o : outcomes) {
@@ -50,7 +50,7 @@ Section Build(const std::string& out_dir, const ScenarioFile& file, const std::v
   }
   for (const Claim& claim : file.report.claims) s.claims.push_back(EvaluateClaim(claim, metrics));
   s.verdict = OverallVerdict(s.claims);
-  const fs::path root = fs::path(out_dir) / file.name;
+  const fs::path root = out.ScenarioDir(file.name).dir();
   std::error_code ec;
   if (fs::is_directory(root, ec)) {
     for (const auto& e : fs::recursive_directory_iterator(root)) {
@@ -58,7 +58,7 @@ Section Build(const std::string& out_dir, const ScenarioFile& file, const std::v
       const bool run_figure = e.path().parent_path() != root;
       if (e.path().extension() == ".png" && e.path().parent_path().filename() != "frames" &&
           !(run_figure && !file.sweep.empty())) {
-        s.images.push_back(fs::relative(e.path(), out_dir).string());
+        s.images.push_back(fs::relative(e.path(), out.root()).string());
       }
     }
   }
@@ -223,18 +223,18 @@ std::string Html(const std::vector<Section>& sections) {
 
 }  // namespace
 
-void WriteReproductionReport(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+void WriteReproductionReport(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                              const std::vector<std::vector<VariantOutcome>>& outcomes) {
   std::vector<Section> sections;
-  for (size_t f = 0; f < files.size(); ++f) sections.push_back(Build(out_dir, files[f], outcomes[f]));
+  for (size_t f = 0; f < files.size(); ++f) sections.push_back(Build(out, files[f], outcomes[f]));
   // paper order: by first figure, files without figures last
   std::stable_sort(sections.begin(), sections.end(), [](const Section& a, const Section& b) {
     const int fa = a.file->report.figures.empty() ? 1000 : a.file->report.figures.front();
     const int fb = b.file->report.figures.empty() ? 1000 : b.file->report.figures.front();
     return fa < fb;
   });
-  WriteFileAtomic((fs::path(out_dir) / "report.md").string(), Markdown(sections));
-  WriteFileAtomic((fs::path(out_dir) / "report.html").string(), Html(sections));
+  WriteFileAtomic(out.ReportMd(), Markdown(sections));
+  WriteFileAtomic(out.ReportHtml(), Html(sections));
 }
 
 }  // namespace xstiff

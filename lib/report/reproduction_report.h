@@ -11,7 +11,7 @@
 namespace xstiff {
 
 // outcomes[i] belongs to files[i] (variants that have outputs; may be fewer than the file's).
-void WriteReproductionReport(const std::string& out_dir, const std::vector<ScenarioFile>& files,
+void WriteReproductionReport(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                              const std::vector<std::vector<VariantOutcome>>& outcomes);
 
 }  // namespace xstiff
