@@ -1,24 +1,17 @@
 // xstiff batch FILES|DIRS... --out DIR [--jobs N] [--resume] [--shard K/N]: every scenario and
 // variant on a thread pool, with a summary. xstiff merge FILES|DIRS... --out DIR --shards D...:
 // combines shard outputs into one folder, comparisons and summary.
-#include <filesystem>
 #include <iostream>
 
 #include "batch/batch_runner.h"
-#include "output/comparison.h"
 #include "batch/child_run.h"
-#include "common/cancellation.h"
-#include "signal_handlers.h"
 #include "batch/progress.h"
 #include "commands.h"
-#include "common/errors.h"
-#include "output/run_renders.h"
-#include "output/sweep_plots.h"
+#include "common/cancellation.h"
+#include "signal_handlers.h"
 
 namespace xstiff::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 int Finish(const BatchResult& result, const std::string& out) {
   WriteBatchSummary(OutputLayout(out), result);
@@ -77,44 +70,7 @@ Command AddMerge(CLI::App& app) {
   cmd->add_option("files", *files, "the scenario files or folders the shards ran")->required();
   cmd->add_option("--shards", *shards, "the shards' output folders (may include --out itself)")->required();
   cmd->add_option("--out", *out, "merged output folder")->required();
-  return [=] {
-    const std::vector<ScenarioFile> loaded = LoadScenarioFiles(*files, "");
-    // each run's complete outputs come from the first shard that has them (none are copied when a
-    // shard is --out itself, as on a shared file system); a run no shard has is "not run"
-    const std::vector<RunRef> runs = AllRuns(loaded);
-    const OutputLayout layout(*out);
-    BatchResult result;
-    result.rows.resize(runs.size());
-    result.files.resize(loaded.size());
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const Scenario& s = loaded[runs[i].file].variants[runs[i].variant];
-      const VariantFolder target = layout.VariantDir(s);
-      for (const std::string& shard : *shards) {
-        const VariantFolder source = OutputLayout(shard).VariantDir(s);
-        std::error_code ec;
-        if (fs::equivalent(source.dir(), target.dir(), ec) || !LoadRecordedOutcome(source, s)) continue;
-        fs::create_directories(target.dir());
-        fs::copy(source.dir(), target.dir(), fs::copy_options::overwrite_existing | fs::copy_options::recursive);
-        break;
-      }
-      result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"};
-      if (auto recorded = LoadRecordedOutcome(target, s)) {
-        result.rows[i].status = recorded->run.solver_failed ? RunStatus::kSolverFailed
-                                : recorded->run.diverged ? RunStatus::kDiverged
-                                : recorded->passed()   ? RunStatus::kPassed
-                                                       : RunStatus::kFailed;
-        result.rows[i].detail = "";
-        result.files[runs[i].file].push_back(std::move(*recorded));
-      }
-    }
-    for (size_t f = 0; f < loaded.size(); ++f) {
-      if (result.files[f].empty()) continue;
-      WriteComparison(layout.ScenarioDir(loaded[f].name), loaded[f], result.files[f]);
-      WriteSweepPlots(layout.ScenarioDir(loaded[f].name), loaded[f], result.files[f]);
-    }
-    WriteScenarioRendersFromOutputs(layout, loaded, 0);  // phase_compare.png, as a single batch draws it
-    return Finish(result, *out);
-  };
+  return [=] { return Finish(MergeBatch(LoadScenarioFiles(*files, ""), *shards, *out), *out); };
 }
 
 }  // namespace xstiff::cli

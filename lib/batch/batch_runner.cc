@@ -14,6 +14,7 @@
 #include "common/cancellation.h"
 #include "batch/progress.h"
 #include "output/comparison.h"
+#include "output/merge.h"
 #include "run/run_kinds.h"
 #include "record/atomic_file.h"
 #include "output/run_renders.h"
@@ -129,6 +130,24 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     WriteScenarioRenders(*out, files, kept, render, jobs);  // phase_compare.png, compare frames
   }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
+                       const std::string& out_dir) {
+  MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
+  BatchResult result;
+  result.files.resize(files.size());
+  for (const RunRef& r : AllRuns(files)) {
+    const Scenario& s = files[r.file].variants[r.variant];
+    std::optional<VariantOutcome>& recorded = merged.outcomes[r.file][r.variant];
+    if (!recorded) {
+      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"});
+      continue;
+    }
+    result.rows.push_back({s.name, s.variant, StatusOf(*recorded), 0, ""});
+    result.files[r.file].push_back(std::move(*recorded));
+  }
   return result;
 }
 

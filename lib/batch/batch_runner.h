@@ -43,6 +43,12 @@ struct BatchResult {
 
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options);
 
+// `xstiff merge`: the shards' outputs merged into `out_dir` (output/merge.h), as a batch result
+// with one row per run of the files, in run-list order: its status as recorded, or "not run"
+// when no shard has complete outputs of it.
+BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
+                       const std::string& out_dir);
+
 // DIR/summary.json and summary.md: one row per run with status, wall time, detail.
 void WriteBatchSummary(const OutputLayout& out, const BatchResult& result);
 std::string BatchSummaryTable(const BatchResult& result, size_t slowest);

@@ -1,0 +1,50 @@
+#include "output/merge.h"
+
+#include <filesystem>
+
+#include "output/comparison.h"
+#include "output/run_renders.h"
+#include "output/sweep_plots.h"
+#include "output/variant_outputs.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The first shard's complete outputs of `s`, copied over those in `target` (none are copied
+// when that shard folder is the target itself).
+void CopyFromFirstShard(const std::vector<std::string>& shard_dirs, const Scenario& s, const VariantFolder& target) {
+  for (const std::string& shard : shard_dirs) {
+    const VariantFolder source = OutputLayout(shard).VariantDir(s);
+    std::error_code ec;
+    if (fs::equivalent(source.dir(), target.dir(), ec) || !LoadRecordedOutcome(source, s)) continue;
+    fs::create_directories(target.dir());
+    fs::copy(source.dir(), target.dir(), fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+    return;
+  }
+}
+
+}  // namespace
+
+MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::string>& shard_dirs,
+                                const std::vector<ScenarioFile>& files) {
+  MergedOutputs merged;
+  merged.outcomes.resize(files.size());
+  for (size_t f = 0; f < files.size(); ++f) {
+    std::vector<VariantOutcome> known;  // the comparison's: variants with outputs, file order
+    for (const Scenario& s : files[f].variants) {
+      const VariantFolder target = out.VariantDir(s);
+      CopyFromFirstShard(shard_dirs, s, target);
+      merged.outcomes[f].push_back(LoadRecordedOutcome(target, s));
+      if (merged.outcomes[f].back()) known.push_back(*merged.outcomes[f].back());
+    }
+    if (known.empty()) continue;
+    WriteComparison(out.ScenarioDir(files[f].name), files[f], known);
+    WriteSweepPlots(out.ScenarioDir(files[f].name), files[f], known);
+  }
+  WriteScenarioRendersFromOutputs(out, files, 0);  // phase_compare.png, as a single batch draws it
+  return merged;
+}
+
+}  // namespace xstiff
