@@ -37,7 +37,7 @@ Command AddBatch(CLI::App& app) {
   cmd->add_option("files", o->files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario");
+  cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario, model files and xstiff version");
   cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
   cmd->add_flag("--render", o->render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
   cmd->add_flag("--video", o->video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");

@@ -1,4 +1,5 @@
-// xstiff batch: thread-count independence, shards + merge, resume, divergence, interruption.
+// xstiff batch: thread-count independence, shards + merge, resume (on the scenario and on the
+// model files), divergence, interruption.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -182,6 +183,56 @@ TEST(Batch, ResumeSkipsCompleteRunsAndRerunsChangedOnes) {
   const std::string changed = test::ReadText(dir / "out" / "summary.json");
   EXPECT_NE(changed.find("\"variant\": \"k1\",\n      \"status\": \"passed\""), std::string::npos) << changed;
   EXPECT_NE(test::ReadText(dir / "out" / "many" / "k1" / "timeseries.csv"), before);
+}
+
+// --resume keys a run on its inputs too: the model file, the files it includes, the tool's
+// version. The model is a copy in a temporary folder, split into a main file and an include.
+TEST(Batch, ResumeRerunsARunWhoseModelFilesChanged) {
+  const fs::path dir = test::TempDir("batch_resume_model");
+  fs::create_directories(dir / "model");
+  const std::string pendulum = test::ReadText(test::SourcePath("models/double_pendulum.xml"));
+  test::WriteText(dir / "model" / "pendulum_body.xml", pendulum);
+  test::WriteText(dir / "model" / "pendulum.xml", "<mujoco model=\"p\">\n  <include file=\"pendulum_body.xml\"/>\n</mujoco>\n");
+  test::WriteText(dir / "p.yaml", "model: model/pendulum.xml\nduration: 1\ninitial: {qd: [1, -1]}\n"
+                                  "stiffness: {law: diagonal, k: 20}\n");
+  const std::string args = "batch " + (dir / "p.yaml").string() + " --out " + (dir / "out").string();
+  const fs::path run = dir / "out" / "p" / "default";
+  auto status = [&] {
+    const std::string summary = test::ReadText(dir / "out" / "summary.json");
+    const size_t at = summary.find("\"status\": \"");
+    return at == std::string::npos ? summary : summary.substr(at + 11, summary.find('"', at + 11) - at - 11);
+  };
+  ASSERT_EQ(test::RunCli(args).exit_code, 0);
+  EXPECT_EQ(status(), "passed");
+  const std::string before = test::ReadText(run / "timeseries.csv");
+  EXPECT_NE(test::ReadText(run / "metrics.json").find("\"inputs_hash\": \""), std::string::npos);
+
+  // unchanged inputs: skipped
+  ASSERT_EQ(test::RunCli(args + " --resume").exit_code, 0);
+  EXPECT_EQ(status(), "skipped");
+
+  // the main file edited (a comment: the run is the same, but its inputs are not): runs again
+  test::WriteText(dir / "model" / "pendulum.xml", test::ReadText(dir / "model" / "pendulum.xml") + "<!-- edited -->\n");
+  ASSERT_EQ(test::RunCli(args + " --resume").exit_code, 0);
+  EXPECT_EQ(status(), "passed");
+  EXPECT_EQ(test::ReadText(run / "timeseries.csv"), before);
+  ASSERT_EQ(test::RunCli(args + " --resume").exit_code, 0);
+  EXPECT_EQ(status(), "skipped");
+
+  // the included file edited (link 1 heavier): runs again, with another motion
+  std::string body = pendulum;
+  body.replace(body.find("mass=\"5\""), 8, "mass=\"6\"");
+  test::WriteText(dir / "model" / "pendulum_body.xml", body);
+  ASSERT_EQ(test::RunCli(args + " --resume").exit_code, 0);
+  EXPECT_EQ(status(), "passed");
+  EXPECT_NE(test::ReadText(run / "timeseries.csv"), before);
+
+  // outputs without inputs_hash (made by an older xstiff) are not reused
+  std::string metrics = test::ReadText(run / "metrics.json");
+  metrics.replace(metrics.find("\"inputs_hash\""), 13, "\"inputs_hash_of_another_tool\"");
+  test::WriteText(run / "metrics.json", metrics);
+  ASSERT_EQ(test::RunCli(args + " --resume").exit_code, 0);
+  EXPECT_EQ(status(), "passed");
 }
 
 TEST(Batch, ADivergingRunFailsAloneAndKeepsItsDataUnderAClearName) {

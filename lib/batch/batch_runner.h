@@ -15,7 +15,7 @@ namespace xstiff {
 struct BatchOptions {
   std::optional<std::string> out_dir;  // nothing written when empty (`check` without --out)
   int jobs = 0;                        // worker threads; 0 = all hardware threads
-  bool resume = false;                 // skip runs whose complete outputs exist for the same resolved scenario
+  bool resume = false;                 // skip runs with complete, not stale outputs (LoadRecordedOutcome)
   bool comparisons = true;             // write DIR/<scenario>/comparison.* (off for shards: `merge` writes them)
   bool live_progress = false;          // terminal bar instead of one line per run
   bool render_frames = false;          // --render: video frames as each render: section says (lib/render)

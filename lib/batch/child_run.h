@@ -16,7 +16,7 @@ namespace xstiff {
 // writes DIR's outputs (figures when `figures`), and returns the outcome read back from them
 // (metrics, expectations, status; no recording). With `variant_dir` empty the outputs go to a
 // temporary folder that is removed. Throws RunError when the child fails, is killed, or its
-// outputs are not those of the same resolved scenario.
+// outputs are not those of the same resolved scenario and inputs.
 VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
                                  bool figures, const RenderRequest& request);
 

@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "model/model_files.h"
+
 namespace xstiff {
 
 std::string CpuArchitecture() {
@@ -22,9 +24,20 @@ nlohmann::ordered_json Provenance(const Scenario& s) {
   p["scenario_file"] = s.source_file;
   p["scenario_hash"] = s.source_hash;
   const std::string resolved = ResolvedScenarioYaml(s);
-  p["resolved_hash"] = HashHex(resolved);  // `batch --resume` compares it
+  p["resolved_hash"] = HashHex(resolved);  // `batch --resume` compares both
+  p["inputs_hash"] = InputsHash(s);
   p["resolved_scenario"] = resolved;
   return p;
+}
+
+std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
+
+std::string InputsHash(const Scenario& s, const std::string& tool_version) {
+  std::string key = "xstiff " + tool_version + "\n";
+  for (const ModelFile& f : ReadModelFiles(s.model)) {
+    key += f.name + "\n" + (f.found ? std::to_string(f.bytes.size()) + "\n" + f.bytes : std::string("missing\n"));
+  }
+  return HashHex(key);
 }
 
 }  // namespace xstiff

@@ -39,13 +39,15 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
 }
 
-std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
-
 std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
   std::ifstream in(folder.Metrics());
   if (!in) return std::nullopt;
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s)) return std::nullopt;
+  // made from the same resolved scenario, model files and tool version: else stale
+  if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s) ||
+      j.value("/provenance/inputs_hash"_json_pointer, "") != InputsHash(s)) {
+    return std::nullopt;
+  }
   VariantOutcome o;
   o.scenario = s;
   SetRunEnding(j.value("status", ""), o.run);

@@ -16,12 +16,11 @@ namespace xstiff {
 // Writes the three files atomically, metrics.json (the completion marker) last.
 void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& outcome);
 
-// Identifies a run's resolved scenario: written into metrics.json, compared by --resume.
-std::string ResolvedHash(const Scenario& s);
-
 // The outcome recorded in the folder's metrics.json if it is complete (metrics.json and the time
-// series it names exist) and was made from the same resolved scenario (recording not loaded);
-// nullopt otherwise.
+// series it names exist) and not stale: made from the same resolved scenario, the same model
+// files and the same tool version (provenance.resolved_hash and inputs_hash, provenance.h).
+// Recording not loaded; nullopt otherwise. `batch --resume`, `merge`, `report` and the read-back
+// of a worker process all go through it.
 std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s);
 
 }  // namespace xstiff
