@@ -1,7 +1,6 @@
 #include "batch/batch_runner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -12,6 +11,7 @@
 
 #include "batch/child_run.h"
 #include "common/cancellation.h"
+#include "common/work_pool.h"
 #include "batch/progress.h"
 #include "output/comparison.h"
 #include "output/merge.h"
@@ -64,55 +64,48 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
 
+  // task k runs order[k] and writes only its slots i: rows, outcomes and kept
   Progress progress(runs.size(), options.live_progress);
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (;;) {
-      if (Interrupted()) return;
-      const size_t k = next++;
-      if (k >= runs.size()) return;
-      const size_t i = order[k];
-      const Scenario& s = files[runs[i].file].variants[runs[i].variant];
-      const auto t0 = std::chrono::steady_clock::now();
-      BatchRow& row = result.rows[i];
-      try {
-        if (options.resume && out) {
-          if (auto recorded = LoadRecordedOutcome(out->VariantDir(s), s)) {
-            row = RowFor(*recorded, 0);
-            row.status = RunStatus::kSkipped;
-            row.detail = "complete outputs exist";
-            outcomes[i] = std::move(recorded);
-            progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
-            continue;
-          }
+  auto run_one = [&](size_t k) {
+    const size_t i = order[k];
+    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+    const auto t0 = std::chrono::steady_clock::now();
+    BatchRow& row = result.rows[i];
+    try {
+      if (options.resume && out) {
+        if (auto recorded = LoadRecordedOutcome(out->VariantDir(s), s)) {
+          row = RowFor(*recorded, 0);
+          row.status = RunStatus::kSkipped;
+          row.detail = "complete outputs exist";
+          outcomes[i] = std::move(recorded);
+          progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
+          return;
         }
-        VariantOutcome o;
-        if (in_child(s)) {
-          // its figures are written by the child; the scenario's pictures read its CSV back
-          o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render);
-        } else {
-          o = RunVariant(s);
-          if (out) {
-            WriteVariantOutputs(out->VariantDir(s), o);
-            kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
-          }
-          o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
-        }
-        row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        outcomes[i] = std::move(o);
-      } catch (const std::exception& e) {
-        row.status = RunStatus::kError;
-        row.detail = e.what();
       }
-      std::ostringstream line;
-      line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
-           << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
-      progress.Finished(line.str(), row.status == RunStatus::kPassed);
+      VariantOutcome o;
+      if (in_child(s)) {
+        // its figures are written by the child; the scenario's pictures read its CSV back
+        o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render);
+      } else {
+        o = RunVariant(s);
+        if (out) {
+          WriteVariantOutputs(out->VariantDir(s), o);
+          kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
+        }
+        o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+      }
+      row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      outcomes[i] = std::move(o);
+    } catch (const std::exception& e) {
+      row.status = RunStatus::kError;
+      row.detail = e.what();
     }
+    std::ostringstream line;
+    line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
+         << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
+    progress.Finished(line.str(), row.status == RunStatus::kPassed);
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(jobs, static_cast<int>(std::max<size_t>(runs.size(), 1))); ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  RunTasks(runs.size(), jobs, run_one);  // no task throws: an error is its run's row
   progress.Close();
   result.interrupted = Interrupted();
 

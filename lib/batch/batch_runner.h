@@ -1,6 +1,7 @@
-// Runs a list of scenario variants on a pool of worker threads, one MuJoCo model/data per run.
-// A failing or diverging run does not stop the others. Outputs depend only on each run's
-// scenario, never on the thread count or order (tests compare --jobs 1 and --jobs 8 byte for byte).
+// Runs a list of scenario variants on a pool of worker threads (common/work_pool.h), one MuJoCo
+// model/data per run. A failing or diverging run does not stop the others. Outputs depend only
+// on each run's scenario, never on the thread count or order (tests compare --jobs 1 and
+// --jobs 8 byte for byte).
 #pragma once
 
 #include <optional>

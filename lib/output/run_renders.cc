@@ -1,18 +1,17 @@
 #include "output/run_renders.h"
 
 #include <algorithm>
-#include <atomic>
 #include <deque>
-#include <exception>
 #include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
+#include "common/cancellation.h"
 #include "common/errors.h"
+#include "common/work_pool.h"
 #include "render/frame_renderer.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
@@ -249,26 +248,10 @@ void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFil
     }
   }
 
-  std::atomic<size_t> next{0};
-  std::mutex mutex;
-  std::exception_ptr error;
-  auto work = [&] {
-    for (size_t i = next++; i < tasks.size(); i = next++) {
-      try {
-        tasks[i]();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-    ReleaseThreadRenderers();
-  };
-  // own threads: their GL contexts end with them, whatever thread called
-  std::vector<std::thread> pool;
-  const size_t threads = std::min<size_t>(tasks.size(), static_cast<size_t>(std::max(1, jobs)));
-  for (size_t t = 0; t < threads; ++t) pool.emplace_back(work);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  // the pool's own threads, each with its GL context, dropped after its last task whatever
+  // thread called; the first failed task's error is thrown, and a signal stops the drawing
+  const size_t started = RunTasks(tasks.size(), jobs, [&](size_t i) { tasks[i](); }, ReleaseThreadRenderers);
+  if (started < tasks.size()) ThrowIfInterrupted(" while drawing the scenario pictures");
 }
 
 void WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files, int jobs) {

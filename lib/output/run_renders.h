@@ -43,8 +43,9 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
 
 // phase_compare.png for every file, and the compare layout's frames; `jobs` threads, each
 // with its own GL context. A variant without a RenderKeep (resumed, another shard's) is read
-// back from its CSV in `out`; a file with a variant in neither place is skipped. Throws the
-// first error.
+// back from its CSV in `out`; a file with a variant in neither place is skipped. The threads
+// are those of common/work_pool.h. Throws the error of the first failed picture (file order),
+// or RunError when a signal stopped the drawing.
 void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                           const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs);
 
