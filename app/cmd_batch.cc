@@ -13,9 +13,10 @@
 namespace xstiff::cli {
 namespace {
 
-int Finish(const BatchResult& result, const std::string& out) {
-  WriteBatchSummary(OutputLayout(out), result);
-  std::cout << BatchSummaryTable(result, 5) << "summary in " << out << "/summary.md\n";
+int Finish(const BatchResult& result, const std::string& out_dir) {
+  const OutputLayout out(out_dir);
+  WriteBatchSummary(out, result);
+  std::cout << BatchSummaryTable(result, 5) << "summary in " << out.SummaryMd() << "\n";
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight stopped within a step and were not written, the rest not run\n";
   }

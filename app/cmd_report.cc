@@ -26,13 +26,14 @@ Command AddReport(CLI::App& app) {
           ++found;
         } else {
           ++missing;
-          std::cerr << "report: no complete outputs for " << s.name << "/" << s.variant << " in " << *dir << "\n";
+          std::cerr << "report: no complete outputs for " << s.name << "/" << s.variant << " in " << *dir
+                    << " made from the current scenario, model files and xstiff version\n";
         }
       }
     }
     if (found == 0) throw InputError(*dir + ": no run outputs for these scenarios; run `xstiff batch` first");
     WriteReproductionReport(out, files, outcomes);
-    std::cout << "report: " << *dir << "/report.md and report.html (" << found << " runs, " << missing
+    std::cout << "report: " << out.ReportMd() << " and report.html (" << found << " runs, " << missing
               << " missing)\n";
     return missing == 0 ? 0 : 1;
   };
