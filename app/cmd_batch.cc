@@ -1,28 +1,22 @@
 // xstiff batch FILES|DIRS... --out DIR [--jobs N] [--resume] [--shard K/N]: every scenario and
 // variant on a thread pool, with a summary. xstiff merge FILES|DIRS... --out DIR --shards D...:
 // combines shard outputs into one folder, comparisons and summary.
-#include <filesystem>
 #include <iostream>
 
 #include "batch/batch_runner.h"
-#include "output/comparison.h"
 #include "batch/child_run.h"
-#include "common/cancellation.h"
-#include "signal_handlers.h"
 #include "batch/progress.h"
 #include "commands.h"
-#include "common/errors.h"
-#include "output/run_renders.h"
-#include "output/sweep_plots.h"
+#include "common/cancellation.h"
+#include "signal_handlers.h"
 
 namespace xstiff::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
-int Finish(const BatchResult& result, const std::string& out) {
+int Finish(const BatchResult& result, const std::string& out_dir) {
+  const OutputLayout out(out_dir);
   WriteBatchSummary(out, result);
-  std::cout << BatchSummaryTable(result, 5) << "summary in " << out << "/summary.md\n";
+  std::cout << BatchSummaryTable(result, 5) << "summary in " << out.SummaryMd() << "\n";
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight stopped within a step and were not written, the rest not run\n";
   }
@@ -44,7 +38,7 @@ Command AddBatch(CLI::App& app) {
   cmd->add_option("files", o->files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario");
+  cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario, model files and xstiff version");
   cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
   cmd->add_flag("--render", o->render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
   cmd->add_flag("--video", o->video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
@@ -77,43 +71,7 @@ Command AddMerge(CLI::App& app) {
   cmd->add_option("files", *files, "the scenario files or folders the shards ran")->required();
   cmd->add_option("--shards", *shards, "the shards' output folders (may include --out itself)")->required();
   cmd->add_option("--out", *out, "merged output folder")->required();
-  return [=] {
-    const std::vector<ScenarioFile> loaded = LoadScenarioFiles(*files, "");
-    // each run's complete outputs come from the first shard that has them (none are copied when a
-    // shard is --out itself, as on a shared file system); a run no shard has is "not run"
-    const std::vector<RunRef> runs = AllRuns(loaded);
-    BatchResult result;
-    result.rows.resize(runs.size());
-    result.files.resize(loaded.size());
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const Scenario& s = loaded[runs[i].file].variants[runs[i].variant];
-      const fs::path target = fs::path(*out) / s.name / s.variant;
-      for (const std::string& shard : *shards) {
-        const fs::path source = fs::path(shard) / s.name / s.variant;
-        std::error_code ec;
-        if (fs::equivalent(source, target, ec) || !LoadRecordedOutcome(source.string(), s)) continue;
-        fs::create_directories(target);
-        fs::copy(source, target, fs::copy_options::overwrite_existing | fs::copy_options::recursive);
-        break;
-      }
-      result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"};
-      if (auto recorded = LoadRecordedOutcome(target.string(), s)) {
-        result.rows[i].status = recorded->run.solver_failed ? RunStatus::kSolverFailed
-                                : recorded->run.diverged ? RunStatus::kDiverged
-                                : recorded->passed()   ? RunStatus::kPassed
-                                                       : RunStatus::kFailed;
-        result.rows[i].detail = "";
-        result.files[runs[i].file].push_back(std::move(*recorded));
-      }
-    }
-    for (size_t f = 0; f < loaded.size(); ++f) {
-      if (result.files[f].empty()) continue;
-      WriteComparison((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
-      WriteSweepPlots((fs::path(*out) / loaded[f].name).string(), loaded[f], result.files[f]);
-    }
-    WriteScenarioRendersFromOutputs(*out, loaded, 0);  // phase_compare.png, as a single batch draws it
-    return Finish(result, *out);
-  };
+  return [=] { return Finish(MergeBatch(LoadScenarioFiles(*files, ""), *shards, *out), *out); };
 }
 
 }  // namespace xstiff::cli

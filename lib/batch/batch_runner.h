@@ -1,6 +1,7 @@
-// Runs a list of scenario variants on a pool of worker threads, one MuJoCo model/data per run.
-// A failing or diverging run does not stop the others. Outputs depend only on each run's
-// scenario, never on the thread count or order (tests compare --jobs 1 and --jobs 8 byte for byte).
+// Runs a list of scenario variants on a pool of worker threads (common/work_pool.h), one MuJoCo
+// model/data per run. A failing or diverging run does not stop the others. Outputs depend only
+// on each run's scenario, never on the thread count or order (tests compare --jobs 1 and
+// --jobs 8 byte for byte).
 #pragma once
 
 #include <optional>
@@ -15,7 +16,7 @@ namespace xstiff {
 struct BatchOptions {
   std::optional<std::string> out_dir;  // nothing written when empty (`check` without --out)
   int jobs = 0;                        // worker threads; 0 = all hardware threads
-  bool resume = false;                 // skip runs whose complete outputs exist for the same resolved scenario
+  bool resume = false;                 // skip runs with complete, not stale outputs (LoadRecordedOutcome)
   bool comparisons = true;             // write DIR/<scenario>/comparison.* (off for shards: `merge` writes them)
   bool live_progress = false;          // terminal bar instead of one line per run
   bool render_frames = false;          // --render: video frames as each render: section says (lib/render)
@@ -43,8 +44,14 @@ struct BatchResult {
 
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options);
 
+// `xstiff merge`: the shards' outputs merged into `out_dir` (output/merge.h), as a batch result
+// with one row per run of the files, in run-list order: its status as recorded, or "not run"
+// when no shard has complete outputs of it.
+BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
+                       const std::string& out_dir);
+
 // DIR/summary.json and summary.md: one row per run with status, wall time, detail.
-void WriteBatchSummary(const std::string& out_dir, const BatchResult& result);
+void WriteBatchSummary(const OutputLayout& out, const BatchResult& result);
 std::string BatchSummaryTable(const BatchResult& result, size_t slowest);
 
 }  // namespace xstiff
