@@ -35,6 +35,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(tinyxml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian installs ipopt.pc under /usr/lib/pkgconfig
 set(ENV{PKG_CONFIG_PATH} "/usr/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
@@ -68,6 +69,7 @@ xstiff_layer(record xstiff_common)
 xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 xstiff_layer(metrics xstiff_record)
 xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG)
+xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 # layer 3
 xstiff_layer(analysis xstiff_common)
 xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
@@ -89,7 +91,7 @@ xstiff_layer(batch xstiff_report)
 
 # the whole library, for the CLI, the tests, the benchmarks and the fuzzer
 add_library(xstiff INTERFACE)
-target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis)
+target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt)
 
 # app/: the thin xstiff CLI.
 file(GLOB XSTIFF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(xstiff::cli::AddModes);
   add(xstiff::cli::AddBench);
   add(xstiff::cli::AddWorker);
+  add(xstiff::cli::AddAdapt);
 
   try {
     app.parse(argc, argv);

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   # libqhull-dev: mujoco::mujoco names /usr/include/libqhull_r in its include dirs
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  coinor-libipopt-dev libosmesa6-dev libpng-dev
+  coinor-libipopt-dev libosmesa6-dev libpng-dev libtinyxml2-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
 )
 

@@ -1,0 +1,42 @@
+// `xstiff adapt IN.xml OUT.xml`: rewrites an MJCF file written for a newer MuJoCo (3.x, e.g.
+// MuJoCo Menagerie's arms) into one that MuJoCo 2.2.2 loads. Each rewrite is one of:
+//   map    — the construct has a 2.2.2 equivalent (implicitfast → implicit, a position servo's kv
+//            → a general actuator with the same force law, 3.x's autolimits default made explicit);
+//   drop   — it only affects display or actuation (camera resolution, light intensity, …);
+//   refuse — anything else 2.2.2 cannot read: InputError naming the element, line and attribute.
+// With no_meshes, mesh geoms and mesh assets are removed and simple display geoms (capsules
+// between joints) added, so a model whose mesh files are absent still simulates and renders;
+// that needs explicit <inertial>s, and is refused where a body's inertia comes from its meshes.
+// The result is compiled by MuJoCo 2.2.2 before it is returned: what comes back loads.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace xstiff {
+
+struct AdaptOptions {
+  bool no_meshes = false;
+  std::string out_path;  // where the result will be written: mesh folders are made relative to it
+};
+
+struct AdaptChange {
+  int line = 0;          // in the input file (or the included file named in `element`); 0 = added
+  std::string element;   // e.g. "<position name=\"joint_1\">"
+  std::string action;    // "map", "drop", "add", "remove", "inline"
+  std::string what;      // what was done and why
+};
+
+struct AdaptedModel {
+  std::string xml;                  // the adapted document, with a header comment listing the changes
+  std::vector<AdaptChange> changes;  // in document order
+};
+
+// Reads `in_path` (and the files it includes), rewrites, compiles the result with MuJoCo.
+// Throws InputError naming the file, line and element of anything it cannot map.
+AdaptedModel AdaptMjcf(const std::string& in_path, const AdaptOptions& options);
+
+// "gen3.xml:14: <position name="joint_1">: map: kv → …" for printing.
+std::string DescribeChange(const std::string& in_path, const AdaptChange& change);
+
+}  // namespace xstiff
