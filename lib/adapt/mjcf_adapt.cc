@@ -76,11 +76,12 @@ void InlineIncludes(MjcfTree& tree, XMLElement* parent, const std::string& dir, 
   }
 }
 
-// MuJoCo 2.2.2 compiles the text as if it were `in_path` (assets resolve from its folder)
-void CheckCompiles(const std::string& xml, const std::string& in_path, bool no_meshes) {
+// MuJoCo 2.2.2 compiles the text as if it were a file in `dir` (where it will be written: its
+// asset folders are relative to that)
+void CheckCompiles(const std::string& xml, const std::string& in_path, const std::string& dir, bool no_meshes) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const std::string name = (fs::path(in_path).parent_path() / "xstiff_adapt_candidate.xml").string();
+  const std::string name = (fs::path(dir) / "xstiff_adapt_candidate.xml").string();
   if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(xml.size())) != 0) {
     throw RunError("adapt: cannot hold the adapted model in memory");
   }
@@ -151,7 +152,9 @@ AdaptedModel AdaptMjcf(const std::string& in_path, const AdaptOptions& options) 
                    [](const AdaptChange& a, const AdaptChange& b) { return a.line < b.line; });
   tinyxml2::XMLPrinter compiled;
   doc.Print(&compiled);
-  CheckCompiles(compiled.CStr(), in_path, options.no_meshes);
+  const std::string out_dir =
+      options.out_path.empty() ? in_dir : fs::absolute(options.out_path).parent_path().string();
+  CheckCompiles(compiled.CStr(), in_path, out_dir, options.no_meshes);
 
   doc.InsertFirstChild(doc.NewComment(HeaderComment(in_path, out.changes, options.no_meshes).c_str()));
   tinyxml2::XMLPrinter printer;
