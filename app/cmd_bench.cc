@@ -14,6 +14,8 @@
 #include "common/errors.h"
 #include "model/model.h"
 #include "output/variant_outputs.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff::cli {
@@ -66,13 +68,13 @@ void BenchModel(const std::string& path, int steps, int repeats) {
   configs[4].spec.law = "none";
   configs[1].name = "diagonal";
   configs[1].spec.law = "diagonal";
-  configs[1].spec.k = {50};
+  configs[1].spec.params = DiagonalParams{{50}};
   configs[2].name = "scaled_inertia fixed";
   configs[2].spec.law = "scaled_inertia";
-  configs[2].spec.lambda = 50;
+  configs[2].spec.params = ScaledInertiaParams{50, StiffnessMode::kFixed};
   configs[3] = configs[2];
   configs[3].name = "scaled_inertia configuration";
-  configs[3].spec.mode = "configuration";
+  configs[3].spec.params = ScaledInertiaParams{50, StiffnessMode::kConfiguration};
 
   std::vector<std::unique_ptr<PassiveForceSet>> sets;
   const std::vector<double> q0(m->qpos0, m->qpos0 + m->nq);

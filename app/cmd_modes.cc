@@ -8,7 +8,10 @@
 #include "analysis/modes.h"
 #include "commands.h"
 #include "common/errors.h"
+#include "common/join.h"
 #include "model/model.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff::cli {
@@ -59,11 +62,20 @@ Command AddModes(CLI::App& app) {
     }
     StiffnessSpec spec;
     spec.law = o->law;
-    spec.lambda = o->lambda;
-    spec.mode = o->mode;
-    spec.gravity_aware = o->gravity_aware;
     spec.allow_indefinite = o->gravity_aware;
-    if (!o->k.empty()) spec.k = ParseList(o->k, "--k");
+    if (spec.law == "scaled_inertia") {
+      ScaledInertiaParams p;
+      p.lambda = o->lambda;
+      if (!FromName(kStiffnessModeNames, o->mode, p.mode)) {
+        throw InputError("--mode: expected " + Join(NamesOf(kStiffnessModeNames), " | ") + ", got '" + o->mode + "'");
+      }
+      p.gravity_aware = o->gravity_aware;
+      spec.params = p;
+    } else if (spec.law == "diagonal") {
+      DiagonalParams p;
+      if (!o->k.empty()) p.k = ParseList(o->k, "--k");
+      spec.params = p;
+    }
     const BuiltStiffness built = BuildStiffness(m.get(), spec, q);
     const Eigen::MatrixXd K_total = o->gravity ? Eigen::MatrixXd(built.K_ref + built.G_ref) : built.K_ref;
     const Modes modes = SolveModes(K_total, built.M_ref);

@@ -44,7 +44,7 @@ TEST(OcpScenario, SectionParsesWithDefaultsAndSetsTheDuration) {
   ASSERT_TRUE(s.optimal_control() != nullptr);
   EXPECT_EQ(s.optimal_control()->T, 0.5);
   EXPECT_EQ(s.optimal_control()->theta_dot_max, 3);
-  EXPECT_EQ(s.optimal_control()->hessian, "lbfgs");
+  EXPECT_EQ(s.optimal_control()->hessian, OcpHessian::kLbfgs);
   EXPECT_EQ(s.optimal_control()->multistart, 2);
   EXPECT_EQ(s.optimal_control()->N, 100);
   EXPECT_EQ(s.duration, 0.5);  // the replay over [0, T] is the run

@@ -6,6 +6,9 @@
 
 #include "common/errors.h"
 #include "scenario/scenario.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/law_registry.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "scenario_fixture.h"
 #include "test_support.h"
 
@@ -38,15 +41,16 @@ variants:
   EXPECT_FALSE(c.gravity);
   EXPECT_EQ(c.initial.q, (std::vector<double>{0.1, 0.2}));
   EXPECT_EQ(c.initial.qd, (std::vector<double>{0, -1}));
-  EXPECT_EQ(c.stiffness.mode, "configuration");
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(c.stiffness).mode, StiffnessMode::kConfiguration);
   EXPECT_NEAR(c.metrics.omega_nominal, std::sqrt(50), 1e-12);
   const Scenario& u = f.variants[1];
   EXPECT_EQ(u.stiffness.law, "diagonal");
-  EXPECT_EQ(u.stiffness.k, (std::vector<double>{40, 60}));
+  EXPECT_EQ(ParamsOf<DiagonalParams>(u.stiffness).k, (std::vector<double>{40, 60}));
   const Scenario& slow = f.variants[2];
   EXPECT_EQ(slow.duration, 1);
-  EXPECT_EQ(slow.stiffness.lambda, 10);
-  EXPECT_EQ(slow.stiffness.mode, "configuration");  // merged, not replaced: no `law` given
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(slow.stiffness).lambda, 10);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(slow.stiffness).mode,
+            StiffnessMode::kConfiguration);  // merged, not replaced: no `law` given
   EXPECT_EQ(f.name, "s");
   EXPECT_EQ(f.hash.size(), 16u);
 }
@@ -126,8 +130,8 @@ TEST_F(ScenarioLoader, StiffnessDefaultsToTheModelsCustomFieldsAndTheScenarioWin
   test::WriteText(dir / "c.yaml", "model: custom.xml\n");
   const Scenario from_model = LoadScenarioFile((dir / "c.yaml").string()).variants[0];
   EXPECT_EQ(from_model.stiffness.law, "scaled_inertia");
-  EXPECT_EQ(from_model.stiffness.lambda, 25);
-  EXPECT_EQ(from_model.stiffness.mode, "configuration");
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(from_model.stiffness).lambda, 25);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(from_model.stiffness).mode, StiffnessMode::kConfiguration);
   EXPECT_NEAR(from_model.metrics.omega_nominal, 5, 1e-12);
   test::WriteText(dir / "c.yaml", "model: custom.xml\nstiffness: {law: diagonal, k: 7}\n");
   EXPECT_EQ(LoadScenarioFile((dir / "c.yaml").string()).variants[0].stiffness.law, "diagonal");

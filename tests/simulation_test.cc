@@ -10,6 +10,8 @@
 #include "metrics/single_frequency.h"
 #include "scenario/scenario_model.h"
 #include "sim/simulation.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 #include "test_support.h"
 
@@ -26,8 +28,8 @@ Scenario PendulumScenario(const std::string& law, double lambda) {
   s.initial.q = {0, 0};
   s.initial.qd = {3, -2};
   s.stiffness.law = law;
-  s.stiffness.lambda = lambda;
-  s.stiffness.k = {lambda};
+  if (law == "scaled_inertia") s.stiffness.params = ScaledInertiaParams{lambda};
+  if (law == "diagonal") s.stiffness.params = DiagonalParams{{lambda}};
   return s;
 }
 
@@ -36,7 +38,7 @@ Scenario PendulumScenario(const std::string& law, double lambda) {
 TEST(Simulation, CoupledConfigurationModeIsHarmonicAtSqrtLambda) {
   const double lambda = 50, omega = std::sqrt(lambda);
   Scenario s = PendulumScenario("scaled_inertia", lambda);
-  s.stiffness.mode = "configuration";
+  s.stiffness.params.As<ScaledInertiaParams>()->mode = StiffnessMode::kConfiguration;
   s.cancel_bias = true;
   const double period = 2 * M_PI / omega;
   s.duration = 10 * period;
@@ -105,7 +107,7 @@ TEST(Simulation, ConstantStiffnessConservesEnergyWithGravityAndCoriolis) {
 // running them one after the other: the plugin dispatch is per thread and per (model, data).
 TEST(Simulation, TwoModelsInTwoThreadsMatchSequentialRunsBitForBit) {
   Scenario a = PendulumScenario("scaled_inertia", 50);
-  a.stiffness.mode = "configuration";
+  a.stiffness.params.As<ScaledInertiaParams>()->mode = StiffnessMode::kConfiguration;
   a.cancel_bias = true;
   Scenario b;
   b.name = "arm";
@@ -114,7 +116,7 @@ TEST(Simulation, TwoModelsInTwoThreadsMatchSequentialRunsBitForBit) {
   b.initial.q.assign(7, 0.1);
   b.initial.qd.assign(7, 0.5);
   b.stiffness.law = "diagonal";
-  b.stiffness.k = {80};
+  b.stiffness.params = DiagonalParams{{80}};
   const RunResult seq_a = RunScenario(a), seq_b = RunScenario(b);
   RunResult par_a, par_b;
   std::thread ta([&] { par_a = RunScenario(a); });
@@ -130,7 +132,7 @@ TEST(Simulation, TwoModelsInTwoThreadsMatchSequentialRunsBitForBit) {
   }
   // and the arm really did feel its spring (the dispatch did not drop it)
   Scenario free_arm = b;
-  free_arm.stiffness.law = "none";
+  free_arm.stiffness = StiffnessSpec{};  // law none
   const RunResult none = RunScenario(free_arm);
   EXPECT_NE(none.recording.at(none.recording.rows() - 1, 1), seq_b.recording.at(seq_b.recording.rows() - 1, 1));
 }

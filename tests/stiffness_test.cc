@@ -5,7 +5,10 @@
 #include "dynamics/rigid_body.h"
 #include "model/model.h"
 #include "stiffness/bias_cancellation.h"
+#include "stiffness/diagonal_law.h"
 #include "stiffness/law_registry.h"
+#include "stiffness/matrix_law.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 #include "stiffness/stiffness_check.h"
 #include "test_support.h"
@@ -13,12 +16,14 @@
 namespace xstiff {
 namespace {
 
-StiffnessSpec Spec(const std::string& law) {
+// A spec of that law on the double pendulum: K = diag(50), 50·M or [[60, 5], [5, 20]]; a law
+// not listed here gets its parameters' defaults.
+StiffnessSpec Spec(const std::string& law, StiffnessMode mode = StiffnessMode::kFixed) {
   StiffnessSpec spec;
   spec.law = law;
-  spec.k = {50};
-  spec.lambda = 50;
-  spec.matrix = {{60, 5}, {5, 20}};
+  if (law == "diagonal") spec.params = DiagonalParams{{50}};
+  if (law == "scaled_inertia") spec.params = ScaledInertiaParams{50, mode};
+  if (law == "matrix") spec.params = MatrixParams{{{60, 5}, {5, 20}}};
   return spec;
 }
 
@@ -59,19 +64,19 @@ TEST_F(PendulumStiffness, PluginTorqueEqualsMinusKTimesDeflection) {
   const Eigen::MatrixXd M_ref = MassMatrix(m.get(), scratch.get(), Eigen::Vector2d(q_ref[0], q_ref[1]));
 
   struct Case {
-    std::string law, mode;
+    std::string law;
+    StiffnessMode mode;
     Eigen::MatrixXd K;
   };
   Eigen::MatrixXd explicit_K(2, 2);
   explicit_K << 60, 5, 5, 20;
-  const std::vector<Case> cases = {{"diagonal", "fixed", 50 * Eigen::MatrixXd::Identity(2, 2)},
-                                   {"scaled_inertia", "fixed", 50 * M_ref},
-                                   {"scaled_inertia", "configuration", 50 * M_q},
-                                   {"matrix", "fixed", explicit_K}};
+  const std::vector<Case> cases = {{"diagonal", StiffnessMode::kFixed, 50 * Eigen::MatrixXd::Identity(2, 2)},
+                                   {"scaled_inertia", StiffnessMode::kFixed, 50 * M_ref},
+                                   {"scaled_inertia", StiffnessMode::kConfiguration, 50 * M_q},
+                                   {"matrix", StiffnessMode::kFixed, explicit_K}};
   for (const Case& c : cases) {
-    SCOPED_TRACE(c.law + " " + c.mode);
-    StiffnessSpec spec = Spec(c.law);
-    spec.mode = c.mode;
+    SCOPED_TRACE(c.law + " " + NameOf(kStiffnessModeNames, c.mode));
+    const StiffnessSpec spec = Spec(c.law, c.mode);
     PassiveForceSet set = SpringSet(spec, q_ref);
     mju_copy(d->qpos, q.data(), 2);
     mju_zero(d->qvel, 2);
@@ -97,9 +102,8 @@ TEST_F(PendulumStiffness, UnboundDataGetsNoForce) {
 // MuJoCo's integrators are known: RK4 applies Σ (hA)^k/k!, k ≤ 4; semi-implicit Euler updates
 // v then q. A force seen only at some RK4 stages would miss the RK4 map at O(h²).
 TEST_F(PendulumStiffness, Rk4AndEulerSeeThePluginAtEveryStage) {
-  StiffnessSpec spec = Spec("scaled_inertia");
-  spec.mode = "configuration";
-  const double lambda = spec.lambda, h = 0.01;  // a large h makes stage errors visible
+  const StiffnessSpec spec = Spec("scaled_inertia", StiffnessMode::kConfiguration);
+  const double lambda = ParamsOf<ScaledInertiaParams>(spec).lambda, h = 0.01;  // a large h makes stage errors visible
   for (int integrator : {mjINT_RK4, mjINT_EULER}) {
     SCOPED_TRACE(integrator == mjINT_RK4 ? "RK4" : "Euler");
     m->opt.integrator = integrator;
@@ -136,7 +140,8 @@ TEST_F(PendulumStiffness, Rk4AndEulerSeeThePluginAtEveryStage) {
 
 TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
   StiffnessSpec spec = Spec("matrix");
-  spec.matrix = {{10, 20}, {20, 10}};  // eigenvalues 30, −10
+  MatrixParams& params = *spec.params.As<MatrixParams>();
+  params.K = {{10, 20}, {20, 10}};  // eigenvalues 30, −10
   EXPECT_THROW(
       {
         try {
@@ -147,9 +152,9 @@ TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
         }
       },
       InputError);
-  spec.matrix = {{10, 1}, {2, 10}};
+  params.K = {{10, 1}, {2, 10}};
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);
-  spec.matrix = {{10, 0}, {0, 10}, {1, 1}};
+  params.K = {{10, 0}, {0, 10}, {1, 1}};
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);
 }
 
@@ -158,7 +163,7 @@ TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
 TEST(GravityAware, RestoresTheSingleResonanceAndWarnsWhenIndefinite) {
   ModelPtr m = LoadModel(test::SourcePath("models/double_pendulum.xml"));
   StiffnessSpec spec = Spec("scaled_inertia");
-  spec.gravity_aware = true;
+  spec.params.As<ScaledInertiaParams>()->gravity_aware = true;
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);  // indefinite, not allowed
   spec.allow_indefinite = true;
   const BuiltStiffness built = BuildStiffness(m.get(), spec, {0, 0});

@@ -10,6 +10,9 @@
 #include "output/sweep_table.h"
 #include "scenario/scenario.h"
 #include "scenario_fixture.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/law_registry.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -56,13 +59,13 @@ sweep:
   EXPECT_EQ(f.sweep[0].name, "lambda");
   EXPECT_EQ(f.sweep[1].labels, (std::vector<std::string>{"0.5", "2"}));
   // each run got its own values: nodes shared with the base were copied, not changed
-  EXPECT_EQ(f.variants[0].stiffness.lambda, 10);
-  EXPECT_EQ(f.variants[2].stiffness.lambda, 50);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(f.variants[0].stiffness).lambda, 10);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(f.variants[2].stiffness).lambda, 50);
   EXPECT_EQ(f.variants[0].duration, 0.5);
   EXPECT_EQ(f.variants[1].duration, 2);
   EXPECT_EQ(f.variants[4].stiffness.law, "diagonal");
-  EXPECT_EQ(f.variants[4].stiffness.k, (std::vector<double>{10}));
-  EXPECT_EQ(f.variants[7].stiffness.k, (std::vector<double>{50}));
+  EXPECT_EQ(ParamsOf<DiagonalParams>(f.variants[4].stiffness).k, (std::vector<double>{10}));
+  EXPECT_EQ(ParamsOf<DiagonalParams>(f.variants[7].stiffness).k, (std::vector<double>{50}));
   EXPECT_EQ(f.variants[5].base_variant, "u");
   ASSERT_EQ(f.variants[5].sweep.size(), 2u);
   EXPECT_EQ(f.variants[5].sweep[0].value, 10);
@@ -79,7 +82,7 @@ sweep:
   ASSERT_EQ(f.variants.size(), 2u);
   EXPECT_EQ(f.variants[0].variant, "lambda=4");
   EXPECT_EQ(f.variants[1].variant, "lambda=9");
-  EXPECT_EQ(f.variants[1].stiffness.lambda, 9);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(f.variants[1].stiffness).lambda, 9);
   // ω = √λ for the orbit-closure metric follows the swept value
   EXPECT_NEAR(f.variants[1].metrics.omega_nominal, 3, 1e-12);
 }

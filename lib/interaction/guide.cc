@@ -12,8 +12,13 @@
 namespace xstiff {
 namespace {
 
-Eigen::Vector3d Axis(char name) {
-  return Eigen::Vector3d::Unit(name == 'x' ? 0 : name == 'y' ? 1 : 2);
+// the plane's two world axes (u, v), in the order of its name
+void PlaneAxes(GuidePlane plane, Eigen::Vector3d& u, Eigen::Vector3d& v) {
+  switch (plane) {
+    case GuidePlane::kXY: u = Eigen::Vector3d::UnitX(); v = Eigen::Vector3d::UnitY(); return;
+    case GuidePlane::kXZ: u = Eigen::Vector3d::UnitX(); v = Eigen::Vector3d::UnitZ(); return;
+    case GuidePlane::kYZ: u = Eigen::Vector3d::UnitY(); v = Eigen::Vector3d::UnitZ(); return;
+  }
 }
 
 class Guide : public Interaction {
@@ -21,12 +26,11 @@ class Guide : public Interaction {
   Guide(const mjModel* m, const GuideSpec& spec) : spec_(spec) {
     site_ = RequireSite(m, spec.site);
     body_ = m->site_bodyid[site_];
-    u_ = Axis(spec.plane[0]);
-    v_ = Axis(spec.plane[1]);
-    end_ = spec.start + (spec.path == "ellipse" ? spec.cycles * spec.period : spec.draw + spec.hold);
+    PlaneAxes(spec.plane, u_, v_);
+    end_ = spec.start + (spec.path == GuidePath::kEllipse ? spec.cycles * spec.period : spec.draw + spec.hold);
   }
 
-  std::string Name() const override { return "guide " + spec_.site + " (" + spec_.path + ")"; }
+  std::string Name() const override { return "guide " + spec_.site + " (" + NameOf(kGuidePathNames, spec_.path) + ")"; }
 
   void Apply(const InteractionContext& c, InteractionOutput& out) override {
     const double t = c.d->time;
@@ -57,7 +61,7 @@ class Guide : public Interaction {
  private:
   // x*(τ) and ẋ*(τ), τ = t − start
   void Target(double tau, Eigen::Vector3d& x, Eigen::Vector3d& xd) const {
-    if (spec_.path == "ellipse") {
+    if (spec_.path == GuidePath::kEllipse) {
       const double w = 2 * M_PI / spec_.period, phi = w * tau;
       const double a = spec_.semi_axes[0], b = spec_.semi_axes[1];
       x = centre_ + a * std::cos(phi) * u_ + b * std::sin(phi) * v_;

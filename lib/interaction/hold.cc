@@ -21,7 +21,7 @@ class Hold : public Interaction {
  public:
   Hold(const mjModel* m, const HoldSpec& spec) : spec_(spec) {
     held_ = SelectJoints(m, {spec.joint})[0];
-    watched_ = spec.trigger.event == "time" ? held_ : SelectJoints(m, {spec.trigger.joint})[0];
+    watched_ = spec.trigger.event == TriggerEvent::kTime ? held_ : SelectJoints(m, {spec.trigger.joint})[0];
   }
 
   std::string Name() const override { return "hold " + spec_.joint; }
@@ -33,8 +33,8 @@ class Hold : public Interaction {
       began_ = t;
       q_grab_ = c.d->qpos[held_.qpos_adr];
       std::ostringstream what;
-      what << "grabs at q = " << q_grab_ << " rad (" << spec_.trigger.event
-           << (spec_.trigger.event == "time" ? "" : " of " + spec_.trigger.joint) << ")";
+      what << "grabs at q = " << q_grab_ << " rad (" << NameOf(kTriggerEventNames, spec_.trigger.event)
+           << (spec_.trigger.event == TriggerEvent::kTime ? "" : " of " + spec_.trigger.joint) << ")";
       Log(out, t, what.str());
     }
     const double t1 = began_ + spec_.duration;
@@ -53,7 +53,7 @@ class Hold : public Interaction {
  private:
   bool Triggered(const InteractionContext& c, double t) {
     if (t < spec_.trigger.after) return false;
-    if (spec_.trigger.event == "time") return true;
+    if (spec_.trigger.event == TriggerEvent::kTime) return true;
     const double displacement = c.d->qpos[watched_.qpos_adr] - (*c.q_equilibrium)[watched_.dof_adr];
     const double speed = std::abs(c.d->qvel[watched_.dof_adr]);
     if (!armed_) {
@@ -63,7 +63,7 @@ class Hold : public Interaction {
       return false;
     }
     bool fire = false;
-    if (spec_.trigger.event == "zero_crossing") {
+    if (spec_.trigger.event == TriggerEvent::kZeroCrossing) {
       fire = (displacement > 0) != (last_displacement_ > 0);
     } else {  // velocity_peak
       speed_max_ = std::max(speed_max_, speed);

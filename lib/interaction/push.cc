@@ -39,7 +39,7 @@ class Push : public Interaction {
       Log(out, t, "starts");
     }
     const double s = (t - spec_.start) / spec_.duration;
-    const double profile = spec_.profile == "half_sine" ? std::sin(M_PI * s) : 1.0;
+    const double profile = spec_.profile == PushProfile::kHalfSine ? std::sin(M_PI * s) : 1.0;
     const Eigen::Vector3d force = spec_.peak * profile * direction_;
     const Eigen::Vector3d point(site_ >= 0 ? c.d->site_xpos + 3 * site_ : c.d->xpos + 3 * body_);
     AddPointForce(c.m, c.d, body_, point, force, jacp_, out.tau);

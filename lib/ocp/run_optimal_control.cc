@@ -29,12 +29,14 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
   p.q_min = vec(spec.q_min);
   p.q_max = vec(spec.q_max);
   p.qd_max = vec(spec.link_velocity_max);
-  p.objective = spec.objective == "speed_squared" ? ObjectiveKind::kSpeedSquared
-                : spec.objective == "direction"   ? ObjectiveKind::kDirection
-                                                  : ObjectiveKind::kSpeed;
+  switch (spec.objective) {
+    case OcpObjective::kSpeed: p.objective = ObjectiveKind::kSpeed; break;
+    case OcpObjective::kSpeedSquared: p.objective = ObjectiveKind::kSpeedSquared; break;
+    case OcpObjective::kDirection: p.objective = ObjectiveKind::kDirection; break;
+  }
   p.direction = Eigen::Vector3d(spec.direction[0], spec.direction[1], spec.direction[2]);
-  p.hessian = spec.hessian == "lbfgs" ? HessianKind::kLimitedMemory : HessianKind::kFiniteDifference;
-  p.initial_guess = spec.guess == "rest" ? InitialGuessKind::kRest : InitialGuessKind::kRandom;
+  p.hessian = spec.hessian == OcpHessian::kLbfgs ? HessianKind::kLimitedMemory : HessianKind::kFiniteDifference;
+  p.initial_guess = spec.guess == OcpGuess::kRest ? InitialGuessKind::kRest : InitialGuessKind::kRandom;
   p.seed = spec.seed;
   p.multistart = spec.multistart;
   p.tol = spec.tol;

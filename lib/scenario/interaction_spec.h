@@ -8,9 +8,24 @@
 #include <variant>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace xstiff {
 
 using Vec3 = std::array<double, 3>;
+
+enum class PushProfile { kHalfSine, kConstant };  // F = peak·sin(π s) | F = peak, s = (t − start)/duration
+inline constexpr EnumName<PushProfile> kPushProfileNames[] = {{PushProfile::kHalfSine, "half_sine"},
+                                                              {PushProfile::kConstant, "constant"}};
+enum class GuidePath { kEllipse, kLine };
+inline constexpr EnumName<GuidePath> kGuidePathNames[] = {{GuidePath::kEllipse, "ellipse"}, {GuidePath::kLine, "line"}};
+enum class GuidePlane { kXY, kXZ, kYZ };  // the ellipse's plane: (u, v) = the two named world axes
+inline constexpr EnumName<GuidePlane> kGuidePlaneNames[] = {
+    {GuidePlane::kXY, "xy"}, {GuidePlane::kXZ, "xz"}, {GuidePlane::kYZ, "yz"}};
+enum class TriggerEvent { kTime, kVelocityPeak, kZeroCrossing };
+inline constexpr EnumName<TriggerEvent> kTriggerEventNames[] = {{TriggerEvent::kTime, "time"},
+                                                                {TriggerEvent::kVelocityPeak, "velocity_peak"},
+                                                                {TriggerEvent::kZeroCrossing, "zero_crossing"}};
 
 // A force along a fixed direction at a site (or a body's origin): §3.2 "pushing along a line".
 struct PushSpec {
@@ -20,14 +35,14 @@ struct PushSpec {
   double peak = 10;                     // N
   double start = 0;                     // s
   double duration = 0.2;                // s
-  std::string profile = "half_sine";    // half_sine | constant
+  PushProfile profile = PushProfile::kHalfSine;
 };
 
 // The human's hand as a spring-damper between a moving target and the site: §3.3 (ellipse) and
 // §3.1 (slingshot: draw back along a line, hold, let go).
 struct GuideSpec {
   std::string site = "ee";
-  std::string path = "ellipse";         // ellipse | line
+  GuidePath path = GuidePath::kEllipse;
   double start = 0;                     // s
   double stiffness = 300;               // N/m
   double damping = 30;                  // N·s/m, on the velocity relative to the target
@@ -35,7 +50,7 @@ struct GuideSpec {
   // ellipse: target = c + a·cos φ·u + b·sin φ·v, φ = 2π(t − start)/period
   std::optional<Vec3> centre;           // m, world; default: the site at start, minus a·u
   std::array<double, 2> semi_axes = {0.05, 0.03};  // m (a along u, b along v)
-  std::string plane = "xz";             // xy | xz | yz: (u, v) = the two named world axes
+  GuidePlane plane = GuidePlane::kXZ;
   double period = 2;                    // s
   double cycles = 2;                    // periods before release
   // line: target = p(start) + s(t)·offset, s rising smoothly 0 → 1 over `draw`, then `hold`
@@ -46,7 +61,7 @@ struct GuideSpec {
 
 // When a hold grabs: at a time, or at an event of an active joint after a time.
 struct TriggerSpec {
-  std::string event = "time";           // time | velocity_peak | zero_crossing
+  TriggerEvent event = TriggerEvent::kTime;
   std::string joint;                    // the joint watched (events only; must be active)
   double after = 0;                     // s: the trigger time (time) or the earliest time (events)
 };

@@ -53,17 +53,18 @@ PushSpec ParsePush(const YamlReader& r, const YAML::Node& n, const std::string& 
   if (n["peak"]) p.peak = r.Number(n["peak"], path + ".peak");
   if (n["start"]) p.start = r.NonNegativeNumber(n["start"], path + ".start");
   if (n["duration"]) p.duration = r.PositiveNumber(n["duration"], path + ".duration");
-  if (n["profile"]) p.profile = r.Choice(n["profile"], path + ".profile", {"half_sine", "constant"});
+  if (n["profile"]) p.profile = r.Enum(n["profile"], path + ".profile", kPushProfileNames);
   return p;
 }
 
 GuideSpec ParseGuide(const YamlReader& r, const YAML::Node& n, const std::string& path, const mjModel* m) {
   GuideSpec g;
-  if (n["path"]) g.path = r.Choice(n["path"], path + ".path", {"ellipse", "line"});
+  if (n["path"]) g.path = r.Enum(n["path"], path + ".path", kGuidePathNames);
   std::vector<std::string> keys = {"site", "path", "start", "stiffness", "damping", "ramp"};
   const std::vector<std::string> ellipse = {"centre", "semi_axes", "plane", "period", "cycles"};
   const std::vector<std::string> line = {"offset", "draw", "hold"};
-  keys.insert(keys.end(), g.path == "ellipse" ? ellipse.begin() : line.begin(), g.path == "ellipse" ? ellipse.end() : line.end());
+  const std::vector<std::string>& path_keys = g.path == GuidePath::kEllipse ? ellipse : line;
+  keys.insert(keys.end(), path_keys.begin(), path_keys.end());
   r.RejectUnknownKeys(n, path, keys);
   if (n["site"]) g.site = r.String(n["site"], path + ".site");
   RequireSiteNamed(r, n["site"] ? n["site"] : n, path + ".site", m, g.site);
@@ -77,13 +78,13 @@ GuideSpec ParseGuide(const YamlReader& r, const YAML::Node& n, const std::string
     if (ab.size() != 2 || !(ab[0] > 0) || !(ab[1] > 0)) r.Fail(n["semi_axes"], path + ".semi_axes", "expected [a, b] > 0 (m)");
     g.semi_axes = {ab[0], ab[1]};
   }
-  if (n["plane"]) g.plane = r.Choice(n["plane"], path + ".plane", {"xy", "xz", "yz"});
+  if (n["plane"]) g.plane = r.Enum(n["plane"], path + ".plane", kGuidePlaneNames);
   if (n["period"]) g.period = r.PositiveNumber(n["period"], path + ".period");
   if (n["cycles"]) g.cycles = r.PositiveNumber(n["cycles"], path + ".cycles");
   if (n["offset"]) g.offset = ReadVec3(r, n["offset"], path + ".offset");
   if (n["draw"]) g.draw = r.PositiveNumber(n["draw"], path + ".draw");
   if (n["hold"]) g.hold = r.NonNegativeNumber(n["hold"], path + ".hold");
-  const double active_time = g.path == "ellipse" ? g.cycles * g.period : g.draw + g.hold;
+  const double active_time = g.path == GuidePath::kEllipse ? g.cycles * g.period : g.draw + g.hold;
   if (2 * g.ramp > active_time) r.Fail(n["ramp"] ? n["ramp"] : n, path + ".ramp", "fade-in plus fade-out exceed the guide's duration");
   return g;
 }
@@ -101,9 +102,9 @@ HoldSpec ParseHold(const YamlReader& r, const YAML::Node& n, const std::string& 
     h.trigger.after = r.NonNegativeNumber(t, path + ".trigger");
   } else {
     r.RejectUnknownKeys(t, path + ".trigger", {"event", "joint", "after"});
-    if (t["event"]) h.trigger.event = r.Choice(t["event"], path + ".trigger.event", {"time", "velocity_peak", "zero_crossing"});
+    if (t["event"]) h.trigger.event = r.Enum(t["event"], path + ".trigger.event", kTriggerEventNames);
     if (t["after"]) h.trigger.after = r.NonNegativeNumber(t["after"], path + ".trigger.after");
-    if (h.trigger.event != "time") {
+    if (h.trigger.event != TriggerEvent::kTime) {
       h.trigger.joint = t["joint"] ? r.String(t["joint"], path + ".trigger.joint") : h.joint;
       RequireJoint(r, t["joint"] ? t["joint"] : t, path + ".trigger.joint", active, h.trigger.joint, "active");
     } else if (t["joint"]) {
@@ -152,16 +153,18 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
       out << YAML::Key << (p->body.empty() ? "site" : "body") << YAML::Value << (p->body.empty() ? p->site : p->body);
       vec("direction", p->direction.data(), 3);
       out << YAML::Key << "peak" << YAML::Value << p->peak << YAML::Key << "start" << YAML::Value << p->start;
-      out << YAML::Key << "duration" << YAML::Value << p->duration << YAML::Key << "profile" << YAML::Value << p->profile;
+      out << YAML::Key << "duration" << YAML::Value << p->duration << YAML::Key << "profile" << YAML::Value
+          << NameOf(kPushProfileNames, p->profile);
     } else if (const GuideSpec* g = std::get_if<GuideSpec>(&spec)) {
       out << YAML::Key << "guide" << YAML::Value << YAML::BeginMap;
-      out << YAML::Key << "site" << YAML::Value << g->site << YAML::Key << "path" << YAML::Value << g->path;
+      out << YAML::Key << "site" << YAML::Value << g->site << YAML::Key << "path" << YAML::Value
+          << NameOf(kGuidePathNames, g->path);
       out << YAML::Key << "start" << YAML::Value << g->start << YAML::Key << "stiffness" << YAML::Value << g->stiffness;
       out << YAML::Key << "damping" << YAML::Value << g->damping << YAML::Key << "ramp" << YAML::Value << g->ramp;
-      if (g->path == "ellipse") {
+      if (g->path == GuidePath::kEllipse) {
         if (g->centre) vec("centre", g->centre->data(), 3);
         vec("semi_axes", g->semi_axes.data(), 2);
-        out << YAML::Key << "plane" << YAML::Value << g->plane << YAML::Key << "period" << YAML::Value << g->period;
+        out << YAML::Key << "plane" << YAML::Value << NameOf(kGuidePlaneNames, g->plane) << YAML::Key << "period" << YAML::Value << g->period;
         out << YAML::Key << "cycles" << YAML::Value << g->cycles;
       } else {
         vec("offset", g->offset.data(), 3);
@@ -171,7 +174,7 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
       out << YAML::Key << "hold" << YAML::Value << YAML::BeginMap;
       out << YAML::Key << "joint" << YAML::Value << h->joint;
       out << YAML::Key << "trigger" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "event" << YAML::Value << h->trigger.event;
+      out << YAML::Key << "event" << YAML::Value << NameOf(kTriggerEventNames, h->trigger.event);
       if (!h->trigger.joint.empty()) out << YAML::Key << "joint" << YAML::Value << h->trigger.joint;
       out << YAML::Key << "after" << YAML::Value << h->trigger.after << YAML::EndMap;
       out << YAML::Key << "duration" << YAML::Value << h->duration << YAML::Key << "stiffness" << YAML::Value << h->stiffness;

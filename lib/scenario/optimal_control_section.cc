@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "stiffness/stiffness_builder.h"
+
 namespace xstiff {
 namespace {
 
@@ -35,7 +37,7 @@ class SectionParser {
     if (node["T"]) spec.T = r_.PositiveNumber(node["T"], Path("T"));
     if (node["N"]) spec.N = static_cast<int>(Integer(r_, node["N"], Path("N"), 1, 100000));
     if (node["theta_dot_max"]) spec.theta_dot_max = r_.PositiveNumber(node["theta_dot_max"], Path("theta_dot_max"));
-    if (node["objective"]) spec.objective = r_.Choice(node["objective"], Path("objective"), {"speed", "speed_squared", "direction"});
+    if (node["objective"]) spec.objective = r_.Enum(node["objective"], Path("objective"), kOcpObjectiveNames);
     if (node["direction"]) {
       spec.direction = r_.Numbers(node["direction"], Path("direction"));
       const bool three = spec.direction.size() == 3;
@@ -43,8 +45,8 @@ class SectionParser {
         r_.Fail(node["direction"], Path("direction"), "expected three numbers [x, y, z], not all zero (world frame)");
       }
     }
-    if (node["hessian"]) spec.hessian = r_.Choice(node["hessian"], Path("hessian"), {"exact", "lbfgs"});
-    if (node["guess"]) spec.guess = r_.Choice(node["guess"], Path("guess"), {"rest", "random"});
+    if (node["hessian"]) spec.hessian = r_.Enum(node["hessian"], Path("hessian"), kOcpHessianNames);
+    if (node["guess"]) spec.guess = r_.Enum(node["guess"], Path("guess"), kOcpGuessNames);
     if (node["seed"]) spec.seed = static_cast<std::uint64_t>(Integer(r_, node["seed"], Path("seed"), 0, 9007199254740992.0));
     if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
     if (node["tol"]) spec.tol = r_.PositiveNumber(node["tol"], Path("tol"));
@@ -87,7 +89,9 @@ class SectionParser {
   void CheckScenario(const YAML::Node& node, const Scenario& s, const OptimalControlSpec& spec) const {
     const StiffnessSpec& k = s.stiffness;
     if (k.law == "none") r_.Fail(node, Path(""), "needs a spring: set stiffness.law to scaled_inertia, diagonal or matrix");
-    if (k.law == "scaled_inertia" && k.mode != "fixed") {
+    // built already by the stiffness section, so this cannot fail; scaled_inertia in mode
+    // configuration is the one law today whose K changes with q
+    if (!r_.Located(node, Path(""), [&] { return BuildStiffness(m_, k, s.initial.q); }).law->IsConstant()) {
       r_.Fail(node, Path(""), "needs a constant K (Eq. 10): use stiffness.mode fixed, K = lambda·M(q_ref)");
     }
     if (!k.joints.empty() && k.joints != joints_) {
@@ -135,11 +139,11 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   out << YAML::Key << "T" << YAML::Value << spec.T;
   out << YAML::Key << "N" << YAML::Value << spec.N;
   out << YAML::Key << "theta_dot_max" << YAML::Value << spec.theta_dot_max;
-  out << YAML::Key << "objective" << YAML::Value << spec.objective;
+  out << YAML::Key << "objective" << YAML::Value << NameOf(kOcpObjectiveNames, spec.objective);
   out << YAML::Key << "direction" << YAML::Value;
   Numbers(out, spec.direction);
-  out << YAML::Key << "hessian" << YAML::Value << spec.hessian;
-  out << YAML::Key << "guess" << YAML::Value << spec.guess;
+  out << YAML::Key << "hessian" << YAML::Value << NameOf(kOcpHessianNames, spec.hessian);
+  out << YAML::Key << "guess" << YAML::Value << NameOf(kOcpGuessNames, spec.guess);
   out << YAML::Key << "seed" << YAML::Value << spec.seed;
   out << YAML::Key << "multistart" << YAML::Value << spec.multistart;
   out << YAML::Key << "q_min" << YAML::Value;

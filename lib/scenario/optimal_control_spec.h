@@ -7,20 +7,32 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace xstiff {
+
+// the scalar maximised at T, v = J(q(T)) q̇(T) of record.site:
+//   speed ‖v‖ (m/s) | speed_squared ‖v‖² | direction dᵀv with d = direction (normalised)
+enum class OcpObjective { kSpeed, kSpeedSquared, kDirection };
+inline constexpr EnumName<OcpObjective> kOcpObjectiveNames[] = {
+    {OcpObjective::kSpeed, "speed"}, {OcpObjective::kSpeedSquared, "speed_squared"}, {OcpObjective::kDirection, "direction"}};
+// exact (second differences on MuJoCo) | lbfgs (Ipopt's L-BFGS)
+enum class OcpHessian { kExact, kLbfgs };
+inline constexpr EnumName<OcpHessian> kOcpHessianNames[] = {{OcpHessian::kExact, "exact"}, {OcpHessian::kLbfgs, "lbfgs"}};
+// rest (stays at the trivial stationary point) | random
+enum class OcpGuess { kRest, kRandom };
+inline constexpr EnumName<OcpGuess> kOcpGuessNames[] = {{OcpGuess::kRest, "rest"}, {OcpGuess::kRandom, "random"}};
 
 struct OptimalControlSpec {
   double T = 1.0;                 // s, final time; the replay runs [0, T]
   int N = 100;                    // Hermite–Simpson intervals (2N + 1 grid points)
   double theta_dot_max = 2.0;     // rad/s, |u| = |θ̇| bound
 
-  // the scalar maximised at T, v = J(q(T)) q̇(T) of record.site:
-  //   speed ‖v‖ (m/s) | speed_squared ‖v‖² | direction dᵀv with d = direction (normalised)
-  std::string objective = "speed";
+  OcpObjective objective = OcpObjective::kSpeed;
   std::vector<double> direction = {1, 0, 0};  // world frame, for objective direction
 
-  std::string hessian = "exact";  // exact (second differences on MuJoCo) | lbfgs (Ipopt's L-BFGS)
-  std::string guess = "random";   // rest (stays at the trivial stationary point) | random
+  OcpHessian hessian = OcpHessian::kExact;
+  OcpGuess guess = OcpGuess::kRandom;
   std::uint64_t seed = 1;         // random guesses: start s uses seed + s
   int multistart = 1;             // Ipopt runs; the best successful local optimum is kept
 

@@ -38,8 +38,6 @@ RenderFreeCamera ParseFreeCamera(const YamlReader& r, const YAML::Node& node, co
 
 }  // namespace
 
-const char* RenderLayoutName(RenderLayout layout) { return layout == RenderLayout::kCompare ? "compare" : "single"; }
-
 void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
                         const std::vector<std::string>& variants, Scenario& s) {
   const YAML::Node node = doc["render"];
@@ -83,10 +81,7 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
   }
   if (node["shadows"]) spec.shadows = r.Bool(node["shadows"], at("shadows"));
   if (node["phase_panels"]) spec.phase_panels = r.Bool(node["phase_panels"], at("phase_panels"));
-  if (node["layout"]) {
-    spec.layout = r.Choice(node["layout"], at("layout"), {"single", "compare"}) == "compare" ? RenderLayout::kCompare
-                                                                                              : RenderLayout::kSingle;
-  }
+  if (node["layout"]) spec.layout = r.Enum(node["layout"], at("layout"), kRenderLayoutNames);
 
   if (node["compare"] && spec.layout != RenderLayout::kCompare) {
     r.Fail(node["compare"], at("compare"), "only meaningful with layout: compare");
@@ -134,7 +129,7 @@ void WriteRenderSection(YAML::Emitter& out, const RenderSpec& spec) {
   out << YAML::Key << "trace_site" << YAML::Value << spec.trace_site;
   out << YAML::Key << "shadows" << YAML::Value << spec.shadows;
   out << YAML::Key << "phase_panels" << YAML::Value << spec.phase_panels;
-  out << YAML::Key << "layout" << YAML::Value << RenderLayoutName(spec.layout);
+  out << YAML::Key << "layout" << YAML::Value << NameOf(kRenderLayoutNames, spec.layout);
   if (spec.layout == RenderLayout::kCompare) out << YAML::Key << "compare" << YAML::Value << YAML::Flow << spec.compare;
   out << YAML::EndMap;
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
+
 namespace xstiff {
 
 // A free camera orbiting `lookat`.
@@ -20,6 +22,8 @@ struct RenderFreeCamera {
 };
 
 enum class RenderLayout { kSingle, kCompare };
+inline constexpr EnumName<RenderLayout> kRenderLayoutNames[] = {{RenderLayout::kSingle, "single"},
+                                                                {RenderLayout::kCompare, "compare"}};
 
 struct RenderSpec {
   double fps = 30;            // frames per second of simulated time
@@ -37,7 +41,5 @@ struct RenderSpec {
   // (default: the file's first two variants).
   std::vector<std::string> compare;
 };
-
-const char* RenderLayoutName(RenderLayout layout);
 
 }  // namespace xstiff

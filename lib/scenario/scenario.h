@@ -1,6 +1,8 @@
 // A scenario: one plain struct with in-class defaults and units, parsed and validated in one
-// place (scenario_loader.cc). One YAML file holds a base and named variants; each variant
-// resolves to a complete Scenario. Nothing downstream touches YAML.
+// place, lib/scenario: scenario_loader.cc reads the file (variants, sweep), variant_parser.cc
+// and one file per section turn each run's document into a Scenario. One YAML file holds a
+// base and named variants; each variant resolves to a complete Scenario. Nothing downstream
+// touches YAML. Closed sets of choices are enums with one name table each (common/enum_names.h).
 #pragma once
 
 #include <optional>
@@ -8,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/enum_names.h"
 #include "scenario/optimal_control_spec.h"
 #include "scenario/virtual_coupling_spec.h"
 #include "scenario/report_spec.h"
@@ -18,6 +21,8 @@
 namespace xstiff {
 
 enum class Integrator { kEuler, kRK4, kImplicit };
+inline constexpr EnumName<Integrator> kIntegratorNames[] = {
+    {Integrator::kRK4, "RK4"}, {Integrator::kEuler, "Euler"}, {Integrator::kImplicit, "implicit"}};
 
 struct InitialState {
   std::vector<double> q;   // rad, one per model joint, model order (default: model's qpos0)
@@ -111,8 +116,6 @@ ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path)
 
 // The scenario with every default written out, as YAML (saved beside every run's output).
 std::string ResolvedScenarioYaml(const Scenario& s);
-
-const char* IntegratorName(Integrator integrator);
 
 // FNV-1a 64-bit of a byte string, 16 hex digits (identifies inputs; not cryptographic).
 std::string HashHex(const std::string& bytes);

@@ -6,6 +6,7 @@
 #include "scenario/virtual_coupling_section.h"
 #include "scenario/render_section.h"
 #include "scenario/scenario.h"
+#include "scenario/stiffness_section.h"
 
 namespace xstiff {
 namespace {
@@ -30,7 +31,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   out << YAML::Key << "model" << YAML::Value << s.model;
   out << YAML::Key << "duration" << YAML::Value << s.duration;
   out << YAML::Key << "timestep" << YAML::Value << s.timestep;
-  out << YAML::Key << "integrator" << YAML::Value << IntegratorName(s.integrator);
+  out << YAML::Key << "integrator" << YAML::Value << NameOf(kIntegratorNames, s.integrator);
   out << YAML::Key << "gravity" << YAML::Value << s.gravity;
   out << YAML::Key << "cancel_bias" << YAML::Value << s.cancel_bias;
   out << YAML::Key << "damping" << YAML::Value;
@@ -43,28 +44,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   Numbers(out, s.initial.qd);
   out << YAML::EndMap;
 
-  const StiffnessSpec& k = s.stiffness;
-  out << YAML::Key << "stiffness" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "law" << YAML::Value << k.law;
-  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << k.joints;
-  out << YAML::Key << "q_ref" << YAML::Value;
-  Numbers(out, k.q_ref);
-  out << YAML::Key << "allow_indefinite" << YAML::Value << k.allow_indefinite;
-  if (k.law == "diagonal") {
-    out << YAML::Key << "k" << YAML::Value;
-    Numbers(out, k.k);
-  }
-  if (k.law == "scaled_inertia") {
-    out << YAML::Key << "lambda" << YAML::Value << k.lambda;
-    out << YAML::Key << "mode" << YAML::Value << k.mode;
-    out << YAML::Key << "gravity_aware" << YAML::Value << k.gravity_aware;
-  }
-  if (k.law == "matrix") {
-    out << YAML::Key << "K" << YAML::Value << YAML::BeginSeq;
-    for (const auto& row : k.matrix) Numbers(out, row);
-    out << YAML::EndSeq;
-  }
-  out << YAML::EndMap;
+  WriteStiffness(out, s.stiffness);
 
   out << YAML::Key << "record" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "rate" << YAML::Value << s.record.rate;

@@ -110,8 +110,7 @@ void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std:
     const bool has_paper_joints = std::all_of(kPaperActiveJoints.begin(), kPaperActiveJoints.end(), [&](const std::string& j) {
       return std::find(names.begin(), names.end(), j) != names.end();
     });
-    if (!has_paper_joints || !s.stiffness.q_ref.empty() || (!s.stiffness.k.empty() && s.stiffness.k.size() != 1) ||
-        !s.stiffness.matrix.empty()) {
+    if (!has_paper_joints || !s.stiffness.q_ref.empty() || HasPerJointValues(s.stiffness.params)) {
       r.Fail(doc["stiffness"], "stiffness.joints" + label, "name the active joints of the virtual system");
     }
     s.stiffness.joints = kPaperActiveJoints;

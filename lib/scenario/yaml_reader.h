@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "common/enum_names.h"
+#include "common/errors.h"
+#include "common/join.h"
+
 namespace xstiff {
 
 class YamlReader {
@@ -16,6 +20,10 @@ class YamlReader {
   // Throws InputError "file:line:col: path: message".
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path, const std::string& message) const;
   std::string Where(const YAML::Node& node) const;  // "file:line:col"
+  // Runs f; an InputError it throws (from the model or stiffness layers, which know no YAML)
+  // comes out located at node and path.
+  template <class F>
+  auto Located(const YAML::Node& node, const std::string& path, F&& f) const -> decltype(f());
 
   void RequireMap(const YAML::Node& node, const std::string& path) const;
   // Every key of the map must be in allowed; an unknown key lists the allowed ones.
@@ -27,6 +35,13 @@ class YamlReader {
   bool Bool(const YAML::Node& node, const std::string& path) const;
   std::string String(const YAML::Node& node, const std::string& path) const;
   std::string Choice(const YAML::Node& node, const std::string& path, const std::vector<std::string>& choices) const;
+  // One of an enum's names (common/enum_names.h), as the enum.
+  template <class E, std::size_t N>
+  E Enum(const YAML::Node& node, const std::string& path, const EnumName<E> (&names)[N]) const {
+    E value = names[0].value;
+    FromName(names, Choice(node, path, NamesOf(names)), value);
+    return value;
+  }
   // A number or a sequence of numbers.
   std::vector<double> Numbers(const YAML::Node& node, const std::string& path) const;
   std::vector<std::string> Strings(const YAML::Node& node, const std::string& path) const;
@@ -41,6 +56,14 @@ class YamlReader {
   std::string file_;
 };
 
-std::string Join(const std::vector<std::string>& items, const std::string& separator);
+
+template <class F>
+auto YamlReader::Located(const YAML::Node& node, const std::string& path, F&& f) const -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    Fail(node, path, e.what());
+  }
+}
 
 }  // namespace xstiff

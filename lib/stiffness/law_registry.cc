@@ -2,6 +2,12 @@
 
 namespace xstiff {
 
+// Each law's entry, defined in its own file.
+LawEntry NoStiffnessEntry();
+LawEntry DiagonalEntry();
+LawEntry ScaledInertiaEntry();
+LawEntry MatrixEntry();
+
 const std::vector<LawEntry>& StiffnessLaws() {
   static const std::vector<LawEntry> laws = {
       NoStiffnessEntry(),

@@ -1,44 +1,102 @@
 #include "stiffness/model_custom_stiffness.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "common/errors.h"
+#include "common/join.h"
+#include "stiffness/law_registry.h"
 
 namespace xstiff {
 namespace {
 
-std::optional<std::string> Text(const mjModel* m, const char* name) {
-  const int id = mj_name2id(m, mjOBJ_TEXT, name);
+std::optional<std::string> Text(const mjModel* m, const std::string& name) {
+  const int id = mj_name2id(m, mjOBJ_TEXT, name.c_str());
   if (id < 0) return std::nullopt;
   return std::string(m->text_data + m->text_adr[id]);
 }
 
-std::optional<std::vector<double>> Numeric(const mjModel* m, const char* name) {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+std::optional<std::vector<double>> Numeric(const mjModel* m, const std::string& name) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
   if (id < 0) return std::nullopt;
   const mjtNum* data = m->numeric_data + m->numeric_adr[id];
   return std::vector<double>(data, data + m->numeric_size[id]);
 }
 
-double Scalar(const mjModel* m, const char* name, double fallback) {
-  const auto values = Numeric(m, name);
-  if (!values) return fallback;
-  if (values->size() != 1) throw InputError(std::string("<custom> numeric ") + name + ": expected one value");
-  return (*values)[0];
-}
+// Reads each parameter of the law from xstiff_<key>; a missing one keeps its default unless
+// it is required.
+class CustomFieldReader : public ParamVisitor {
+ public:
+  CustomFieldReader(const mjModel* m, std::string law) : m_(m), law_(std::move(law)) {}
+
+  void Number(const char* key, double& value, const FieldInfo& info) override {
+    if (const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info)) value = Scalar(*values, key);
+  }
+  void Flag(const char* key, bool& value, const FieldInfo& info) override {
+    if (const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info)) value = Scalar(*values, key) != 0;
+  }
+  void JointValues(const char* key, std::vector<double>& values, const FieldInfo& info) override {
+    if (const auto found = Found(Numeric(m_, Name(key)), "numeric", key, info)) values = *found;
+  }
+  void Matrix(const char* key, std::vector<std::vector<double>>& rows, const FieldInfo& info) override {
+    const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info);
+    if (!values) return;
+    const size_t n = static_cast<size_t>(std::lround(std::sqrt(static_cast<double>(values->size()))));
+    if (n * n != values->size()) {
+      throw InputError("<custom> numeric " + Name(key) + ": expected n² values (an n x n matrix, row by row), got " +
+                       std::to_string(values->size()));
+    }
+    rows.assign(n, std::vector<double>(n));
+    for (size_t r = 0; r < n; ++r) {
+      for (size_t c = 0; c < n; ++c) rows[r][c] = (*values)[r * n + c];
+    }
+  }
+  void ChoiceIndex(const char* key, std::size_t& index, const std::vector<std::string>& names,
+                   const FieldInfo& info) override {
+    const auto text = Found(Text(m_, Name(key)), "text", key, info);
+    if (!text) return;
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == *text) {
+        index = i;
+        return;
+      }
+    }
+    throw InputError("<custom> text " + Name(key) + ": expected " + Join(names, " | ") + ", got '" + *text + "'");
+  }
+
+ private:
+  static std::string Name(const char* key) { return std::string("xstiff_") + key; }
+
+  template <class T>
+  std::optional<T> Found(std::optional<T> field, const char* kind, const char* key, const FieldInfo& info) const {
+    if (!field && info.required) {
+      throw InputError("<custom> " + std::string(kind) + " " + Name(key) + ": missing; law " + law_ + " needs it" +
+                       (*info.unit ? std::string(" (") + info.unit + ")" : ""));
+    }
+    return field;
+  }
+  static double Scalar(const std::vector<double>& values, const char* key) {
+    if (values.size() != 1) throw InputError("<custom> numeric " + Name(key) + ": expected one value");
+    return values[0];
+  }
+
+  const mjModel* m_;
+  std::string law_;
+};
 
 }  // namespace
 
 std::optional<StiffnessSpec> StiffnessFromModel(const mjModel* m) {
   const auto law = Text(m, "xstiff_law");
   if (!law) return std::nullopt;
+  const LawEntry* entry = FindLaw(*law);
+  if (!entry) throw InputError("<custom> text xstiff_law: unknown stiffness law '" + *law + "', expected " + LawNames());
   StiffnessSpec spec;
   spec.law = *law;
-  spec.lambda = Scalar(m, "xstiff_lambda", 0);
-  spec.gravity_aware = Scalar(m, "xstiff_gravity_aware", 0) != 0;
-  if (const auto mode = Text(m, "xstiff_mode")) spec.mode = *mode;
-  if (const auto k = Numeric(m, "xstiff_k")) spec.k = *k;
+  spec.params = entry->defaults;
+  CustomFieldReader reader(m, *law);
+  spec.params.VisitFields(reader);
   return spec;
 }
 

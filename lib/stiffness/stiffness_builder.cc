@@ -1,7 +1,5 @@
 #include "stiffness/stiffness_builder.h"
 
-#include <cmath>
-
 #include "common/errors.h"
 #include "dynamics/rigid_body.h"
 #include "stiffness/law_registry.h"
@@ -46,11 +44,7 @@ BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const
   built.law->Evaluate({built.q_ref, built.M_ref}, built.K_ref);
   if (spec.law != "none") built.warnings = CheckStiffness(built.K_ref, built.G_ref, spec.allow_indefinite);
 
-  if (spec.lambda > 0) {
-    built.omega_nominal = std::sqrt(spec.lambda);
-  } else if (spec.law == "diagonal" && spec.k.size() == 1 && spec.k[0] > 0) {
-    built.omega_nominal = std::sqrt(spec.k[0]);
-  }
+  built.omega_nominal = entry->omega_nominal(spec);
   return built;
 }
 

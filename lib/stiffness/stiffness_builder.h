@@ -20,7 +20,7 @@ struct BuiltStiffness {
   Eigen::MatrixXd M_ref;   // (n x n)
   Eigen::MatrixXd G_ref;   // (n x n) gravity stiffness at q_ref
   std::vector<std::string> warnings;
-  double omega_nominal = 0;  // rad/s: √λ for scaled_inertia, √k for a scalar diagonal k, else 0
+  double omega_nominal = 0;  // rad/s the law's parameters set (LawEntry::omega_nominal): √λ, √k, else 0
 };
 
 // q_initial: the full qpos the scenario starts from (default for q_ref). Throws InputError.

@@ -185,7 +185,7 @@ RunResult RunVirtualCoupling(const Scenario& s) {
       facts.hold_begin = interactions[i]->began();
       facts.hold_end = interactions[i]->ended();
     }
-    if (const GuideSpec* g = std::get_if<GuideSpec>(&vc.interactions[i]); g && g->path == "ellipse") facts.ellipse = true;
+    if (const GuideSpec* g = std::get_if<GuideSpec>(&vc.interactions[i]); g && g->path == GuidePath::kEllipse) facts.ellipse = true;
   }
   facts.torque_saturations = robot.torque_saturations();
   if (!result.diverged) result.extra_metrics = VirtualCouplingMetrics(result.recording, facts);

@@ -1,0 +1,55 @@
+#include "scenario/expectations_section.h"
+
+#include <algorithm>
+
+#include "metrics/metric_names.h"
+
+namespace xstiff {
+
+void ParseMetrics(const YamlReader& r, const YAML::Node& node, const std::string& label, Scenario& s) {
+  auto path = [&](const std::string& key) { return "metrics." + key + label; };
+  r.RejectUnknownKeys(node, "metrics" + label, {"omega_nominal", "skip"});
+  if (node["omega_nominal"]) s.metrics.omega_nominal = r.PositiveNumber(node["omega_nominal"], path("omega_nominal"));
+  if (node["skip"]) s.metrics.skip = r.NonNegativeNumber(node["skip"], path("skip"));
+  if (s.metrics.skip >= s.duration) r.Fail(node["skip"], path("skip"), "must be shorter than the duration");
+}
+
+void ParseDivergence(const YamlReader& r, const YAML::Node& node, const std::string& label, Scenario& s) {
+  if (!std::holds_alternative<FreeSimulationSpec>(s.kind)) {
+    r.Fail(node, "divergence" + label,
+           "only for free simulations: optimal_control and robot runs are driven by motors that add energy, "
+           "so only a non-finite state, MuJoCo's bad-qacc warning (and the robot's limits) stop them");
+  }
+  r.RejectUnknownKeys(node, "divergence" + label, {"energy_growth"});
+  if (node["energy_growth"]) {
+    s.divergence.energy_growth = r.NonNegativeNumber(node["energy_growth"], "divergence.energy_growth" + label);
+  }
+}
+
+void ParseExpectations(const YamlReader& r, const YAML::Node& node, const std::string& label,
+                       const std::vector<std::string>& joints, Scenario& s) {
+  r.RequireMap(node, "expect" + label);
+  std::vector<std::string> known = MetricNames(joints);
+  if (s.optimal_control()) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
+  if (s.virtual_coupling()) {
+    for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
+  }
+  for (const auto& item : node) {
+    const std::string metric = r.String(item.first, "expect" + label);
+    const std::string path = "expect." + metric + label;
+    if (std::find(known.begin(), known.end(), metric) == known.end()) {
+      r.Fail(item.first, path, "unknown metric; expected one of: " + Join(known, ", "));
+    }
+    r.RejectUnknownKeys(item.second, path, {"min", "max"});
+    Expectation e;
+    e.metric = metric;
+    e.location = r.Where(item.first);
+    if (item.second["min"]) e.min = r.Number(item.second["min"], path + ".min");
+    if (item.second["max"]) e.max = r.Number(item.second["max"], path + ".max");
+    if (!e.min && !e.max) r.Fail(item.second, path, "expected min, max or both");
+    if (e.min && e.max && *e.min > *e.max) r.Fail(item.second, path, "min is greater than max");
+    s.expect.push_back(e);
+  }
+}
+
+}  // namespace xstiff

@@ -1,0 +1,125 @@
+#include "scenario/variant_parser.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "common/errors.h"
+#include "scenario/expectations_section.h"
+#include "scenario/optimal_control_section.h"
+#include "scenario/render_section.h"
+#include "scenario/scenario_model.h"
+#include "scenario/stiffness_section.h"
+#include "scenario/virtual_coupling_section.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
+
+class CoreKeys {
+ public:
+  CoreKeys(const YamlReader& r, std::string label) : r_(r), label_(std::move(label)) {}
+
+  // description, model, duration, timestep, integrator, gravity, cancel_bias, damping
+  void ParseTop(const YAML::Node& doc, const std::string& dir, Scenario& s) const {
+    if (doc["description"]) s.description = r_.String(doc["description"], Path("description"));
+
+    if (!doc["model"]) r_.Fail(doc, Path("model"), "missing required key: the MJCF model file");
+    const std::string model = r_.String(doc["model"], Path("model"));
+    s.model = fs::path(model).is_absolute() ? model : (fs::path(dir) / model).lexically_normal().string();
+
+    if (doc["duration"]) s.duration = r_.PositiveNumber(doc["duration"], Path("duration"));
+    if (doc["timestep"]) s.timestep = r_.PositiveNumber(doc["timestep"], Path("timestep"));
+    if (s.timestep > s.duration) r_.Fail(doc["timestep"], Path("timestep"), "timestep is longer than the duration");
+    if (s.duration / s.timestep > kMaxSteps) {
+      r_.Fail(doc["timestep"] ? doc["timestep"] : doc, Path("timestep"),
+              "duration / timestep exceeds " + std::to_string(static_cast<long>(kMaxSteps)) + " steps");
+    }
+    if (doc["integrator"]) s.integrator = r_.Enum(doc["integrator"], Path("integrator"), kIntegratorNames);
+    if (doc["gravity"]) s.gravity = r_.Bool(doc["gravity"], Path("gravity"));
+    if (doc["cancel_bias"]) s.cancel_bias = r_.Bool(doc["cancel_bias"], Path("cancel_bias"));
+    if (doc["damping"]) {
+      s.damping = r_.Numbers(doc["damping"], Path("damping"));
+      for (double c : s.damping) {
+        if (c < 0) r_.Fail(doc["damping"], Path("damping"), "expected damping >= 0 (N·m·s/rad)");
+      }
+    }
+  }
+
+  void ParseInitial(const YAML::Node& node, const mjModel* m, const std::vector<std::string>& names, Scenario& s) const {
+    s.initial.q.assign(m->qpos0, m->qpos0 + m->nq);
+    s.initial.qd.assign(m->nv, 0.0);
+    if (!node) return;
+    r_.RejectUnknownKeys(node, Path("initial"), {"q", "qd"});
+    if (node["q"]) s.initial.q = r_.JointValues(node["q"], Path("initial.q"), names, s.initial.q);
+    if (node["qd"]) s.initial.qd = r_.JointValues(node["qd"], Path("initial.qd"), names, s.initial.qd);
+  }
+
+  void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) const {
+    if (node) {
+      r_.RejectUnknownKeys(node, Path("record"), {"rate", "site"});
+      if (node["rate"]) s.record.rate = r_.PositiveNumber(node["rate"], Path("record.rate"));
+      if (node["site"]) s.record.site = r_.String(node["site"], Path("record.site"));
+    }
+    const double steps = 1.0 / (s.record.rate * s.timestep);
+    if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
+      std::ostringstream msg;
+      msg << "the sampling interval 1/rate = " << 1.0 / s.record.rate << " s must be a whole number of timesteps ("
+          << s.timestep << " s)";
+      r_.Fail(node && node["rate"] ? node["rate"] : (node ? node : YAML::Node()), Path("record.rate"), msg.str());
+    }
+    r_.Located(node && node["site"] ? node["site"] : YAML::Node(), Path("record.site"),
+               [&] { return RequireSite(m, s.record.site); });
+  }
+
+ private:
+  std::string Path(const std::string& key) const { return key + label_; }
+
+  const YamlReader& r_;
+  std::string label_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& VariantKeys() {
+  static const std::vector<std::string> keys = {
+      "description", "model",        "duration", "timestep", "integrator",      "gravity", "cancel_bias",
+      "damping",     "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
+      "robot",       "virtual",      "interactions", "render", "divergence"};
+  return keys;
+}
+
+Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s) {
+  const YamlReader& r = c.r;
+  const std::string label = s.variant == "default" ? "" : " (variant " + s.variant + ")";
+  r.RejectUnknownKeys(doc, "", VariantKeys());
+  const CoreKeys core(r, label);
+  core.ParseTop(doc, c.dir, s);
+
+  ModelPtr m = r.Located(doc["model"], "model" + label, [&] { return PrepareModel(s); });
+  const std::vector<ScalarJoint> joints = r.Located(doc["model"], "model" + label, [&] { return ScalarJoints(m.get()); });
+  std::vector<std::string> names;
+  for (const ScalarJoint& j : joints) names.push_back(j.name);
+
+  core.ParseInitial(doc["initial"], m.get(), names, s);
+  core.ParseRecord(doc["record"], m.get(), s);
+  ParseStiffness(r, doc["stiffness"], label, m.get(), names, s);
+  if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
+  // the run kind: at most one section naming it
+  if (doc["optimal_control"] && doc["virtual"]) {
+    r.Fail(doc["virtual"], "virtual" + label,
+           "a scenario runs one kind of run: optimal_control (a throw) or virtual (the coupled robot), not both; "
+           "put them in separate scenario files");
+  }
+  if (doc["optimal_control"]) ParseOptimalControl(r, doc["optimal_control"], label, m.get(), names, s);
+  ParseVirtualCoupling(r, doc, label, m.get(), names, s);  // robot:, virtual:, interactions:
+  ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
+  if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
+  if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);
+  return s;
+}
+
+}  // namespace xstiff
