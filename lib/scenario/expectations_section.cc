@@ -9,7 +9,11 @@ namespace xstiff {
 void ParseMetrics(const YamlReader& r, const YAML::Node& node, const std::string& label, Scenario& s) {
   auto path = [&](const std::string& key) { return "metrics." + key + label; };
   r.RejectUnknownKeys(node, "metrics" + label, {"omega_nominal", "skip"});
-  if (node["omega_nominal"]) s.metrics.omega_nominal = r.PositiveNumber(node["omega_nominal"], path("omega_nominal"));
+  if (node["omega_nominal"]) {
+    // 0 is the default written out: the law's √λ or √k (or none), already set
+    const double omega = r.NonNegativeNumber(node["omega_nominal"], path("omega_nominal"));
+    if (omega > 0) s.metrics.omega_nominal = omega;
+  }
   if (node["skip"]) s.metrics.skip = r.NonNegativeNumber(node["skip"], path("skip"));
   if (s.metrics.skip >= s.duration) r.Fail(node["skip"], path("skip"), "must be shorter than the duration");
 }

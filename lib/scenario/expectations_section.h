@@ -13,7 +13,7 @@
 
 namespace xstiff {
 
-// metrics: {omega_nominal, skip}; omega_nominal overrides the law's (set by the stiffness
+// metrics: {omega_nominal, skip}. omega_nominal 0 keeps the law's (set by the stiffness
 // section, so call after it). label: the " (variant x)" suffix of the key paths.
 void ParseMetrics(const YamlReader& r, const YAML::Node& node, const std::string& label, Scenario& s);
 

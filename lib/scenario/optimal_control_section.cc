@@ -25,6 +25,11 @@ long Integer(const YamlReader& r, const YAML::Node& node, const std::string& pat
   return static_cast<long>(v);
 }
 
+// key present, and not an empty list
+bool Given(const YAML::Node& node, const char* key) {
+  return node[key] && !(node[key].IsSequence() && node[key].size() == 0);
+}
+
 class SectionParser {
  public:
   SectionParser(const YamlReader& r, const std::string& label, const mjModel* m,
@@ -58,9 +63,10 @@ class SectionParser {
       lo[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j];
       hi[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j + 1];
     }
-    if (node["q_min"]) spec.q_min = r_.JointValues(node["q_min"], Path("q_min"), joints_, lo);
-    if (node["q_max"]) spec.q_max = r_.JointValues(node["q_max"], Path("q_max"), joints_, hi);
-    if (node["link_velocity_max"]) {
+    // an empty list is the default written out (the resolved scenario's)
+    if (Given(node, "q_min")) spec.q_min = r_.JointValues(node["q_min"], Path("q_min"), joints_, lo);
+    if (Given(node, "q_max")) spec.q_max = r_.JointValues(node["q_max"], Path("q_max"), joints_, hi);
+    if (Given(node, "link_velocity_max")) {
       spec.link_velocity_max = r_.JointValues(node["link_velocity_max"], Path("link_velocity_max"), joints_,
                                               std::vector<double>(joints_.size(), kNoBound));
       for (double v : spec.link_velocity_max) {

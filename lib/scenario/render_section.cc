@@ -93,12 +93,13 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
         r.Fail(node["compare"], at("compare"), "expected two different variant names [left, right]");
       }
       for (size_t i = 0; i < 2; ++i) {
-        if (std::find(variants.begin(), variants.end(), spec.compare[i]) == variants.end()) {
+        if (!variants.empty() && std::find(variants.begin(), variants.end(), spec.compare[i]) == variants.end()) {
           r.Fail(node["compare"][i], at("compare"),
                  "unknown variant '" + spec.compare[i] + "'; expected one of: " + Join(variants, ", "));
         }
       }
     } else {
+      if (variants.empty()) r.Fail(node["layout"], at("layout"), "the compare layout needs the two variants named in compare:");
       if (variants.size() < 2) {
         r.Fail(node["layout"], at("layout"), "the compare layout needs two variants; this file has one");
       }

@@ -20,7 +20,8 @@ constexpr int kMaxRenderSide = 8192;  // pixels; beyond this a size is a typo (a
 // Fills s.render when `render:` is present in doc. Call after `record:` is parsed (the trace
 // site defaults to record.site). label: the " (variant x)" suffix of the key paths. variants:
 // the file's variant names in file order ({"default"} without `variants:`), for `compare:`,
-// since a variant's own node does not know its siblings.
+// since a variant's own node does not know its siblings; empty when they are not known (a
+// resolved scenario: compare then names its source's variants, taken as written).
 void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
                         const std::vector<std::string>& variants, Scenario& s);
 

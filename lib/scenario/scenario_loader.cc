@@ -1,6 +1,7 @@
 // Reads a scenario file, merges each variant over the base, expands the sweep grid, and hands
 // every resulting document to ParseVariant (variant_parser.cc): the one place where YAML
-// becomes a Scenario.
+// becomes a Scenario. A resolved scenario (the scenario.yaml written beside each run) loads
+// here too, as a file of one variant.
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
@@ -22,12 +23,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Keys of the file around its variants.
+// Keys of the file around its variants; the resolved-scenario keys are what
+// ResolvedScenarioYaml adds (scenario.h).
 const std::vector<std::string> kFileKeys = {"name", "variants", "sweep", "report"};
+const std::vector<std::string> kResolvedKeys = {"variant", "source_file", "source_hash"};
 
 std::vector<std::string> TopKeys() {
   std::vector<std::string> keys = kFileKeys;
   keys.insert(keys.end(), VariantKeys().begin(), VariantKeys().end());
+  keys.insert(keys.end(), kResolvedKeys.begin(), kResolvedKeys.end());
   return keys;
 }
 
@@ -36,14 +40,34 @@ bool IsVariantKey(const std::string& key) {
 }
 
 const std::regex kSafeName("[A-Za-z0-9_.-]+");  // names output folders
+const std::regex kRunName("[A-Za-z0-9_.+=-]+");  // a variant at a sweep point: c_lambda=10_T=0.5
 
 // Scenarios nest a few levels; yaml-cpp stops text nested 2000 deep, but an alias inside its
 // own anchor (`&a {x: *a}`) is a cycle, endlessly deep, and merging two would never end.
 constexpr int kMaxMergeDepth = 64;
 
+// The key node of `key` in map `over` if it has it, else `fallback`.
+YAML::Node KeyNode(const YAML::Node& over, const std::string& key, const YAML::Node& fallback) {
+  for (const auto& item : over) {
+    if (item.first.Scalar() == key) return item.first;
+  }
+  return fallback;
+}
+
+// Whether a later entry of `map` than `it` has the same key: a key given twice keeps its last
+// value, as a yaml-cpp assignment would (tests write a base key again to override it).
+bool GivenAgain(const YAML::Node& map, YAML::const_iterator it) {
+  const std::string key = it->first.Scalar();
+  for (++it; it != map.end(); ++it) {
+    if (it->first.Scalar() == key) return true;
+  }
+  return false;
+}
+
 // Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
 // mapping whole: a different law has different keys. Nodes are shared, not cloned, so every
-// value keeps its line and column. path: the variant's, for the error.
+// key and value keeps its line and column (a key the variant sets, the variant's). path: the
+// variant's, for the error.
 YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& over, const std::string& path,
                  int depth = 0) {
   if (!base.IsMap() || !over.IsMap() || over["law"]) return over;
@@ -52,12 +76,18 @@ YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& 
                            " levels deep where merged over the base; does an alias (*name) refer to its own anchor?");
   }
   YAML::Node out(YAML::NodeType::Map);
-  for (const auto& item : base) {
+  for (auto it = base.begin(); it != base.end(); ++it) {
+    if (GivenAgain(base, it)) continue;
+    const auto& item = *it;
     const std::string key = item.first.Scalar();
-    out[key] = over[key] ? Merge(r, item.second, over[key], path, depth + 1) : item.second;
+    if (over[key]) {
+      out.force_insert(KeyNode(over, key, item.first), Merge(r, item.second, over[key], path, depth + 1));
+    } else {
+      out.force_insert(item.first, item.second);
+    }
   }
-  for (const auto& item : over) {
-    if (!base[item.first.Scalar()]) out[item.first.Scalar()] = item.second;
+  for (auto it = over.begin(); it != over.end(); ++it) {
+    if (!base[it->first.Scalar()] && !GivenAgain(over, it)) out.force_insert(it->first, it->second);
   }
   return out;
 }
@@ -108,6 +138,34 @@ YAML::Node ParseYaml(const std::string& bytes, const std::string& path) {
   }
 }
 
+// A resolved scenario (it has `source_file:`) is one run written out whole by
+// ResolvedScenarioYaml: its `variant:` names the run and its source is the file it came from.
+// Its paths were resolved at load time, relative to the working folder, as source_file is, so
+// they resolve from the working folder again. Returns whether root is one.
+bool ParseResolvedKeys(const YamlReader& r, const YAML::Node& root, Scenario& defaults) {
+  if (!root["source_file"]) {
+    for (const std::string& key : kResolvedKeys) {
+      if (root[key]) r.Fail(root[key], key, "only in a resolved scenario (one that has source_file:, as written beside each run)");
+    }
+    return false;
+  }
+  for (const char* key : {"variants", "sweep"}) {
+    if (root[key]) {
+      r.Fail(root[key], key, "a resolved scenario (it has source_file:) is one run; variants and sweeps belong in its source file");
+    }
+  }
+  defaults.source_file = r.String(root["source_file"], "source_file");
+  if (root["source_hash"]) defaults.source_hash = r.String(root["source_hash"], "source_hash");
+  if (root["variant"]) {
+    defaults.variant = r.String(root["variant"], "variant");
+    if (!std::regex_match(defaults.variant, kRunName)) {
+      r.Fail(root["variant"], "variant", "expected letters, digits, '_', '-', '.', '+' or '=' (it names the output folder)");
+    }
+  }
+  defaults.base_variant = defaults.variant;
+  return true;
+}
+
 }  // namespace
 
 std::string HashHex(const std::string& bytes) {
@@ -142,11 +200,12 @@ ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path)
   defaults.name = file.name;
   defaults.source_file = path;
   defaults.source_hash = file.hash;
+  const bool resolved = ParseResolvedKeys(r, root, defaults);
 
+  // the keys themselves are shared too (force_insert), so that an error about a key can point at it
   YAML::Node base(YAML::NodeType::Map);
-  for (const auto& item : root) {
-    const std::string key = item.first.Scalar();
-    if (IsVariantKey(key)) base[key] = item.second;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    if (IsVariantKey(it->first.Scalar()) && !GivenAgain(root, it)) base.force_insert(it->first, it->second);
   }
   // from the parsed root, never by reading `path` again: the bytes may not be that file's
   std::vector<std::string> variant_names = {defaults.variant};
@@ -154,7 +213,9 @@ ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path)
     variant_names.clear();
     for (const auto& item : root["variants"]) variant_names.push_back(item.first.Scalar());
   }
-  const VariantContext context{r, fs::path(path).parent_path().string(), variant_names};
+  // a resolved run's render.compare names variants of its source, not of this file
+  const VariantContext context{r, resolved ? "" : fs::path(path).parent_path().string(),
+                               resolved ? std::vector<std::string>{} : variant_names};
 
   // the variants as written: (name, document merged over the base)
   std::vector<std::pair<std::string, YAML::Node>> documents;

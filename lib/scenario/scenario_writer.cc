@@ -1,5 +1,6 @@
 // The resolved scenario, every default written out, saved beside each run's output so a
-// result can always be traced to exactly what produced it.
+// result can always be traced to exactly what produced it. It loads again as a scenario file
+// (scenario_loader.cc, ParseResolvedKeys) and resolves to the same text.
 #include <yaml-cpp/yaml.h>
 
 #include "scenario/optimal_control_section.h"

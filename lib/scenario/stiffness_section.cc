@@ -136,14 +136,17 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
                "unknown joint '" + spec.joints[i] + "'; expected one of: " + Join(names, ", "));
       }
     }
-    law_joints = spec.joints;
+    if (!spec.joints.empty()) law_joints = spec.joints;
   }
   if (node["q_ref"]) {
     std::vector<double> defaults;
     for (const std::string& j : law_joints) {
       defaults.push_back(s.initial.q[std::find(names.begin(), names.end(), j) - names.begin()]);
     }
-    spec.q_ref = r.JointValues(node["q_ref"], path("q_ref"), law_joints, defaults);
+    // an empty list is the default written out (the initial q)
+    if (!node["q_ref"].IsSequence() || node["q_ref"].size() > 0) {
+      spec.q_ref = r.JointValues(node["q_ref"], path("q_ref"), law_joints, defaults);
+    }
   }
   if (node["allow_indefinite"]) spec.allow_indefinite = r.Bool(node["allow_indefinite"], path("allow_indefinite"));
   spec.params = entry->defaults;

@@ -110,7 +110,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
   // the run kind: at most one section naming it
   if (doc["optimal_control"] && doc["virtual"]) {
-    r.Fail(doc["virtual"], "virtual" + label,
+    r.Fail(r.KeyOf(doc, "virtual"), "virtual" + label,
            "a scenario runs one kind of run: optimal_control (a throw) or virtual (the coupled robot), not both; "
            "put them in separate scenario files");
   }

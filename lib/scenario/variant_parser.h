@@ -20,7 +20,7 @@ const std::vector<std::string>& VariantKeys();
 struct VariantContext {
   const YamlReader& r;
   std::string dir;                         // folder relative paths resolve from; "" = the working folder
-  std::vector<std::string> variant_names;  // the file's, in file order, for render.compare
+  std::vector<std::string> variant_names;  // the file's, in file order, for render.compare; empty = not known
 };
 
 // s carries name, variant and source; the rest is filled from doc and validated against the model.

@@ -74,7 +74,8 @@ void ParseVirtual(const YamlReader& r, const YAML::Node& node, const std::string
     if (seed != std::floor(seed) || seed > 9.007199254740992e15) r.Fail(node["seed"], path + ".seed", "expected a whole number");
     v.seed = static_cast<uint64_t>(seed);
   }
-  if (node["free_from"]) {
+  // -1 is the default written out: the end of the last interaction
+  if (node["free_from"] && !(node["free_from"].IsScalar() && node["free_from"].Scalar() == "-1")) {
     v.free_from = r.NonNegativeNumber(node["free_from"], path + ".free_from");
     if (v.free_from >= s.duration) r.Fail(node["free_from"], path + ".free_from", "must be shorter than the duration");
   }

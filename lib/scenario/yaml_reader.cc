@@ -20,6 +20,15 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& path, const std
   throw InputError(Where(node) + ": " + (path.empty() ? "" : path + ": ") + message);
 }
 
+YAML::Node YamlReader::KeyOf(const YAML::Node& map, const std::string& key) const {
+  if (map.IsMap()) {
+    for (const auto& item : map) {
+      if (item.first.IsScalar() && item.first.Scalar() == key) return item.first;
+    }
+  }
+  return map[key];
+}
+
 void YamlReader::RequireMap(const YAML::Node& node, const std::string& path) const {
   if (!node.IsMap()) Fail(node, path, "expected a mapping of keys to values");
 }

@@ -25,6 +25,10 @@ class YamlReader {
   template <class F>
   auto Located(const YAML::Node& node, const std::string& path, F&& f) const -> decltype(f());
 
+  // The node of `key` itself in `map`, for an error about the key rather than its value (a
+  // null value, `virtual:`, has no place of its own: yaml-cpp marks the next token).
+  YAML::Node KeyOf(const YAML::Node& map, const std::string& key) const;
+
   void RequireMap(const YAML::Node& node, const std::string& path) const;
   // Every key of the map must be in allowed; an unknown key lists the allowed ones.
   void RejectUnknownKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed) const;
