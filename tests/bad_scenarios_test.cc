@@ -61,6 +61,7 @@ const std::map<std::string, std::string> kExpected = {
     {"timestep_longer_than_duration", R"(:4:11: timestep: timestep is longer than the duration)"},
     {"too_many_steps", R"(:4:11: timestep: duration / timestep exceeds 200000000 steps)"},
     {"top_level_list", R"(:1:1: expected a mapping of keys to values)"},
+    {"two_run_kinds", R"(:4:1: virtual: a scenario runs one kind of run: optimal_control \(a throw\) or virtual \(the coupled robot\), not both)"},
     {"unknown_integrator", R"(:3:13: integrator: expected one of RK4 \| Euler \| implicit, got 'leapfrog')"},
     {"unknown_joint_initial", R"(:3:15: initial\.q\.elbow: unknown joint; expected one of: joint1, joint2)"},
     {"unknown_joint_stiffness", R"(:2:51: stiffness\.joints: unknown joint 'wrist')"},

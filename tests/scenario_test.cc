@@ -142,6 +142,25 @@ TEST_F(ScenarioLoader, StiffnessDefaultsToTheModelsCustomFieldsAndTheScenarioWin
   EXPECT_THROW(LoadScenarioFile((dir / "c.yaml").string()), InputError);
 }
 
+// One run kind per scenario: optimal_control and virtual together are refused at the key
+// `virtual`, in the file as in a variant that adds one to a base with the other, and also when
+// `virtual:` has no value (whose own mark yaml-cpp puts on the next line).
+TEST_F(ScenarioLoader, AScenarioWithTwoRunKindsIsRefusedAtTheSecond) {
+  const std::string ocp = "initial: {q: [0, 0]}\nstiffness: {law: scaled_inertia, lambda: 50}\noptimal_control: {T: 0.5}\n";
+  const std::string message =
+      "virtual: a scenario runs one kind of run: optimal_control \\(a throw\\) or virtual \\(the coupled robot\\), "
+      "not both; put them in separate scenario files";
+  EXPECT_TRUE(std::regex_search(Error(ocp + "virtual: {}\n"), std::regex(R"(s\.yaml:5:1: )" + message)))
+      << Error(ocp + "virtual: {}\n");
+  EXPECT_TRUE(std::regex_search(Error(ocp + "virtual:\nduration: 2\n"), std::regex(R"(s\.yaml:5:1: )" + message)))
+      << Error(ocp + "virtual:\nduration: 2\n");
+  EXPECT_TRUE(std::regex_search(Error("virtual: {tau_ext_noise: 0.1}\n" + ocp), std::regex(R"(s\.yaml:2:1: )" + message)))
+      << Error("virtual: {tau_ext_noise: 0.1}\n" + ocp);
+  const std::string in_variant = ocp + "variants:\n  a: {}\n  b:\n    virtual: {seed: 2}\n";
+  EXPECT_TRUE(std::regex_search(Error(in_variant), std::regex(R"(s\.yaml:8:5: virtual \(variant b\): a scenario runs one)")))
+      << Error(in_variant);
+}
+
 TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {
   const auto path = dir / "m.yaml";
   test::WriteText(path, "model: nowhere.xml\nstiffness: {law: none}\n");
