@@ -6,6 +6,9 @@
 
 #include "common/errors.h"
 #include "scenario/scenario.h"
+#include "stiffness/diagonal_law.h"
+#include "stiffness/law_registry.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "scenario_fixture.h"
 #include "test_support.h"
 
@@ -38,15 +41,16 @@ variants:
   EXPECT_FALSE(c.gravity);
   EXPECT_EQ(c.initial.q, (std::vector<double>{0.1, 0.2}));
   EXPECT_EQ(c.initial.qd, (std::vector<double>{0, -1}));
-  EXPECT_EQ(c.stiffness.mode, "configuration");
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(c.stiffness).mode, StiffnessMode::kConfiguration);
   EXPECT_NEAR(c.metrics.omega_nominal, std::sqrt(50), 1e-12);
   const Scenario& u = f.variants[1];
   EXPECT_EQ(u.stiffness.law, "diagonal");
-  EXPECT_EQ(u.stiffness.k, (std::vector<double>{40, 60}));
+  EXPECT_EQ(ParamsOf<DiagonalParams>(u.stiffness).k, (std::vector<double>{40, 60}));
   const Scenario& slow = f.variants[2];
   EXPECT_EQ(slow.duration, 1);
-  EXPECT_EQ(slow.stiffness.lambda, 10);
-  EXPECT_EQ(slow.stiffness.mode, "configuration");  // merged, not replaced: no `law` given
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(slow.stiffness).lambda, 10);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(slow.stiffness).mode,
+            StiffnessMode::kConfiguration);  // merged, not replaced: no `law` given
   EXPECT_EQ(f.name, "s");
   EXPECT_EQ(f.hash.size(), 16u);
 }
@@ -126,8 +130,8 @@ TEST_F(ScenarioLoader, StiffnessDefaultsToTheModelsCustomFieldsAndTheScenarioWin
   test::WriteText(dir / "c.yaml", "model: custom.xml\n");
   const Scenario from_model = LoadScenarioFile((dir / "c.yaml").string()).variants[0];
   EXPECT_EQ(from_model.stiffness.law, "scaled_inertia");
-  EXPECT_EQ(from_model.stiffness.lambda, 25);
-  EXPECT_EQ(from_model.stiffness.mode, "configuration");
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(from_model.stiffness).lambda, 25);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(from_model.stiffness).mode, StiffnessMode::kConfiguration);
   EXPECT_NEAR(from_model.metrics.omega_nominal, 5, 1e-12);
   test::WriteText(dir / "c.yaml", "model: custom.xml\nstiffness: {law: diagonal, k: 7}\n");
   EXPECT_EQ(LoadScenarioFile((dir / "c.yaml").string()).variants[0].stiffness.law, "diagonal");
@@ -136,6 +140,25 @@ TEST_F(ScenarioLoader, StiffnessDefaultsToTheModelsCustomFieldsAndTheScenarioWin
   test::WriteText(dir / "custom.xml", xml);
   test::WriteText(dir / "c.yaml", "model: custom.xml\n");
   EXPECT_THROW(LoadScenarioFile((dir / "c.yaml").string()), InputError);
+}
+
+// One run kind per scenario: optimal_control and virtual together are refused at the key
+// `virtual`, in the file as in a variant that adds one to a base with the other, and also when
+// `virtual:` has no value (whose own mark yaml-cpp puts on the next line).
+TEST_F(ScenarioLoader, AScenarioWithTwoRunKindsIsRefusedAtTheSecond) {
+  const std::string ocp = "initial: {q: [0, 0]}\nstiffness: {law: scaled_inertia, lambda: 50}\noptimal_control: {T: 0.5}\n";
+  const std::string message =
+      "virtual: a scenario runs one kind of run: optimal_control \\(a throw\\) or virtual \\(the coupled robot\\), "
+      "not both; put them in separate scenario files";
+  EXPECT_TRUE(std::regex_search(Error(ocp + "virtual: {}\n"), std::regex(R"(s\.yaml:5:1: )" + message)))
+      << Error(ocp + "virtual: {}\n");
+  EXPECT_TRUE(std::regex_search(Error(ocp + "virtual:\nduration: 2\n"), std::regex(R"(s\.yaml:5:1: )" + message)))
+      << Error(ocp + "virtual:\nduration: 2\n");
+  EXPECT_TRUE(std::regex_search(Error("virtual: {tau_ext_noise: 0.1}\n" + ocp), std::regex(R"(s\.yaml:2:1: )" + message)))
+      << Error("virtual: {tau_ext_noise: 0.1}\n" + ocp);
+  const std::string in_variant = ocp + "variants:\n  a: {}\n  b:\n    virtual: {seed: 2}\n";
+  EXPECT_TRUE(std::regex_search(Error(in_variant), std::regex(R"(s\.yaml:8:5: virtual \(variant b\): a scenario runs one)")))
+      << Error(in_variant);
 }
 
 TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {

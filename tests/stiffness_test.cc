@@ -1,11 +1,17 @@
 // The stiffness laws and the mjcb_passive plugin.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "common/errors.h"
 #include "dynamics/rigid_body.h"
 #include "model/model.h"
 #include "stiffness/bias_cancellation.h"
+#include "stiffness/diagonal_law.h"
 #include "stiffness/law_registry.h"
+#include "stiffness/matrix_law.h"
+#include "stiffness/model_custom_stiffness.h"
+#include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 #include "stiffness/stiffness_check.h"
 #include "test_support.h"
@@ -13,12 +19,14 @@
 namespace xstiff {
 namespace {
 
-StiffnessSpec Spec(const std::string& law) {
+// A spec of that law on the double pendulum: K = diag(50), 50·M or [[60, 5], [5, 20]]; a law
+// not listed here gets its parameters' defaults.
+StiffnessSpec Spec(const std::string& law, StiffnessMode mode = StiffnessMode::kFixed) {
   StiffnessSpec spec;
   spec.law = law;
-  spec.k = {50};
-  spec.lambda = 50;
-  spec.matrix = {{60, 5}, {5, 20}};
+  if (law == "diagonal") spec.params = DiagonalParams{{50}};
+  if (law == "scaled_inertia") spec.params = ScaledInertiaParams{50, mode};
+  if (law == "matrix") spec.params = MatrixParams{{{60, 5}, {5, 20}}};
   return spec;
 }
 
@@ -59,19 +67,19 @@ TEST_F(PendulumStiffness, PluginTorqueEqualsMinusKTimesDeflection) {
   const Eigen::MatrixXd M_ref = MassMatrix(m.get(), scratch.get(), Eigen::Vector2d(q_ref[0], q_ref[1]));
 
   struct Case {
-    std::string law, mode;
+    std::string law;
+    StiffnessMode mode;
     Eigen::MatrixXd K;
   };
   Eigen::MatrixXd explicit_K(2, 2);
   explicit_K << 60, 5, 5, 20;
-  const std::vector<Case> cases = {{"diagonal", "fixed", 50 * Eigen::MatrixXd::Identity(2, 2)},
-                                   {"scaled_inertia", "fixed", 50 * M_ref},
-                                   {"scaled_inertia", "configuration", 50 * M_q},
-                                   {"matrix", "fixed", explicit_K}};
+  const std::vector<Case> cases = {{"diagonal", StiffnessMode::kFixed, 50 * Eigen::MatrixXd::Identity(2, 2)},
+                                   {"scaled_inertia", StiffnessMode::kFixed, 50 * M_ref},
+                                   {"scaled_inertia", StiffnessMode::kConfiguration, 50 * M_q},
+                                   {"matrix", StiffnessMode::kFixed, explicit_K}};
   for (const Case& c : cases) {
-    SCOPED_TRACE(c.law + " " + c.mode);
-    StiffnessSpec spec = Spec(c.law);
-    spec.mode = c.mode;
+    SCOPED_TRACE(c.law + " " + NameOf(kStiffnessModeNames, c.mode));
+    const StiffnessSpec spec = Spec(c.law, c.mode);
     PassiveForceSet set = SpringSet(spec, q_ref);
     mju_copy(d->qpos, q.data(), 2);
     mju_zero(d->qvel, 2);
@@ -97,9 +105,8 @@ TEST_F(PendulumStiffness, UnboundDataGetsNoForce) {
 // MuJoCo's integrators are known: RK4 applies Σ (hA)^k/k!, k ≤ 4; semi-implicit Euler updates
 // v then q. A force seen only at some RK4 stages would miss the RK4 map at O(h²).
 TEST_F(PendulumStiffness, Rk4AndEulerSeeThePluginAtEveryStage) {
-  StiffnessSpec spec = Spec("scaled_inertia");
-  spec.mode = "configuration";
-  const double lambda = spec.lambda, h = 0.01;  // a large h makes stage errors visible
+  const StiffnessSpec spec = Spec("scaled_inertia", StiffnessMode::kConfiguration);
+  const double lambda = ParamsOf<ScaledInertiaParams>(spec).lambda, h = 0.01;  // a large h makes stage errors visible
   for (int integrator : {mjINT_RK4, mjINT_EULER}) {
     SCOPED_TRACE(integrator == mjINT_RK4 ? "RK4" : "Euler");
     m->opt.integrator = integrator;
@@ -136,7 +143,8 @@ TEST_F(PendulumStiffness, Rk4AndEulerSeeThePluginAtEveryStage) {
 
 TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
   StiffnessSpec spec = Spec("matrix");
-  spec.matrix = {{10, 20}, {20, 10}};  // eigenvalues 30, −10
+  MatrixParams& params = *spec.params.As<MatrixParams>();
+  params.K = {{10, 20}, {20, 10}};  // eigenvalues 30, −10
   EXPECT_THROW(
       {
         try {
@@ -147,9 +155,9 @@ TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
         }
       },
       InputError);
-  spec.matrix = {{10, 1}, {2, 10}};
+  params.K = {{10, 1}, {2, 10}};
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);
-  spec.matrix = {{10, 0}, {0, 10}, {1, 1}};
+  params.K = {{10, 0}, {0, 10}, {1, 1}};
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);
 }
 
@@ -158,7 +166,7 @@ TEST_F(PendulumStiffness, RejectsNonPositiveDefiniteAndAsymmetricK) {
 TEST(GravityAware, RestoresTheSingleResonanceAndWarnsWhenIndefinite) {
   ModelPtr m = LoadModel(test::SourcePath("models/double_pendulum.xml"));
   StiffnessSpec spec = Spec("scaled_inertia");
-  spec.gravity_aware = true;
+  spec.params.As<ScaledInertiaParams>()->gravity_aware = true;
   EXPECT_THROW(BuildStiffness(m.get(), spec, {0, 0}), InputError);  // indefinite, not allowed
   spec.allow_indefinite = true;
   const BuiltStiffness built = BuildStiffness(m.get(), spec, {0, 0});
@@ -167,6 +175,72 @@ TEST(GravityAware, RestoresTheSingleResonanceAndWarnsWhenIndefinite) {
   EXPECT_NE(built.warnings[0].find("only a controller"), std::string::npos);
   const Eigen::MatrixXd total = built.K_ref + built.G_ref;
   EXPECT_LT((total - 50 * built.M_ref).norm(), 1e-9 * total.norm());
+}
+
+// The parameter list of each law is the order the resolved scenario writes its keys in.
+TEST(LawParams, EachLawListsItsKeysOnceInTheOrderTheyAreWritten) {
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"none", {}}, {"diagonal", {"k"}}, {"scaled_inertia", {"lambda", "mode", "gravity_aware"}}, {"matrix", {"K"}}};
+  ASSERT_EQ(StiffnessLaws().size(), expected.size());
+  for (const LawEntry& entry : StiffnessLaws()) EXPECT_EQ(entry.keys(), expected.at(entry.name)) << entry.name;
+  // a copy of the parameters is a copy, not a second handle
+  StiffnessSpec a = Spec("scaled_inertia");
+  StiffnessSpec b = a;
+  b.params.As<ScaledInertiaParams>()->lambda = 7;
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(a).lambda, 50);
+  EXPECT_EQ(a.params.As<DiagonalParams>(), nullptr);
+}
+
+// The model's <custom> fields: xstiff_law, then xstiff_<key> for each parameter of that law.
+class ModelCustomStiffness : public ::testing::Test {
+ protected:
+  // The double pendulum with these <custom> entries.
+  ModelPtr Model(const std::string& custom) {
+    std::string xml = test::ReadText(test::SourcePath("models/double_pendulum.xml"));
+    xml.replace(xml.find("<worldbody>"), std::string("<worldbody>").size(), "<custom>" + custom + "</custom><worldbody>");
+    const auto path = test::TempDir("custom_stiffness") / "custom.xml";
+    test::WriteText(path, xml);
+    return LoadModel(path.string());
+  }
+  std::string Error(const std::string& custom) {
+    try {
+      StiffnessFromModel(Model(custom).get());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(ModelCustomStiffness, EveryParameterIsReadFromItsXstiffField) {
+  EXPECT_FALSE(StiffnessFromModel(Model("<numeric name=\"xstiff_k\" data=\"1\"/>").get()));
+  const auto diagonal = StiffnessFromModel(Model(R"(<text name="xstiff_law" data="diagonal"/>
+      <numeric name="xstiff_k" data="30 40"/><numeric name="xstiff_lambda" data="9"/>)").get());
+  ASSERT_TRUE(diagonal);
+  EXPECT_EQ(ParamsOf<DiagonalParams>(*diagonal).k, (std::vector<double>{30, 40}));  // another law's field ignored
+  const auto matrix = StiffnessFromModel(Model(R"(<text name="xstiff_law" data="matrix"/>
+      <numeric name="xstiff_K" data="60 5 5 20"/>)").get());
+  ASSERT_TRUE(matrix);
+  EXPECT_EQ(ParamsOf<MatrixParams>(*matrix).K, (std::vector<std::vector<double>>{{60, 5}, {5, 20}}));
+  const auto inertia = StiffnessFromModel(Model(R"(<text name="xstiff_law" data="scaled_inertia"/>
+      <numeric name="xstiff_lambda" data="25"/><numeric name="xstiff_gravity_aware" data="1"/>)").get());
+  ASSERT_TRUE(inertia);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(*inertia).lambda, 25);
+  EXPECT_EQ(ParamsOf<ScaledInertiaParams>(*inertia).mode, StiffnessMode::kFixed);
+  EXPECT_TRUE(ParamsOf<ScaledInertiaParams>(*inertia).gravity_aware);
+}
+
+TEST_F(ModelCustomStiffness, MalformedOrMissingFieldsNameTheField) {
+  const std::string inertia = R"(<text name="xstiff_law" data="scaled_inertia"/>)";
+  EXPECT_EQ(Error(inertia), "<custom> numeric xstiff_lambda: missing; law scaled_inertia needs it (1/s²)");
+  EXPECT_EQ(Error(inertia + R"(<numeric name="xstiff_lambda" data="5"/><text name="xstiff_mode" data="sometimes"/>)"),
+            "<custom> text xstiff_mode: expected fixed | configuration, got 'sometimes'");
+  EXPECT_EQ(Error(inertia + R"(<numeric name="xstiff_lambda" data="5 6"/>)"),
+            "<custom> numeric xstiff_lambda: expected one value");
+  EXPECT_EQ(Error(R"(<text name="xstiff_law" data="matrix"/><numeric name="xstiff_K" data="1 2 3"/>)"),
+            "<custom> numeric xstiff_K: expected n² values (an n x n matrix, row by row), got 3");
+  EXPECT_EQ(Error(R"(<text name="xstiff_law" data="springy"/>)"),
+            "<custom> text xstiff_law: unknown stiffness law 'springy', expected none | diagonal | scaled_inertia | matrix");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "stiffness/stiffness_builder.h"
+
 namespace xstiff {
 namespace {
 
@@ -23,6 +25,11 @@ long Integer(const YamlReader& r, const YAML::Node& node, const std::string& pat
   return static_cast<long>(v);
 }
 
+// key present, and not an empty list
+bool Given(const YAML::Node& node, const char* key) {
+  return node[key] && !(node[key].IsSequence() && node[key].size() == 0);
+}
+
 class SectionParser {
  public:
   SectionParser(const YamlReader& r, const std::string& label, const mjModel* m,
@@ -35,7 +42,7 @@ class SectionParser {
     if (node["T"]) spec.T = r_.PositiveNumber(node["T"], Path("T"));
     if (node["N"]) spec.N = static_cast<int>(Integer(r_, node["N"], Path("N"), 1, 100000));
     if (node["theta_dot_max"]) spec.theta_dot_max = r_.PositiveNumber(node["theta_dot_max"], Path("theta_dot_max"));
-    if (node["objective"]) spec.objective = r_.Choice(node["objective"], Path("objective"), {"speed", "speed_squared", "direction"});
+    if (node["objective"]) spec.objective = r_.Enum(node["objective"], Path("objective"), kOcpObjectiveNames);
     if (node["direction"]) {
       spec.direction = r_.Numbers(node["direction"], Path("direction"));
       const bool three = spec.direction.size() == 3;
@@ -43,8 +50,8 @@ class SectionParser {
         r_.Fail(node["direction"], Path("direction"), "expected three numbers [x, y, z], not all zero (world frame)");
       }
     }
-    if (node["hessian"]) spec.hessian = r_.Choice(node["hessian"], Path("hessian"), {"exact", "lbfgs"});
-    if (node["guess"]) spec.guess = r_.Choice(node["guess"], Path("guess"), {"rest", "random"});
+    if (node["hessian"]) spec.hessian = r_.Enum(node["hessian"], Path("hessian"), kOcpHessianNames);
+    if (node["guess"]) spec.guess = r_.Enum(node["guess"], Path("guess"), kOcpGuessNames);
     if (node["seed"]) spec.seed = static_cast<std::uint64_t>(Integer(r_, node["seed"], Path("seed"), 0, 9007199254740992.0));
     if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
     if (node["tol"]) spec.tol = r_.PositiveNumber(node["tol"], Path("tol"));
@@ -56,9 +63,10 @@ class SectionParser {
       lo[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j];
       hi[m_->jnt_dofadr[j]] = m_->jnt_range[2 * j + 1];
     }
-    if (node["q_min"]) spec.q_min = r_.JointValues(node["q_min"], Path("q_min"), joints_, lo);
-    if (node["q_max"]) spec.q_max = r_.JointValues(node["q_max"], Path("q_max"), joints_, hi);
-    if (node["link_velocity_max"]) {
+    // an empty list is the default written out (the resolved scenario's)
+    if (Given(node, "q_min")) spec.q_min = r_.JointValues(node["q_min"], Path("q_min"), joints_, lo);
+    if (Given(node, "q_max")) spec.q_max = r_.JointValues(node["q_max"], Path("q_max"), joints_, hi);
+    if (Given(node, "link_velocity_max")) {
       spec.link_velocity_max = r_.JointValues(node["link_velocity_max"], Path("link_velocity_max"), joints_,
                                               std::vector<double>(joints_.size(), kNoBound));
       for (double v : spec.link_velocity_max) {
@@ -87,7 +95,9 @@ class SectionParser {
   void CheckScenario(const YAML::Node& node, const Scenario& s, const OptimalControlSpec& spec) const {
     const StiffnessSpec& k = s.stiffness;
     if (k.law == "none") r_.Fail(node, Path(""), "needs a spring: set stiffness.law to scaled_inertia, diagonal or matrix");
-    if (k.law == "scaled_inertia" && k.mode != "fixed") {
+    // built already by the stiffness section, so this cannot fail; scaled_inertia in mode
+    // configuration is the one law today whose K changes with q
+    if (!r_.Located(node, Path(""), [&] { return BuildStiffness(m_, k, s.initial.q); }).law->IsConstant()) {
       r_.Fail(node, Path(""), "needs a constant K (Eq. 10): use stiffness.mode fixed, K = lambda·M(q_ref)");
     }
     if (!k.joints.empty() && k.joints != joints_) {
@@ -135,11 +145,11 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   out << YAML::Key << "T" << YAML::Value << spec.T;
   out << YAML::Key << "N" << YAML::Value << spec.N;
   out << YAML::Key << "theta_dot_max" << YAML::Value << spec.theta_dot_max;
-  out << YAML::Key << "objective" << YAML::Value << spec.objective;
+  out << YAML::Key << "objective" << YAML::Value << NameOf(kOcpObjectiveNames, spec.objective);
   out << YAML::Key << "direction" << YAML::Value;
   Numbers(out, spec.direction);
-  out << YAML::Key << "hessian" << YAML::Value << spec.hessian;
-  out << YAML::Key << "guess" << YAML::Value << spec.guess;
+  out << YAML::Key << "hessian" << YAML::Value << NameOf(kOcpHessianNames, spec.hessian);
+  out << YAML::Key << "guess" << YAML::Value << NameOf(kOcpGuessNames, spec.guess);
   out << YAML::Key << "seed" << YAML::Value << spec.seed;
   out << YAML::Key << "multistart" << YAML::Value << spec.multistart;
   out << YAML::Key << "q_min" << YAML::Value;

@@ -74,7 +74,8 @@ void ParseVirtual(const YamlReader& r, const YAML::Node& node, const std::string
     if (seed != std::floor(seed) || seed > 9.007199254740992e15) r.Fail(node["seed"], path + ".seed", "expected a whole number");
     v.seed = static_cast<uint64_t>(seed);
   }
-  if (node["free_from"]) {
+  // -1 is the default written out: the end of the last interaction
+  if (node["free_from"] && !(node["free_from"].IsScalar() && node["free_from"].Scalar() == "-1")) {
     v.free_from = r.NonNegativeNumber(node["free_from"], path + ".free_from");
     if (v.free_from >= s.duration) r.Fail(node["free_from"], path + ".free_from", "must be shorter than the duration");
   }
@@ -110,8 +111,7 @@ void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std:
     const bool has_paper_joints = std::all_of(kPaperActiveJoints.begin(), kPaperActiveJoints.end(), [&](const std::string& j) {
       return std::find(names.begin(), names.end(), j) != names.end();
     });
-    if (!has_paper_joints || !s.stiffness.q_ref.empty() || (!s.stiffness.k.empty() && s.stiffness.k.size() != 1) ||
-        !s.stiffness.matrix.empty()) {
+    if (!has_paper_joints || !s.stiffness.q_ref.empty() || HasPerJointValues(s.stiffness.params)) {
       r.Fail(doc["stiffness"], "stiffness.joints" + label, "name the active joints of the virtual system");
     }
     s.stiffness.joints = kPaperActiveJoints;

@@ -10,12 +10,6 @@
 
 namespace xstiff {
 
-std::string Join(const std::vector<std::string>& items, const std::string& separator) {
-  std::string out;
-  for (const std::string& item : items) out += (out.empty() ? "" : separator) + item;
-  return out;
-}
-
 std::string YamlReader::Where(const YAML::Node& node) const {
   const YAML::Mark mark = node.Mark();
   if (mark.line < 0) return file_;
@@ -24,6 +18,15 @@ std::string YamlReader::Where(const YAML::Node& node) const {
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& path, const std::string& message) const {
   throw InputError(Where(node) + ": " + (path.empty() ? "" : path + ": ") + message);
+}
+
+YAML::Node YamlReader::KeyOf(const YAML::Node& map, const std::string& key) const {
+  if (map.IsMap()) {
+    for (const auto& item : map) {
+      if (item.first.IsScalar() && item.first.Scalar() == key) return item.first;
+    }
+  }
+  return map[key];
 }
 
 void YamlReader::RequireMap(const YAML::Node& node, const std::string& path) const {
