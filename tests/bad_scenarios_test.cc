@@ -38,7 +38,7 @@ const std::map<std::string, std::string> kExpected = {
     {"missing_model", R"(: model: missing required key: the MJCF model file)"},
     {"missing_stiffness", R"(: stiffness: missing required key \(use law: none for no spring\))"},
     {"model_bad_inertia", R"(:1:8: model: MuJoCo rejected model .*bad_inertia\.xml: Error: inertia must satisfy A \+ B >= C)"},
-    {"model_is_directory", R"(:1:8: model: model path is a directory, expected an MJCF file)"},
+    {"model_is_directory", R"(:1:8: model: .*models: the model file is a directory; expected a regular file)"},
     {"model_massless_geoms", R"(:1:8: model: MuJoCo rejected model .*massless_geoms\.xml: Error: mass and inertia of moving bodies must be larger than mjMINVAL\nObject name = link1, id = 1, line = 3)"},
     {"model_negative_mass", R"(:1:8: model: MuJoCo rejected model .*negative_mass\.xml: Error: mass and inertia of moving bodies must be larger than mjMINVAL\nObject name = link1, id = 1, line = 3)"},
     {"model_rejected_by_mujoco", R"(:1:8: model: MuJoCo rejected model .*broken\.xml: XML Error: Schema violation)"},

@@ -60,7 +60,7 @@ TEST(Cli, BadScenariosFailWithExitCode2AndWriteNothing) {
       {"unknown_key", model + "stiffness: {law: none}\ncolour: red\n", R"(unknown_key\.yaml:3:1: colour: unknown key)"},
       {"wrong_type", model + "duration: [1]\nstiffness: {law: none}\n", R"(2:11: duration: expected a number)"},
       {"non_pd", model + "stiffness: {law: diagonal, k: [10, -1]}\n", R"(not positive definite)"},
-      {"missing_model", "model: missing.xml\nstiffness: {law: none}\n", R"(1:8: model: model file not found)"},
+      {"missing_model", "model: missing.xml\nstiffness: {law: none}\n", R"(1:8: model: .*missing\.xml: the model file does not exist)"},
       {"unknown_joint", model + "initial: {qd: {shoulder: 1}}\nstiffness: {law: none}\n",
        R"(initial\.qd\.shoulder: unknown joint)"},
   };

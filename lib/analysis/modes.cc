@@ -11,6 +11,9 @@ Modes SolveModes(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M) {
   if (K.rows() != K.cols() || M.rows() != M.cols() || K.rows() != M.rows()) {
     throw InputError("modes: K and M must be square and of the same size");
   }
+  // a model without a hinge or slide joint is refused at load (model/model_validation.h); an
+  // empty problem here is a caller's bug, and Eigen's solver would read past empty storage
+  XSTIFF_CHECK(K.rows() > 0);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(K, M, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
   if (solver.info() != Eigen::Success) throw InputError("modes: M is not positive definite");
   Modes modes;

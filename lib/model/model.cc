@@ -1,10 +1,23 @@
 #include "model/model.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
-#include <filesystem>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <iterator>
+#include <sstream>
+#include <cstring>
+#include <map>
 
 #include "common/errors.h"
+#include "common/input_file.h"
+#include "common/mujoco_handlers.h"
+#include "model/mjcf_files.h"
+#include "model/model_validation.h"
+#include "model/xml_scan.h"
 
 namespace xstiff {
 namespace {
@@ -19,35 +32,125 @@ std::string JoinNames(const mjModel* m, int type, int count) {
   return out.empty() ? "(none)" : out;
 }
 
+// Where the XML holds a NaN number: the first attribute, other than a name, with a token that
+// reads as NaN, as "FILE:LINE:COLUMN: ELEMENT ATTRIBUTE='VALUE'".
+std::string NaNAttribute(const std::vector<MjcfFile>& files) {
+  static const char* const kNames[] = {"name", "class", "childclass", "joint", "body", "site", "geom", "mesh",
+                                       "material", "texture", "hfield", "tendon", "target", "objname"};
+  for (const MjcfFile& f : files) {
+    if (!f.xml) continue;
+    for (const XmlElement& e : ScanXmlElements(f.bytes, f.path, {})) {
+      for (const XmlAttribute& a : e.attributes) {
+        if (std::find(std::begin(kNames), std::end(kNames), a.name) != std::end(kNames)) continue;
+        std::istringstream tokens(a.value);
+        for (std::string token; tokens >> token;) {
+          char* end = nullptr;
+          const double v = std::strtod(token.c_str(), &end);
+          if (*end == '\0' && std::isnan(v)) {
+            return f.path + ":" + std::to_string(a.line) + ":" + std::to_string(a.column) + ": " + e.name + " " +
+                   a.name + "='" + a.value + "'";
+          }
+        }
+      }
+    }
+  }
+  return "";
+}
+
+[[noreturn]] void RefuseNaNInXml(const std::string& path, const std::vector<MjcfFile>& files) {
+  const std::string where = NaNAttribute(files);
+  throw InputError((where.empty() ? path : where) +
+                   ": a NaN number; xstiff needs finite model values (MuJoCo would take a NaN in the first "
+                   "slot of a vector as 'not given')");
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// MuJoCo's OBJ reader opens the mtllib files of an OBJ it reads from disk, from the OBJ's
+// folder: none may be a FIFO or a device. One that cannot be opened is fine (MuJoCo ignores it).
+void CheckObjMaterials(const MjcfFile& f) {
+  const std::string lower = Lower(f.path);
+  if (lower.size() < 4 || lower.compare(lower.size() - 4, 4, ".obj") != 0) return;
+  const std::string folder = f.path.substr(0, f.path.size() - FileNameOf(f.path).size());
+  for (const std::string& name : ObjMaterialLibraries(f.bytes)) {
+    struct stat st {};
+    if (::stat((folder + name).c_str(), &st) != 0) continue;
+    try {
+      ReadInputFile({folder + name, "material file", kMaxMjcfAssetBytes, InputContent::kBinary});
+    } catch (const InputError& e) {
+      throw InputError(f.reference + ": " + f.path + ": mtllib " + name + ": " + e.what());
+    }
+  }
+}
+
+// MuJoCo 2.2.2's VFS keys a file by its name without folders (and may compare names ignoring
+// case), so a file goes in only if no other file the model uses has the same name. One that
+// shares its name is opened by MuJoCo itself, after ReadMjcfFiles checked it; an OBJ opened so
+// also makes MuJoCo open its mtllib files, which are checked here too.
+ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& files) {
+  std::map<std::string, std::vector<const MjcfFile*>> by_name;
+  for (const MjcfFile& f : files) by_name[Lower(FileNameOf(f.path))].push_back(&f);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  struct VfsDeleter {
+    mjVFS* vfs;
+    ~VfsDeleter() { mj_deleteVFS(vfs); }
+  } deleter{vfs.get()};
+  for (const auto& [name, same] : by_name) {
+    const bool one_content = std::all_of(same.begin(), same.end(), [&](const MjcfFile* f) { return f->bytes == same[0]->bytes; });
+    if (!one_content) {
+      for (const MjcfFile* f : same) CheckObjMaterials(*f);
+      continue;
+    }
+    const MjcfFile& f = *same[0];
+    const std::string key = FileNameOf(f.path);
+    if (mj_makeEmptyFileVFS(vfs.get(), key.c_str(), static_cast<int>(f.bytes.size())) != 0) {
+      throw InputError(path + ": could not hold " + f.path + " in memory for MuJoCo");
+    }
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), key.c_str())], f.bytes.data(), f.bytes.size());
+  }
+  std::array<char, 1000> error{};
+  mjModel* m = nullptr;
+  MujocoWarningCapture warnings;
+  try {
+    m = mj_loadXML(path.c_str(), vfs.get(), error.data(), error.size());
+  } catch (const RunError& e) {  // mju_error while loading (common/mujoco_handlers.h): the model's fault
+    throw InputError("MuJoCo rejected model " + path + ": " + e.what());
+  }
+  ModelPtr model(m);
+  if (!m) throw InputError("MuJoCo rejected model " + path + ": " + error.data());
+  // MuJoCo reads a NaN in the first slot of a vector (pos, quat, axis, ...) as "not given" and
+  // only warns: the model would compile without the value the user wrote
+  for (const std::string& w : warnings.Warnings()) {
+    if (w.find("XML contains a 'NaN'") != std::string::npos) RefuseNaNInXml(path, files);
+  }
+  warnings.Print();
+  return model;
+}
+
 }  // namespace
 
 ModelPtr LoadModel(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError("model file not found: " + path);
-  if (fs::is_directory(path, ec)) throw InputError("model path is a directory, expected an MJCF file: " + path);
-  std::array<char, 1000> error{};
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, error.data(), error.size());
-  if (!m) throw InputError("MuJoCo rejected model " + path + ": " + error.data());
-  return ModelPtr(m);
+  // every file the model brings in is read here, checked and handed to MuJoCo in memory
+  const std::vector<MjcfFile> files = ReadMjcfFiles(path);
+  ModelPtr m = CompileInMemory(path, files);
+  RequireFiniteModel(m.get(), path);
+  RequireElasticJoints(m.get(), path);
+  return m;
 }
 
 ModelPtr LoadModelFromString(const std::string& xml) {
-  // mj_loadXML reads files or a virtual file system; a VFS keeps tests free of temp files.
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
+  // mj_loadXML reads files or a virtual file system; a VFS keeps tests free of temp files
   const std::string name = "inline_model.xml";
-  if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {
-    mj_deleteVFS(&vfs);
-    throw InputError("could not allocate an in-memory model file");
-  }
-  const int index = mj_findFileVFS(&vfs, name.c_str());
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[index]));
-  std::array<char, 1000> error{};
-  mjModel* m = mj_loadXML(name.c_str(), &vfs, error.data(), error.size());
-  mj_deleteVFS(&vfs);
-  if (!m) throw InputError(std::string("MuJoCo rejected inline model: ") + error.data());
-  return ModelPtr(m);
+  if (xml.empty()) throw InputError("MuJoCo rejected inline model: the document is empty");
+  std::vector<MjcfFile> files;
+  files.push_back({name, xml, true, ""});
+  ModelPtr m = CompileInMemory(name, files);
+  RequireFiniteModel(m.get(), "inline model");
+  return m;
 }
 
 DataPtr MakeData(const mjModel* m) {
