@@ -123,15 +123,15 @@ Command AddBench(CLI::App& app) {
   auto repeats = std::make_shared<int>(101);
   auto scenario = std::make_shared<std::string>("scenarios/fig02_free_oscillation.yaml");
   cmd->add_option("--model", *models, "models to step");
-  cmd->add_option("--steps", *steps, "steps per timing block")->check(CLI::PositiveNumber);
-  cmd->add_option("--repeats", *repeats, "interleaved repeats")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", *steps, "steps per timing block")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--repeats", *repeats, "interleaved repeats")->check(CLI::Range(1, 100000));
   cmd->add_option("--scenario", *scenario, "scenario timed end to end (run + metrics + CSV text)");
   auto load = std::make_shared<LoadBenchOptions>();
   load->runs = 0;
   cmd->add_option("--load", load->runs, "instead: N short runs through batch, memory/fds/GL contexts per chunk")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--chunks", load->chunks, "--load: RunBatch chunks (default 10)")->check(CLI::PositiveNumber);
-  cmd->add_option("--jobs", load->jobs, "--load: worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--chunks", load->chunks, "--load: RunBatch chunks (default 10)")->check(CLI::Range(1, 10000));
+  cmd->add_option("--jobs", load->jobs, "--load: worker threads (default: all cores)")->check(kJobsRange);
   cmd->add_flag("--render", load->render, "--load: every run also writes 160x120 video frames");
   return [=] {
     if (load->runs > 0) return RunLoadBench(*load);

@@ -1,6 +1,6 @@
 // The xstiff CLI's verbs. Each registers its subcommand and options; main() dispatches.
-// Exit codes: 0 success, 1 a run failed (diverged, expectation failed, write error, interrupted),
-// 2 bad input (usage, scenario, model).
+// Exit codes: 0 success, 1 a run failed (diverged, expectation failed, write error), 2 bad input
+// (usage, scenario, model), 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -26,5 +26,12 @@ Command AddWorker(CLI::App& app);
 // Every file (folders expanded) loaded before anything runs: a bad file fails with nothing
 // written. With only_variant, the other variants are dropped (InputError if a file lacks it).
 std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant);
+
+// Integer ranges for options. CLI::NonNegativeNumber and CLI::PositiveNumber are double ranges
+// and print DBL_MAX in full (309 digits) when a value is out of range; these print
+// "Value -1 not in range 0 to 1024".
+// --jobs N: worker threads, 0 = one per core; more than 1024 is a typo, not a machine
+constexpr int kMaxJobs = 1024;
+inline const CLI::Range kJobsRange(0, kMaxJobs);
 
 }  // namespace xstiff::cli

@@ -5,8 +5,31 @@
 #include <map>
 
 #include "commands.h"
+#include "common/cancellation.h"
 #include "common/errors.h"
+#include "signal_handlers.h"
 #include "common/mujoco_handlers.h"
+
+namespace {
+
+bool KnownVerb(CLI::App& app, const std::string& verb) {
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == verb) return true;
+  }
+  return false;
+}
+
+// the verbs --help lists (the internal `worker` is hidden)
+std::string VerbList(CLI::App& app) {
+  std::string list;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_group().empty()) continue;
+    list += (list.empty() ? "" : ", ") + sub->get_name();
+  }
+  return list;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   xstiff::InstallMujocoHandlers();
@@ -32,6 +55,15 @@ int main(int argc, char** argv) {
   add(xstiff::cli::AddBench);
   add(xstiff::cli::AddWorker);
 
+  // a verb CLI11 does not know: say so by name (CLI11 would only say "A subcommand is
+  // required" or that the argument was not expected)
+  if (const std::string verb = argc > 1 ? argv[1] : ""; verb.empty() || verb[0] != '-') {
+    if (!KnownVerb(app, verb)) {
+      std::cerr << "error: " << (verb.empty() ? "no command given" : "unknown command '" + verb + "'")
+                << "; expected one of: " << VerbList(app) << " (xstiff --help lists them)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,7 +79,8 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    // stopped by SIGINT / SIGTERM: 128 + the signal, as a shell reports it (docs/reliability.md)
+    return xstiff::Interrupted() ? xstiff::cli::InterruptedExitCode() : 1;
   }
   return 2;
 }

@@ -14,6 +14,8 @@ extern "C" void OnSignal(int signal) {
 
 }  // namespace
 
+int InterruptedExitCode() { return 128 + InterruptSignal(); }
+
 void InstallInterruptHandlers() {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);

@@ -1,0 +1,128 @@
+// Hostile input through the xstiff binary (issue 12): models that are FIFOs or devices or bring
+// one in, models with NaN values or no joints, and command lines a tired user types. Each
+// exits 2 with a message naming the file (and the flag), and writes nothing. Every case runs
+// under RunCliBounded: if a fix regressed into a hang, the case fails with exit code 124.
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t CountEntries(const fs::path& root) {
+  if (!fs::exists(root)) return 0;
+  size_t n = 0;
+  for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) ++n;
+  return n;
+}
+
+void ExpectRefused(const test::CliResult& r, const std::string& message) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "expected: " << message << "\ngot: " << r.output;
+}
+
+std::string Scenario(const std::string& model, const std::string& law = "{law: diagonal, k: 50}") {
+  return "model: " + model + "\nduration: 0.2\nstiffness: " + law + "\n";
+}
+
+TEST(HostileCli, RunOfAScenarioWhoseModelIsAFifoOrADeviceExits2AndWritesNothing) {
+  const fs::path dir = test::TempDir("hostile_fifo_model");
+  test::GuardedFifo fifo(dir / "model.xml");
+  ASSERT_TRUE(fifo.ok());
+  test::WriteText(dir / "fifo.yaml", Scenario(fifo.path()));
+  test::WriteText(dir / "zero.yaml", Scenario("/dev/zero"));
+  const fs::path out = dir / "out";
+  ExpectRefused(test::RunCliBounded("run " + (dir / "fifo.yaml").string() + " --out " + out.string()),
+                (dir / "fifo.yaml").string() + ":1:8: model: " + fifo.path() +
+                    ": the model file is a FIFO (named pipe); expected a regular file");
+  ExpectRefused(test::RunCliBounded("run " + (dir / "zero.yaml").string() + " --out " + out.string()),
+                (dir / "zero.yaml").string() + ":1:8: model: /dev/zero: the model file is a character device");
+  EXPECT_EQ(CountEntries(out), 0u);
+}
+
+TEST(HostileCli, RunOfAModelThatIncludesAFifoExits2AndWritesNothing) {
+  const fs::path dir = test::TempDir("hostile_include_fifo");
+  test::GuardedFifo fifo(dir / "part.xml");
+  ASSERT_TRUE(fifo.ok());
+  test::WriteText(dir / "m.xml", "<mujoco>\n<include file=\"part.xml\"/>\n</mujoco>\n");
+  test::WriteText(dir / "s.yaml", Scenario((dir / "m.xml").string()));
+  const fs::path out = dir / "out";
+  ExpectRefused(test::RunCliBounded("run " + (dir / "s.yaml").string() + " --out " + out.string()),
+                (dir / "m.xml").string() + ":2:10: include file='part.xml': " + fifo.path() + ": the included file is a FIFO");
+  EXPECT_EQ(CountEntries(out), 0u);
+}
+
+// The crash of issue 12: no joints SIGSEGV'd with diagonal and scaled_inertia, and wrote 3
+// files with law none. Now the model is refused at load, for every law.
+TEST(HostileCli, ModelsWithoutJointsOrWithNonFiniteValuesExit2AndWriteNothing) {
+  const fs::path dir = test::TempDir("hostile_no_joints");
+  test::WriteText(dir / "none.xml", R"(<mujoco><worldbody><body><geom size="0.1"/><site name="ee"/></body></worldbody></mujoco>)");
+  test::WriteText(dir / "nan.xml", R"(<mujoco><worldbody><body name="l" pos="0 0 nan"><joint name="j"/><geom size="0.1"/>)"
+                                   R"(<site name="ee"/></body></worldbody></mujoco>)");
+  test::WriteText(dir / "inf.xml", R"(<mujoco><worldbody><body name="l"><joint name="j"/><geom size="0.1"/>)"
+                                   R"(<site name="ee" pos="0 inf 0"/></body></worldbody></mujoco>)");
+  const fs::path out = dir / "out";
+  for (const std::string law : {"{law: diagonal, k: 50}", "{law: scaled_inertia, lambda: 50}", "{law: none}"}) {
+    test::WriteText(dir / "s.yaml", Scenario((dir / "none.xml").string(), law));
+    ExpectRefused(test::RunCliBounded("run " + (dir / "s.yaml").string() + " --out " + out.string()),
+                  (dir / "none.xml").string() + ": the model has no hinge or slide joint: xstiff needs at least one elastic joint");
+    test::WriteText(dir / "s.yaml", Scenario((dir / "nan.xml").string(), law));
+    ExpectRefused(test::RunCliBounded("run " + (dir / "s.yaml").string() + " --out " + out.string()),
+                  (dir / "nan.xml").string() + ":1:35: body pos='0 0 nan': a NaN number; xstiff needs finite model values");
+    test::WriteText(dir / "s.yaml", Scenario((dir / "inf.xml").string(), law));
+    ExpectRefused(test::RunCliBounded("run " + (dir / "s.yaml").string() + " --out " + out.string()),
+                  (dir / "inf.xml").string() + ": site 'ee' has a non-finite position (site_pos[0][1] = inf)");
+  }
+  EXPECT_EQ(CountEntries(out), 0u);
+}
+
+TEST(HostileCli, ModesNamesTheModelFileAndTheFlag) {
+  const fs::path dir = test::TempDir("hostile_modes");
+  test::GuardedFifo fifo(dir / "fifo.xml");
+  ASSERT_TRUE(fifo.ok());
+  test::WriteText(dir / "none.xml", R"(<mujoco><worldbody><body><geom size="0.1"/><site name="ee"/></body></worldbody></mujoco>)");
+  const std::string pendulum = test::SourcePath("models/double_pendulum.xml");
+  ExpectRefused(test::RunCliBounded("modes " + fifo.path() + " --stiffness none"),
+                "error: " + fifo.path() + ": the model file is a FIFO (named pipe); expected a regular file");
+  ExpectRefused(test::RunCliBounded("modes /dev/zero --stiffness none"),
+                "error: /dev/zero: the model file is a character device");
+  for (const std::string law : {"diagonal --k 5", "scaled_inertia --lambda 5", "none"}) {
+    ExpectRefused(test::RunCliBounded("modes " + (dir / "none.xml").string() + " --stiffness " + law),
+                  "error: " + (dir / "none.xml").string() + ": the model has no hinge or slide joint");
+  }
+  ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness diagonal"),
+                "error: modes " + pendulum + ": --k: the diagonal law needs a stiffness");
+  ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness diagonal --k 1,2,3"),
+                "error: modes " + pendulum + ": --k: expected one value or one per joint (2), got 3");
+  ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness scaled_inertia"),
+                "error: modes " + pendulum + ": --lambda: the scaled_inertia law needs λ_s > 0");
+  ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness springy"),
+                "error: modes " + pendulum + ": --stiffness: expected diagonal | scaled_inertia | none, got 'springy'");
+  ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness scaled_inertia --lambda 50 --at 1"),
+                "error: modes " + pendulum + ": --at: expected 2 values, got 1");
+}
+
+TEST(HostileCli, AnUnknownVerbIsNamedWithTheVerbsThatExist) {
+  ExpectRefused(test::RunCliBounded("frobnicate"),
+                "error: unknown command 'frobnicate'; expected one of: run, check, batch, merge, report, modes, bench");
+  ExpectRefused(test::RunCliBounded(""), "error: no command given; expected one of: run, check,");
+  EXPECT_EQ(test::RunCliBounded("--version").exit_code, 0);
+}
+
+TEST(HostileCli, OutOfRangeCountsPrintTheRangeNotAThreeHundredDigitNumber) {
+  const std::string scenario = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
+  for (const std::string jobs : {"-1", "99999999999999999999999", "1e9", "two"}) {
+    for (const std::string verb : {"run", "check"}) {
+      const test::CliResult r = test::RunCliBounded(verb + " " + scenario + " --jobs " + jobs);
+      ExpectRefused(r, "--jobs: Value " + jobs + " not in range 0 to 1024");
+      EXPECT_LT(r.output.size(), 200u) << r.output;
+    }
+  }
+  ExpectRefused(test::RunCliBounded("bench --steps 0"), "--steps: Value 0 not in range 1 to 100000000");
+  ExpectRefused(test::RunCliBounded("bench --load -3"), "--load: Value -3 not in range 1 to 1000000");
+}
+
+}  // namespace
+}  // namespace xstiff
