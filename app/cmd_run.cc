@@ -30,7 +30,8 @@ std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& path
 
 BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions options) {
   options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
-  // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); exit code 1
+  // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); the command
+  // then exits with 128 + the signal (InterruptedExitCode)
   InstallInterruptHandlers();
   const BatchResult result = RunBatch(files, AllRuns(files), options);
   if (result.interrupted) {
@@ -52,7 +53,7 @@ Command AddRun(CLI::App& app) {
   cmd->add_option("--out", *out, "output folder (default renders/)");
   cmd->add_option("--variant", *variant, "run only this variant (with a sweep: a variant as written runs at every grid point)");
   cmd->add_option("--jobs", *jobs, "worker threads (default: all cores); outputs do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kJobsRange);
   auto render = std::make_shared<bool>(false), video = std::make_shared<bool>(false);
   cmd->add_flag("--render", *render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
   cmd->add_flag("--video", *video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
@@ -68,7 +69,8 @@ Command AddRun(CLI::App& app) {
     int broken = 0;
     for (const BatchRow& r : result.rows) broken += r.status == RunStatus::kDiverged || r.status == RunStatus::kSolverFailed || r.status == RunStatus::kError;
     if (broken > 0) std::cerr << "error: " << broken << " run(s) diverged or failed to run\n";
-    return broken > 0 || result.interrupted ? 1 : 0;
+    if (result.interrupted) return InterruptedExitCode();
+    return broken > 0 ? 1 : 0;
   };
 }
 
@@ -79,7 +81,7 @@ Command AddCheck(CLI::App& app) {
   auto jobs = std::make_shared<int>(0);
   cmd->add_option("files", *files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", *out, "also write outputs to this folder");
-  cmd->add_option("--jobs", *jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", *jobs, "worker threads (default: all cores)")->check(kJobsRange);
   return [=] {
     BatchOptions options;
     if (!out->empty()) options.out_dir = *out;
@@ -87,7 +89,8 @@ Command AddCheck(CLI::App& app) {
     const BatchResult result = RunAndReport(LoadScenarioFiles(*files, ""), options);
     const int failed = result.Failed();
     std::cout << "check: " << result.rows.size() - failed << " passed, " << failed << " failed\n";
-    return failed == 0 && !result.interrupted ? 0 : 1;
+    if (result.interrupted) return InterruptedExitCode();
+    return failed == 0 ? 0 : 1;
   };
 }
 

@@ -225,8 +225,9 @@ TEST(Faults, FileSizeLimitFailsTheWriteWithItsPathAndLeavesNothingPartial) {
 class SignalDuringRun : public ::testing::TestWithParam<int> {};
 
 // SIGINT/SIGTERM while `xstiff run` is stepping a long simulation (~2·10⁷ steps, about a minute
-// undisturbed): it stops within a step, exits 1 (as `batch` does), and writes nothing.
-TEST_P(SignalDuringRun, StopsPromptlyWithExitCode1AndWritesNothing) {
+// undisturbed): it stops within a step, exits 128 + the signal (130 / 143, the shell's
+// convention), and writes nothing.
+TEST_P(SignalDuringRun, StopsPromptlyWithExitCode128PlusTheSignalAndWritesNothing) {
   const int signal = GetParam();
   const fs::path dir = test::TempDir("faults_signal_" + std::to_string(signal));
   const fs::path out = dir / "out";
@@ -246,7 +247,7 @@ TEST_P(SignalDuringRun, StopsPromptlyWithExitCode1AndWritesNothing) {
   // speed: 5 s allows a loaded 2-core machine; ignoring the signal would take about a minute
   EXPECT_LT(seconds, 5.0);
   ASSERT_TRUE(f.exited()) << "killed by signal " << WTERMSIG(f.status) << "\n" << f.output;
-  EXPECT_EQ(f.code(), 1) << f.output;
+  EXPECT_EQ(f.code(), signal == SIGINT ? 130 : 143) << f.output;
   EXPECT_NE(f.output.find("interrupted by signal " + std::to_string(signal) + " at t = "), std::string::npos) << f.output;
   EXPECT_EQ(CountFiles(out), 0u) << "an interrupted run writes nothing";
   EXPECT_EQ(TemporaryFiles(out), std::vector<fs::path>{});
@@ -254,6 +255,25 @@ TEST_P(SignalDuringRun, StopsPromptlyWithExitCode1AndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Faults, SignalDuringRun, ::testing::Values(SIGINT, SIGTERM),
                          [](const ::testing::TestParamInfo<int>& p) { return p.param == SIGINT ? "SIGINT" : "SIGTERM"; });
+
+// `worker` (one run of a batch in its own process) answers SIGTERM the same way: 143, nothing
+// written, so the batch that started it can tell an interrupted run from a failed one.
+TEST(Faults, SigtermStopsAWorkerProcessWithExitCode143) {
+  const fs::path dir = test::TempDir("faults_signal_worker");
+  const fs::path out = dir / "out";
+  test::WriteText(dir / "long.yaml", Pendulum(20000, "record: {rate: 1}\n"));
+  const Child c = Spawn({"worker", (dir / "long.yaml").string(), "--variant", "default", "--out", out.string()});
+  ASSERT_GT(c.pid, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  int status = 0;
+  ASSERT_EQ(waitpid(c.pid, &status, WNOHANG), 0) << "the run ended before the signal";
+  ASSERT_EQ(kill(c.pid, SIGTERM), 0);
+  const Finished f = Wait(c);
+  ASSERT_TRUE(f.exited()) << "killed by signal " << WTERMSIG(f.status) << "\n" << f.output;
+  EXPECT_EQ(f.code(), 143) << f.output;
+  EXPECT_NE(f.output.find("interrupted by signal 15 at t = "), std::string::npos) << f.output;
+  EXPECT_EQ(CountFiles(out), 0u);
+}
 
 // SIGINT while Ipopt iterates (a throw with 8 starts, many seconds undisturbed): Ipopt's
 // intermediate callback stops it; the run is not written as a failed solve.
@@ -272,7 +292,7 @@ TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
   std::cerr << "[measured] SIGINT during Ipopt -> exit after " << seconds << " s\n";
   EXPECT_LT(seconds, 5.0);  // one Ipopt iteration (~ms) plus the signal response; see above
   ASSERT_TRUE(f.exited()) << f.output;
-  EXPECT_EQ(f.code(), 1) << f.output;
+  EXPECT_EQ(f.code(), 130) << f.output;  // 128 + SIGINT
   EXPECT_NE(f.output.find("interrupted by signal 2"), std::string::npos) << f.output;
   EXPECT_EQ(CountFiles(out), 0u);
 }
