@@ -12,6 +12,8 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "common/cancellation.h"
+
 namespace xstiff {
 namespace {
 
@@ -125,6 +127,8 @@ double BrentMinimise(const F& f, double a, double b) {
   double fx = f(x), fw = fx, fv = fx;
   double d = 0, e = 0;
   for (int iter = 0; iter < kBrentMaxIter; ++iter) {
+    // each evaluation is a pass over the signal: millions of samples take a while
+    ThrowIfInterrupted(" while computing metrics; nothing written for this run");
     const double m = 0.5 * (a + b);
     const double tol = kBrentRelTol * std::abs(x) + kBrentAbsTol;
     const double tol2 = 2 * tol;

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "common/cancellation.h"
+
 namespace xstiff {
 
 std::string FormatDouble(double value) {
@@ -21,6 +23,8 @@ std::string RecordingCsv(const Recording& rec) {
   out += '\n';
   char buffer[32];
   for (size_t r = 0; r < rec.rows(); ++r) {
+    // millions of rows take seconds: a signal must not wait for the whole file
+    if (r % 4096 == 0) ThrowIfInterrupted(" while formatting a time series; nothing written for this run");
     for (size_t c = 0; c < cols; ++c) {
       if (c) out += ',';
       const double v = rec.at(r, c);

@@ -19,6 +19,10 @@ size_t RunFrames(FrameRenderer& renderer, double t0, double t1, const SequenceOp
                  const std::function<void(double)>& draw) {
   if (!(options.fps > 0)) throw InputError("frame rate must be positive (fps)");
   if (options.folder.empty()) throw InputError("no folder given for the frames");
+  // a NaN end time would make the frame count below undefined (and huge)
+  if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0) {
+    throw RunError("cannot draw frames: the trajectory's times are not finite or go backwards");
+  }
   CheckWritableFolder(options.folder);
 
   PngWriteQueue queue(options.png, options.png_workers, options.queue_capacity);

@@ -4,11 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 namespace xstiff {
 
 Axis NiceAxis(double lo, double hi, int max_ticks) {
   max_ticks = std::max(max_ticks, 3);
+  if (!Plottable(lo) || !Plottable(hi)) {
+    lo = -1;
+    hi = 1;
+  }
+  if (lo > hi) std::swap(lo, hi);
   if (!(hi - lo > 1e-9)) {
     const double half = std::max(0.1 * std::fabs(0.5 * (lo + hi)), 0.05);
     lo -= half;
@@ -27,7 +34,8 @@ Axis NiceAxis(double lo, double hi, int max_ticks) {
       axis.lo = a;
       axis.hi = b;
       axis.ticks = ticks;
-      axis.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+      // at most 12: tick labels go through fixed-size buffers in mjr_figure
+      axis.decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
       return axis;
     }
   }
@@ -41,7 +49,7 @@ Axis AxisOf(const double* v, size_t n, size_t stride, int max_ticks) {
   bool seen = false;
   for (size_t k = 0; k < n; ++k) {
     const double x = v[k * stride];
-    if (!std::isfinite(x)) continue;  // a diverged sample must not blow up the axes
+    if (!Plottable(x)) continue;  // a diverged sample must not blow up the axes
     lo = seen ? std::min(lo, x) : x;
     hi = seen ? std::max(hi, x) : x;
     seen = true;
@@ -79,12 +87,27 @@ void PaperStyle(mjvFigure& fig, bool in_frame) {
   for (int i = 0; i < mjMAXLINE; ++i) fig.linepnt[i] = 0;
 }
 
+namespace {
+
+// [lo, hi] as floats of nonzero width: mjr_figure divides by the range (a span of 1e-5 at 1e10
+// is zero in float)
+void SetRange(float range[2], double lo, double hi) {
+  float a = static_cast<float>(lo), b = static_cast<float>(hi);
+  if (!(b > a)) {
+    const float pad = 1e-3f * std::max(1.0f, std::fabs(a));
+    a -= pad;
+    b = a + 2 * pad;
+  }
+  range[0] = a;
+  range[1] = b;
+}
+
+}  // namespace
+
 void SetAxes(mjvFigure& fig, const Axis& x, const Axis& y, const char* title,
              const char* xlabel) {
-  fig.range[0][0] = static_cast<float>(x.lo);
-  fig.range[0][1] = static_cast<float>(x.hi);
-  fig.range[1][0] = static_cast<float>(y.lo);
-  fig.range[1][1] = static_cast<float>(y.hi);
+  SetRange(fig.range[0], x.lo, x.hi);
+  SetRange(fig.range[1], y.lo, y.hi);
   fig.gridsize[0] = x.ticks;
   fig.gridsize[1] = y.ticks;
   std::snprintf(fig.xformat, sizeof(fig.xformat), "%%.%df", x.decimals);
@@ -98,10 +121,17 @@ void SetAxes(mjvFigure& fig, const Axis& x, const Axis& y, const char* title,
 
 void SetLine(mjvFigure& fig, int line, const double* x, size_t x_stride, const double* y,
              size_t y_stride, size_t n, const float rgb[3], const char* name) {
-  const size_t points = std::min<size_t>(n, mjMAXLINEPNT);
+  // the drawable samples; a diverged run's NaN rows are left out
+  std::vector<size_t> drawable;
+  drawable.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    if (Plottable(x[k * x_stride]) && Plottable(y[k * y_stride])) drawable.push_back(k);
+  }
+  const size_t m = drawable.size();
+  const size_t points = std::min<size_t>(m, mjMAXLINEPNT);
   for (size_t i = 0; i < points; ++i) {
     // even decimation by index: deterministic and keeps both ends
-    const size_t k = points > 1 ? i * (n - 1) / (points - 1) : 0;
+    const size_t k = drawable[points > 1 ? i * (m - 1) / (points - 1) : 0];
     fig.linedata[line][2 * i] = static_cast<float>(x[k * x_stride]);
     fig.linedata[line][2 * i + 1] = static_cast<float>(y[k * y_stride]);
   }
@@ -112,6 +142,11 @@ void SetLine(mjvFigure& fig, int line, const double* x, size_t x_stride, const d
 
 void SetMarker(mjvFigure& fig, int line, double x, double y, const Axis& xa, const Axis& ya,
                const float rgb[3]) {
+  fig.linename[line][0] = '\0';
+  if (!Plottable(x) || !Plottable(y)) {
+    fig.linepnt[line] = 0;
+    return;
+  }
   const float dx = static_cast<float>(0.04 * (xa.hi - xa.lo));
   const float dy = static_cast<float>(0.04 * (ya.hi - ya.lo));
   const float fx = static_cast<float>(x), fy = static_cast<float>(y);
@@ -123,7 +158,6 @@ void SetMarker(mjvFigure& fig, int line, double x, double y, const Axis& xa, con
   }
   fig.linepnt[line] = 5;
   std::memcpy(fig.linergb[line], rgb, 3 * sizeof(float));
-  fig.linename[line][0] = '\0';
 }
 
 }  // namespace xstiff

@@ -18,6 +18,12 @@ constexpr float kPalette[kPaletteSize][3] = {{0.85f, 0.45f, 0.10f}, {0.10f, 0.45
                                              {0.00f, 0.60f, 0.60f}, {0.90f, 0.45f, 0.65f}};
 constexpr float kMarkerRgb[3] = {0.90f, 0.10f, 0.10f};
 
+// A value a figure can draw: finite and within float range with room to spare (mjvFigure holds
+// floats; a diverged run keeps its last rows, which may be NaN, Inf or 1e300). Everything
+// else is left out of curves and axis ranges.
+constexpr double kMaxPlotMagnitude = 1e12;
+inline bool Plottable(double v) { return v >= -kMaxPlotMagnitude && v <= kMaxPlotMagnitude; }  // false for NaN
+
 // An axis with `ticks` grid lines from lo to hi, at multiples of a 1-2-5 step.
 struct Axis {
   double lo = 0;
@@ -27,10 +33,11 @@ struct Axis {
 };
 
 // The smallest 1-2-5 axis holding [lo, hi] with at most max_ticks grid lines; a degenerate
-// range (a joint at rest) is widened so it still draws.
+// range (a joint at rest) is widened so it still draws, an end that is not Plottable (NaN,
+// Inf, huge) makes it [-1, 1].
 Axis NiceAxis(double lo, double hi, int max_ticks = 6);
 
-// NiceAxis over values v[0], v[stride], ... (n values).
+// NiceAxis over the Plottable values among v[0], v[stride], ... (n values).
 Axis AxisOf(const double* v, size_t n, size_t stride, int max_ticks = 6);
 
 // mjvFigure is ~800 kB; keep it on the heap.
@@ -43,12 +50,13 @@ void PaperStyle(mjvFigure& fig, bool in_frame);
 void SetAxes(mjvFigure& fig, const Axis& x, const Axis& y, const char* title,
              const char* xlabel);
 
-// Line `line` through points (x[k*x_stride], y[k*y_stride]) for k < n, evenly decimated to
-// at most mjMAXLINEPNT points, first and last kept. `name` (may be null) goes to the legend.
+// Line `line` through the Plottable points (x[k*x_stride], y[k*y_stride]) for k < n, evenly
+// decimated to at most mjMAXLINEPNT points, first and last kept. `name` (may be null) goes to the legend.
 void SetLine(mjvFigure& fig, int line, const double* x, size_t x_stride, const double* y,
              size_t y_stride, size_t n, const float rgb[3], const char* name);
 
-// A plus-shaped marker at (x, y) drawn as line `line`, 4 % of the axis spans wide.
+// A plus-shaped marker at (x, y) drawn as line `line`, 4 % of the axis spans wide; none if
+// (x, y) is not Plottable.
 void SetMarker(mjvFigure& fig, int line, double x, double y, const Axis& xa, const Axis& ya,
                const float rgb[3]);
 

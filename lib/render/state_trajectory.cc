@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/cancellation.h"
 #include "common/errors.h"
 
 namespace xstiff {
@@ -55,6 +56,7 @@ std::vector<double> SitePath(const mjModel* m, const StateTrajectory& traj, int 
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   std::vector<double> path(3 * traj.Size());
   for (size_t k = 0; k < traj.Size(); ++k) {
+    if (k % 1024 == 0) ThrowIfInterrupted(" while drawing figures");  // a long recording: ~1 ms per 1024
     d->time = traj.time[k];
     mju_copy(d->qpos, traj.Qpos(k), m->nq);
     mj_kinematics(m, d.get());  // site positions need nothing beyond kinematics

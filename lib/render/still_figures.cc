@@ -51,10 +51,15 @@ void CheckVariants(const std::vector<NamedTrajectory>& variants) {
 // Two axes with the same 1-2-5 step and the same number of ticks, covering [u_lo, u_hi] and
 // [v_lo, v_hi]: equal spans, so a straight path looks straight and a circle round.
 void EqualAxes(double u_lo, double u_hi, double v_lo, double v_hi, Axis* u, Axis* v) {
+  if (!Plottable(u_lo) || !Plottable(u_hi) || !Plottable(v_lo) || !Plottable(v_hi)) {
+    u_lo = v_lo = -1;  // no drawable point: an empty pane, not a loop that never ends
+    u_hi = v_hi = 1;
+  }
   const Axis span = NiceAxis(0, std::max(u_hi - u_lo, v_hi - v_lo), 8);
   const double step = (span.hi - span.lo) / (span.ticks - 1);
-  // fewest common steps such that both ranges, centred on their data, are covered
-  for (int steps = 1;; ++steps) {
+  // fewest common steps such that both ranges, centred on their data, are covered; the span
+  // holds both ranges in at most 7 steps, so rounding the centres needs at most 2 more
+  for (int steps = 1; steps <= span.ticks + 2; ++steps) {
     const double u0 = step * std::round((0.5 * (u_lo + u_hi) - 0.5 * steps * step) / step);
     const double v0 = step * std::round((0.5 * (v_lo + v_hi) - 0.5 * steps * step) / step);
     const double eps = 1e-9 * step;
@@ -70,6 +75,25 @@ void EqualAxes(double u_lo, double u_hi, double v_lo, double v_hi, Axis* u, Axis
       return;
     }
   }
+  // not reached for finite input; equal spans from each range's own low end
+  *u = span;
+  *v = span;
+  u->lo = u_lo;
+  u->hi = u_lo + (span.hi - span.lo);
+  v->lo = v_lo;
+  v->hi = v_lo + (span.hi - span.lo);
+}
+
+// The Plottable points (rows of 3) of a site path: a diverged run's last rows may be NaN.
+std::vector<double> PlottablePoints(const std::vector<double>& path) {
+  std::vector<double> kept;
+  kept.reserve(path.size());
+  for (size_t k = 0; k + 2 < path.size(); k += 3) {
+    if (Plottable(path[k]) && Plottable(path[k + 1]) && Plottable(path[k + 2])) {
+      kept.insert(kept.end(), path.begin() + k, path.begin() + k + 3);
+    }
+  }
+  return kept;
 }
 
 Axis Union(const Axis& a, const Axis& b) {
@@ -133,13 +157,15 @@ Image FigureRenderer::SitePathFigure(const mjModel* m, const std::vector<NamedTr
   std::vector<double> all;
   for (const auto& v : variants) {
     CheckTrajectory(m, *v.traj);
-    paths.push_back(SitePath(m, *v.traj, site_id));
+    paths.push_back(PlottablePoints(SitePath(m, *v.traj, site_id)));
     all.insert(all.end(), paths.back().begin(), paths.back().end());
   }
   // one plane for all variants, so their pictures share axes
   const PrincipalPlane plane = FitPrincipalPlane(all.data(), all.size() / 3);
   const std::vector<double> uv_all = ProjectToPlane(plane, all.data(), all.size() / 3);
-  double u_lo = 0, u_hi = 0, v_lo = 0, v_hi = 0;
+  // no point at all (every row diverged): NaN ends, which EqualAxes turns into an empty pane
+  const double none = uv_all.empty() ? std::nan("") : 0.0;
+  double u_lo = none, u_hi = none, v_lo = none, v_hi = none;
   for (size_t k = 0; k < uv_all.size() / 2; ++k) {
     u_lo = k ? std::min(u_lo, uv_all[2 * k]) : uv_all[2 * k];
     u_hi = k ? std::max(u_hi, uv_all[2 * k]) : uv_all[2 * k];
