@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <vector>
 
 #include "common/errors.h"
 
@@ -22,6 +23,23 @@ namespace {
   throw RunError("cannot write " + path + ": " + std::strerror(err));
 }
 
+// fsync of the folder that holds `path` (a file or a folder): a rename or a new folder is an
+// entry in its parent, kept across a power loss only once the parent is flushed (the file's
+// own fsync covers its bytes, not its name).
+void SyncFolderOf(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw RunError("cannot open folder " + folder + " to flush " + path + ": " + std::strerror(errno));
+  // EINVAL: a file system that cannot sync folders (some FUSE, tmpfs in old kernels): nothing to flush
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    ::close(fd);
+    throw RunError("cannot flush folder " + folder + " holding " + path + ": " + std::strerror(err));
+  }
+  ::close(fd);
+}
+
 }  // namespace
 
 void WriteFileAtomic(const std::string& path, const std::string& bytes) {
@@ -29,8 +47,15 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes) {
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) {
+    // the folders made here are entries in their parents: flushed too, top down
+    std::vector<fs::path> made;
+    for (fs::path p = target.parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      made.insert(made.begin(), p);
+      if (p == p.parent_path()) break;
+    }
     fs::create_directories(target.parent_path(), ec);
     if (ec) throw RunError("cannot create folder " + target.parent_path().string() + ": " + ec.message());
+    for (const fs::path& folder : made) SyncFolderOf(folder.string());
   }
   // process id and a counter: two threads of one batch never share a temporary name
   static std::atomic<unsigned> counter{0};
@@ -54,6 +79,7 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes) {
     ::unlink(temp.c_str());
     throw RunError("cannot rename " + temp + " to " + path + ": " + std::strerror(err));
   }
+  SyncFolderOf(path);
 }
 
 }  // namespace xstiff

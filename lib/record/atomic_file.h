@@ -1,5 +1,6 @@
-// Outputs are written to a temporary name in the same folder, flushed, then renamed, so an
-// interrupted or failed run never leaves a half-written file under the final name.
+// Outputs are written to a temporary name in the same folder, flushed (fsync), renamed, and the
+// folder flushed (fsync) too, so an interrupted or failed run never leaves a half-written file
+// under the final name, and a finished file survives a power loss.
 #pragma once
 
 #include <string>
