@@ -9,6 +9,7 @@ namespace {
 
 extern "C" void OnSignal(int signal) {
   RequestCancellation(signal);
+  ArmCancellationWatchdog();  // whatever does not poll within 1 s is cut short
   std::signal(signal, SIG_DFL);
 }
 

@@ -1,7 +1,8 @@
 // SIGINT / SIGTERM during `run`, `check`, `batch` or `worker`: the handler only records the
 // signal (common/cancellation.h), so runs in flight stop within a step and are not written.
 // A second signal gets the default action, so a user can always force an exit. The command
-// then exits with InterruptedExitCode().
+// then exits with InterruptedExitCode(); a process still running 1 s after the first signal
+// exits with it at once (ArmCancellationWatchdog).
 #pragma once
 
 namespace xstiff::cli {

@@ -201,6 +201,31 @@ TEST(ModelFiles, RefusesRepeatedIncludesHugeFilesAndBrokenMarkup) {
                                               (dir / "empty_mesh.stl").string() + ": the mesh file is empty");
 }
 
+// Work MuJoCo's compiler would spend minutes or gigabytes on is refused before it starts.
+TEST(ModelFiles, RefusesModelsThatAskTheCompilerForTooMuchWork) {
+  const fs::path dir = test::TempDir("model_files_budget");
+  std::string bodies;
+  for (int i = 0; i < 2001; ++i) bodies += "<body pos=\"" + std::to_string(i) + " 0 0\"><geom size=\"0.1\"/></body>\n";
+  struct Case {
+    std::string name, xml, expected;
+  };
+  const std::vector<Case> cases = {
+      {"bodies", Model("", std::string(kLink) + "\n" + bodies),
+       ":2004:1: the model has more than 2000 bodies (MuJoCo's compiler would take seconds to minutes)"},
+      {"nkey", Model(R"(<size nkey="100000000"/>)"), ":2:7: size nkey='100000000': asks for 1e+08 entries; xstiff allows at most 1000"},
+      {"nstack", Model(R"(<size nstack="2000000000"/>)"), ":2:7: size nstack='2000000000': asks for 2e+09 entries"},
+      {"composite", Model("", std::string(kLink) + R"(<composite type="grid" count="300 300 1" spacing="0.01"><geom size=".001"/></composite>)"),
+       ":4:137: composite count='300 300 1': asks for 90000 bodies; xstiff allows at most 2000"},
+      {"texture", Model(R"(<asset><texture name="t" builtin="checker" width="20000" height="20000"/></asset>)"),
+       ":2:44: texture width × height asks for 4e+08 pixels; xstiff allows at most 1.67772e+07"},
+  };
+  for (const Case& c : cases) {
+    test::WriteText(dir / (c.name + ".xml"), c.xml);
+    const std::string error = LoadError(dir / (c.name + ".xml"));
+    EXPECT_EQ(error.find((dir / (c.name + ".xml")).string() + c.expected), 0u) << c.name << "\n" << error;
+  }
+}
+
 // An OBJ that MuJoCo reads from disk (its name is shared) makes MuJoCo open its mtllib files:
 // a FIFO there is refused too.
 TEST(ModelFiles, RefusesAFifoAsTheMaterialLibraryOfAnObjReadFromDisk) {

@@ -1,5 +1,8 @@
 #include "common/cancellation.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <sstream>
 #include <string>
@@ -11,7 +14,21 @@ namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 
+extern "C" void OnWatchdog(int) {
+  static const char kMessage[] = "xstiff: still running 1 s after the interrupt; exiting now\n";
+  (void)!::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+  ::_exit(128 + (g_signal != 0 ? g_signal : SIGTERM));
+}
+
 }  // namespace
+
+void ArmCancellationWatchdog() {
+  struct sigaction action {};
+  action.sa_handler = OnWatchdog;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGALRM, &action, nullptr);
+  ::alarm(kCancellationWatchdogSeconds);
+}
 
 void RequestCancellation(int signal) {
   if (g_signal == 0) g_signal = signal;

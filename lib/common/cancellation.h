@@ -10,6 +10,14 @@ namespace xstiff {
 // Async-signal-safe: only stores the signal number. The first request wins.
 void RequestCancellation(int signal);
 
+// The backstop behind the polls, armed by the signal handler: if the process still runs
+// kCancellationWatchdogSeconds after the signal (stuck in code that cannot poll: MuJoCo
+// compiling a model, one big Eigen solve), it says so on stderr and exits at once with 128 +
+// the signal. Outputs stay whole (each is written to a temporary name, then renamed); a
+// temporary file may be left. Async-signal-safe (sigaction, alarm).
+constexpr unsigned kCancellationWatchdogSeconds = 1;
+void ArmCancellationWatchdog();
+
 bool Interrupted();
 int InterruptSignal();  // the signal received, 0 if none
 

@@ -7,6 +7,7 @@
 
 #include "common/errors.h"
 #include "common/input_file.h"
+#include "model/mjcf_budget.h"
 #include "model/xml_scan.h"
 
 namespace xstiff {
@@ -31,6 +32,13 @@ struct AssetReference {
   std::string value;
   std::string reference;
 };
+
+bool IsAssetElement(const std::string& name) {
+  for (const char* asset : {"mesh", "hfield", "skin", "texture"}) {
+    if (EqualsIgnoringCase(name, asset)) return true;
+  }
+  return false;
+}
 
 struct CompilerSettings {
   std::string meshdir, texturedir;
@@ -68,9 +76,9 @@ class ModelWalk {
  private:
   void Xml(const std::string& path, const std::string& reference, const std::string& what) {
     const std::string bytes = Read(path, reference, what, kMaxMjcfXmlBytes, InputContent::kText, true);
-    static const std::vector<std::string> kElements = {"include", "compiler", "mesh", "hfield", "skin", "texture"};
     // in document order: an include is expanded where it stands, so a later <compiler> wins
-    for (const XmlElement& e : ScanXmlElements(bytes, path, kElements)) {
+    ScanXml(bytes, path, [&](const XmlElement& e) {
+      budget_.Count(e, path);
       if (EqualsIgnoringCase(e.name, "include")) {
         Include(path, e);
       } else if (EqualsIgnoringCase(e.name, "compiler")) {
@@ -79,7 +87,7 @@ class ModelWalk {
           if (a.name == "texturedir") compiler_.texturedir = a.value;
           if (a.name == "strippath") compiler_.strippath = a.value == "true";
         }
-      } else {
+      } else if (IsAssetElement(e.name)) {
         std::string element = e.name;
         for (char& c : element) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         for (const XmlAttribute& a : e.attributes) {
@@ -87,7 +95,7 @@ class ModelWalk {
           if (a.name.compare(0, 4, "file") == 0) assets_.push_back({element, a.value, Reference(path, e, a)});
         }
       }
-    }
+    });
   }
 
   void Include(const std::string& from, const XmlElement& e) {
@@ -127,6 +135,7 @@ class ModelWalk {
 
   std::string model_folder_;
   CompilerSettings compiler_;
+  MjcfBudget budget_;
   std::vector<AssetReference> assets_;
   std::set<std::string> included_;  // include paths as MuJoCo compares them: by string
   std::set<std::string> read_;

@@ -173,10 +173,8 @@ bool EqualsIgnoringCase(const std::string& a, const std::string& b) {
          });
 }
 
-std::vector<XmlElement> ScanXmlElements(const std::string& text, const std::string& path,
-                                        const std::vector<std::string>& names) {
+void ScanXml(const std::string& text, const std::string& path, const std::function<void(XmlElement&)>& visit) {
   const Scanner scan(text, path);
-  std::vector<XmlElement> found;
   // every step moves i forward: the scan is linear in the file's size
   size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   while (i < text.size()) {
@@ -195,11 +193,20 @@ std::vector<XmlElement> ScanXmlElements(const std::string& text, const std::stri
     } else {
       XmlElement element;
       i = scan.Element(at, &element);
-      const bool wanted = names.empty() || std::any_of(names.begin(), names.end(),
-                                      [&](const std::string& n) { return EqualsIgnoringCase(n, element.name); });
-      if (wanted) found.push_back(std::move(element));
+      visit(element);
     }
   }
+}
+
+std::vector<XmlElement> ScanXmlElements(const std::string& text, const std::string& path,
+                                        const std::vector<std::string>& names) {
+  std::vector<XmlElement> found;
+  ScanXml(text, path, [&](XmlElement& e) {
+    const bool wanted = names.empty() || std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+                          return EqualsIgnoringCase(n, e.name);
+                        });
+    if (wanted) found.push_back(std::move(e));
+  });
   return found;
 }
 

@@ -10,6 +10,7 @@
 //   any other &name; kept as written, CR LF and CR read as LF (as tinyxml2 does).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,8 +30,11 @@ struct XmlElement {
   int column = 0;
 };
 
-// The start tags (and empty-element tags) of `text` whose names equal one of `names` ignoring
-// case (all of them if `names` is empty), in document order. `path` names the file in InputError "path:line:column: ...".
+// Calls `visit` with every start tag (and empty-element tag) of `text`, in document order.
+// `path` names the file in InputError "path:line:column: ...". Linear in the size of `text`.
+void ScanXml(const std::string& text, const std::string& path, const std::function<void(XmlElement&)>& visit);
+
+// The elements whose names equal one of `names` ignoring case (all if `names` is empty).
 std::vector<XmlElement> ScanXmlElements(const std::string& text, const std::string& path,
                                         const std::vector<std::string>& names);
 
