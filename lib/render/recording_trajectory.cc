@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/input_file.h"
 #include "model/model.h"
 
 namespace xstiff {
@@ -41,8 +42,9 @@ StateTrajectory TrajectoryFromRecording(const mjModel* m, const Recording& rec) 
 }
 
 Recording ReadRecordingCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RunError("cannot read " + path);
+  // an output folder given to merge or report may hold anything under this name: a FIFO or a
+  // device is refused, not waited on (the limit is far above any recording xstiff writes)
+  std::istringstream in(ReadInputFile({path, "time series", std::size_t{1} << 30, InputContent::kText}));
   std::string line;
   std::getline(in, line);
   std::vector<std::string> columns;

@@ -21,7 +21,8 @@ namespace xstiff {
 StateTrajectory TrajectoryFromRecording(const mjModel* m, const Recording& rec);
 
 // Reads back a CSV written by record/csv_writer (header row, shortest round-trip numbers, so
-// the doubles are exactly the recorded ones). Throws RunError naming the file.
+// the doubles are exactly the recorded ones). Throws RunError naming the file for a bad row,
+// InputError for a path that is not a regular file of at most 1 GiB (common/input_file.h).
 Recording ReadRecordingCsv(const std::string& path);
 
 // At most max_samples samples, evenly spaced by index, first and last kept; deterministic,
