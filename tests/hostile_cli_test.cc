@@ -42,6 +42,18 @@ TEST(HostileCli, RunOfAScenarioWhoseModelIsAFifoOrADeviceExits2AndWritesNothing)
   EXPECT_EQ(CountEntries(out), 0u);
 }
 
+// a NUL would cut the path short at the system call: "models/double_pendulum.xml\0.txt"
+// must not load models/double_pendulum.xml
+TEST(HostileCli, AModelPathWithANulByteIsRefused) {
+  const fs::path dir = test::TempDir("hostile_nul_path");
+  test::WriteText(dir / "s.yaml", "model: \"" + test::SourcePath("models/double_pendulum.xml") +
+                                      "\\0.txt\"\nduration: 0.2\nstiffness: {law: none}\n");
+  ExpectRefused(test::RunCliBounded("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string()),
+                ":1:8: model: the model file path '" + test::SourcePath("models/double_pendulum.xml") +
+                    "\\0.txt' contains a NUL byte");
+  EXPECT_EQ(CountEntries(dir / "out"), 0u);
+}
+
 TEST(HostileCli, RunOfAModelThatIncludesAFifoExits2AndWritesNothing) {
   const fs::path dir = test::TempDir("hostile_include_fifo");
   test::GuardedFifo fifo(dir / "part.xml");

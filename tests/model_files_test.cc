@@ -224,6 +224,15 @@ TEST(ModelFiles, RefusesModelsThatAskTheCompilerForTooMuchWork) {
     const std::string error = LoadError(dir / (c.name + ".xml"));
     EXPECT_EQ(error.find((dir / (c.name + ".xml")).string() + c.expected), 0u) << c.name << "\n" << error;
   }
+
+  // a PNG header claiming 100000 x 100000 pixels (MuJoCo's decoder would allocate 40 GB)
+  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\x01\x86\xa0\0\x01\x86\xa0\x08\x02\0\0\0", 29);
+  png += std::string(100, '\0');
+  std::ofstream(dir / "bomb.png", std::ios::binary) << png;
+  test::WriteText(dir / "png.xml", Model(R"(<asset><texture name="t" type="2d" file="bomb.png"/></asset>)"));
+  EXPECT_EQ(LoadError(dir / "png.xml"), (dir / "png.xml").string() + ":2:36: texture file='bomb.png': " +
+                                            (dir / "bomb.png").string() +
+                                            ": the PNG is 100000 x 100000 pixels; xstiff allows at most 1.67772e+07");
 }
 
 // An OBJ that MuJoCo reads from disk (its name is shared) makes MuJoCo open its mtllib files:

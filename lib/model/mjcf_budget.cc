@@ -75,6 +75,23 @@ void CheckSize(const std::string& path, const XmlElement& e) {
 
 }  // namespace
 
+void CheckPngSize(const std::string& bytes, const std::string& reference, const std::string& path) {
+  // signature (8 bytes), the IHDR chunk's length and type (8), then width and height, big-endian
+  static const char kSignature[] = "\x89PNG\r\n\x1a\n";
+  if (bytes.size() < 24 || bytes.compare(0, 8, kSignature, 8) != 0) return;
+  auto be32 = [&](size_t at) {
+    double v = 0;
+    for (size_t i = 0; i < 4; ++i) v = v * 256 + static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  const double width = be32(16), height = be32(20);
+  if (width * height <= kMaxMjcfPixels) return;
+  std::ostringstream text;
+  text << reference << ": " << path << ": the PNG is " << width << " x " << height << " pixels; xstiff allows at most "
+       << kMaxMjcfPixels;
+  throw InputError(text.str());
+}
+
 void MjcfBudget::Count(const XmlElement& e, const std::string& path) {
   if (++elements_ > kMaxMjcfElements) {
     Refuse(path, e.line, e.column, "the model has more than " + std::to_string(kMaxMjcfElements) + " elements");

@@ -19,6 +19,11 @@ constexpr int kMaxMjcfJoints = 500;         // <joint>, <freejoint>; nv×nv matr
 constexpr int kMaxMjcfElements = 100000;    // all elements of all files
 constexpr double kMaxMjcfPixels = 1 << 24;  // texture width × height, hfield nrow × ncol
 
+// A PNG's pixels come from its header: a few hundred bytes of compressed zeros can claim
+// 100000 x 100000 pixels, which MuJoCo's decoder would allocate (40 GB). InputError
+// "REFERENCE: PATH: the PNG is W x H pixels; ..." above kMaxMjcfPixels; other bytes pass.
+void CheckPngSize(const std::string& bytes, const std::string& reference, const std::string& path);
+
 class MjcfBudget {
  public:
   // Counts element `e` of file `path`; InputError "PATH:LINE:COLUMN: ..." once over a limit.

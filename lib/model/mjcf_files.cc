@@ -68,7 +68,9 @@ class ModelWalk {
         path = (StartsWithSeparator(folder) ? "" : model_folder_) + folder + name;
       }
       if (read_.count(path)) continue;  // two meshes of one file: read once
-      Read(path, asset.reference, asset.element + " file", kMaxMjcfAssetBytes, InputContent::kBinary, false);
+      const std::string bytes =
+          Read(path, asset.reference, asset.element + " file", kMaxMjcfAssetBytes, InputContent::kBinary, false);
+      CheckPngSize(bytes, asset.reference, path);  // textures and height fields
     }
     return std::move(files_);
   }
