@@ -145,7 +145,7 @@ TEST_F(ScenarioLoader, MissingModelAndEmptyFileAreClearErrors) {
     LoadScenarioFile(path.string());
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(m\.yaml:1:8: model: model file not found: .*nowhere\.xml)")))
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(m\.yaml:1:8: model: .*nowhere\.xml: the model file does not exist)")))
         << e.what();
   }
   test::WriteText(path, "");
