@@ -115,6 +115,8 @@ std::string ReadFile(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
+  // never open a FIFO, device or socket: opening one blocks or reads forever
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file (a FIFO, device or socket?), expected a scenario YAML file");
   // checked before reading, so a huge file is never read into memory
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec) RejectOversized(path, size);
