@@ -156,7 +156,7 @@ TEST(Adapt, RefusesAFifoAndTheInputAsOutput) {
   ASSERT_EQ(::mkfifo((dir / "pipe.xml").c_str(), 0600), 0);
   test::CliResult r = test::RunCli("adapt " + (dir / "pipe.xml").string() + " " + (dir / "out.xml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("not a regular file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("FIFO"), std::string::npos) << r.output;
   test::WriteText(dir / "in.xml", "<mujoco/>");
   r = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "in.xml").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -48,9 +48,8 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the built xstiff binary with the given arguments (shell-quoted by the caller).
-inline CliResult RunCli(const std::string& args) {
-  const std::string command = std::string(XSTIFF_CLI) + " " + args + " 2>&1";
+// Runs a shell command line and collects its stdout and stderr.
+inline CliResult RunShell(const std::string& command) {
   CliResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -62,22 +61,16 @@ inline CliResult RunCli(const std::string& args) {
   return result;
 }
 
+// Runs the built xstiff binary with the given arguments (shell-quoted by the caller).
+inline CliResult RunCli(const std::string& args) { return RunShell(std::string(XSTIFF_CLI) + " " + args + " 2>&1"); }
+
 // RunCli under `timeout`: a run that blocks (on a FIFO, a device, a loop that never ends) is
 // killed after `seconds` (SIGTERM, then SIGKILL 5 s later) and reported as exit code 124 or
 // 137, so a regression fails the test instead of hanging it. The limit is a guard, not a
 // measurement: generous, never the thing a test asserts on.
 inline CliResult RunCliBounded(const std::string& args, int seconds = 60) {
-  const std::string command = "timeout -k 5 " + std::to_string(seconds) + " " + std::string(XSTIFF_CLI) + " " + args +
-                              " 2>&1 </dev/null";
-  CliResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return RunShell("timeout -k 5 " + std::to_string(seconds) + " " + std::string(XSTIFF_CLI) + " " + args +
+                  " 2>&1 </dev/null");
 }
 
 // A FIFO for tests of code that must refuse one without opening it for reading. Should the

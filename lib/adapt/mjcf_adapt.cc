@@ -1,18 +1,17 @@
 #include "adapt/mjcf_adapt.h"
 
 #include <mujoco/mujoco.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <regex>
 #include <sstream>
 
 #include "adapt/mjcf_tree.h"
 #include "common/errors.h"
+#include "common/input_file.h"
 
 namespace xstiff {
 
@@ -24,19 +23,9 @@ namespace {
 constexpr std::uintmax_t kMaxBytes = 16 << 20;  // an arm's MJCF is tens of kB; more is a wrong file
 constexpr int kMaxIncludes = 64;
 
-// a regular file, read whole (never a FIFO or device: stat first, then read within the limit)
+// through the safe reader: never a FIFO or device, the limit enforced while reading
 std::string ReadModelText(const std::string& path) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": model file not found");
-  if (!S_ISREG(st.st_mode)) throw InputError(path + ": not a regular file, expected an MJCF model");
-  if (static_cast<std::uintmax_t>(st.st_size) > kMaxBytes) throw InputError(path + ": larger than 16 MiB, not an MJCF model");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the model file");
-  std::string text(kMaxBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxBytes) throw InputError(path + ": larger than 16 MiB, not an MJCF model");
-  return text;
+  return ReadInputFile({path, "model file", kMaxBytes, InputContent::kText});
 }
 
 void Parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& path) {
