@@ -30,14 +30,19 @@ void ParseDivergence(const YamlReader& r, const YAML::Node& node, const std::str
   }
 }
 
-void ParseExpectations(const YamlReader& r, const YAML::Node& node, const std::string& label,
-                       const std::vector<std::string>& joints, Scenario& s) {
-  r.RequireMap(node, "expect" + label);
+std::vector<std::string> KnownMetricNames(const std::vector<std::string>& joints, const Scenario& s) {
   std::vector<std::string> known = MetricNames(joints);
   if (s.optimal_control()) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
   if (s.virtual_coupling()) {
     for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
   }
+  return known;
+}
+
+void ParseExpectations(const YamlReader& r, const YAML::Node& node, const std::string& label,
+                       const std::vector<std::string>& joints, Scenario& s) {
+  r.RequireMap(node, "expect" + label);
+  const std::vector<std::string> known = KnownMetricNames(joints, s);
   for (const auto& item : node) {
     const std::string metric = r.String(item.first, "expect" + label);
     const std::string path = "expect." + metric + label;

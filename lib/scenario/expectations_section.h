@@ -20,6 +20,10 @@ void ParseMetrics(const YamlReader& r, const YAML::Node& node, const std::string
 // divergence: {energy_growth}; only for free simulations, so call after the run kind is known.
 void ParseDivergence(const YamlReader& r, const YAML::Node& node, const std::string& label, Scenario& s);
 
+// The metrics a run of s reports (metrics/metric_names.h), for expect: and report:; call after
+// the run kind is known. joints: the model's joint names.
+std::vector<std::string> KnownMetricNames(const std::vector<std::string>& joints, const Scenario& s);
+
 // expect: {metric: {min, max}}; the names are checked against the run kind's metrics, so call
 // after it is known. joints: the model's joint names.
 void ParseExpectations(const YamlReader& r, const YAML::Node& node, const std::string& label,

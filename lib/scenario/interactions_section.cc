@@ -5,6 +5,7 @@
 //   - hold:  {joint, trigger: time | {event, joint, after}, duration, stiffness, damping, ramp}
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "common/errors.h"
 #include "model/model.h"
@@ -41,10 +42,10 @@ PushSpec ParsePush(const YamlReader& r, const YAML::Node& n, const std::string& 
   PushSpec p;
   if (n["site"] && n["body"]) r.Fail(n, path, "give site or body, not both");
   if (n["body"]) {
-    p.body = r.String(n["body"], path + ".body");
+    p.body = r.Name(n["body"], path + ".body");
     if (mj_name2id(m, mjOBJ_BODY, p.body.c_str()) < 0) r.Fail(n["body"], path + ".body", "unknown body '" + p.body + "'");
   }
-  if (n["site"]) p.site = r.String(n["site"], path + ".site");
+  if (n["site"]) p.site = r.Name(n["site"], path + ".site");
   if (p.body.empty()) RequireSiteNamed(r, n["site"] ? n["site"] : n, path + ".site", m, p.site);
   if (n["direction"]) p.direction = ReadVec3(r, n["direction"], path + ".direction");
   const double norm = std::sqrt(p.direction[0] * p.direction[0] + p.direction[1] * p.direction[1] + p.direction[2] * p.direction[2]);
@@ -66,7 +67,7 @@ GuideSpec ParseGuide(const YamlReader& r, const YAML::Node& n, const std::string
   const std::vector<std::string>& path_keys = g.path == GuidePath::kEllipse ? ellipse : line;
   keys.insert(keys.end(), path_keys.begin(), path_keys.end());
   r.RejectUnknownKeys(n, path, keys);
-  if (n["site"]) g.site = r.String(n["site"], path + ".site");
+  if (n["site"]) g.site = r.Name(n["site"], path + ".site");
   RequireSiteNamed(r, n["site"] ? n["site"] : n, path + ".site", m, g.site);
   if (n["start"]) g.start = r.NonNegativeNumber(n["start"], path + ".start");
   if (n["stiffness"]) g.stiffness = r.PositiveNumber(n["stiffness"], path + ".stiffness");
@@ -123,7 +124,7 @@ HoldSpec ParseHold(const YamlReader& r, const YAML::Node& n, const std::string& 
 
 void ParseInteractions(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
                        const std::vector<std::string>& names, const std::vector<std::string>& active,
-                       std::vector<InteractionSpec>& out) {
+                       double duration, std::vector<InteractionSpec>& out) {
   const std::string base = "interactions" + label;
   if (!node.IsSequence()) r.Fail(node, base, "expected a list of {push | guide | hold: {...}}");
   for (size_t i = 0; i < node.size(); ++i) {
@@ -136,6 +137,17 @@ void ParseInteractions(const YamlReader& r, const YAML::Node& node, const std::s
     if (kind == "push") out.push_back(ParsePush(r, body, path + ".push", m));
     if (kind == "guide") out.push_back(ParseGuide(r, body, path + ".guide", m));
     if (kind == "hold") out.push_back(ParseHold(r, body, path + ".hold", names, active));
+    // an interaction that would begin at or after the run's end never acts
+    const YAML::Node start = kind == "hold" ? (body["trigger"].IsMap() ? body["trigger"]["after"] : body["trigger"])
+                                            : body["start"];
+    const double t = kind == "push" ? std::get<PushSpec>(out.back()).start
+                     : kind == "guide" ? std::get<GuideSpec>(out.back()).start
+                                       : std::get<HoldSpec>(out.back()).trigger.after;
+    if (t >= duration) {
+      std::ostringstream msg;
+      msg << "starts at t = " << t << " s, at or after the end of the run (duration " << duration << " s)";
+      r.Fail(start ? start : r.KeyOf(item, kind), path + "." + kind + (kind == "hold" ? ".trigger" : ".start"), msg.str());
+    }
   }
 }
 

@@ -72,7 +72,7 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
 
   spec.trace_site = s.record.site;
   if (node["trace_site"]) {
-    spec.trace_site = r.String(node["trace_site"], at("trace_site"));
+    spec.trace_site = r.Name(node["trace_site"], at("trace_site"));
     try {
       RequireSite(m, spec.trace_site);
     } catch (const InputError& e) {

@@ -30,14 +30,35 @@ std::string AtSamePoint(const ScenarioFile& file, const std::string& at, const s
   return base;
 }
 
+// The metrics run `run` reports (the names of metric_names at its index in file.variants).
+const std::vector<std::string>& MetricsOf(const ScenarioFile& file, const std::vector<std::vector<std::string>>& metric_names,
+                                          const std::string& run) {
+  static const std::vector<std::string> none;
+  for (size_t i = 0; i < file.variants.size() && i < metric_names.size(); ++i) {
+    if (file.variants[i].variant == run) return metric_names[i];
+  }
+  return none;
+}
+
+bool Has(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 std::vector<ClaimCheck> ParseCheck(const YamlReader& r, const YAML::Node& node, const std::string& path,
-                                   const ScenarioFile& file) {
+                                   const ScenarioFile& file, const std::vector<std::vector<std::string>>& metric_names) {
   r.RejectUnknownKeys(node, path, {"variant", "metric", "min", "max", "below", "above", "factor"});
   ClaimCheck c;
   if (!node["variant"] || !node["metric"]) r.Fail(node, path, "a check needs variant and metric");
   const std::vector<std::string> runs = RunsNamed(r, node["variant"], path + ".variant", file);
   const bool per_point = runs.size() > 1 || runs.front() != node["variant"].Scalar();
   c.metric = r.String(node["metric"], path + ".metric");
+  for (const std::string& run : runs) {
+    const std::vector<std::string>& known = MetricsOf(file, metric_names, run);
+    if (!Has(known, c.metric)) {
+      r.Fail(node["metric"], path + ".metric",
+             "unknown metric '" + c.metric + "' for run " + run + "; expected one of: " + Join(known, ", "));
+    }
+  }
   if (node["min"]) c.min = r.Number(node["min"], path + ".min");
   if (node["max"]) c.max = r.Number(node["max"], path + ".max");
   for (const char* key : {"below", "above"}) {
@@ -66,7 +87,8 @@ std::vector<ClaimCheck> ParseCheck(const YamlReader& r, const YAML::Node& node, 
 
 }  // namespace
 
-ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file) {
+ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
+                              const std::vector<std::vector<std::string>>& metric_names) {
   r.RejectUnknownKeys(node, "report", {"figures", "title", "variants", "metrics", "claims", "note"});
   ReportSpec spec;
   if (node["figures"]) {
@@ -83,7 +105,22 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
       for (const std::string& run : RunsNamed(r, node["variants"][i], "report.variants", file)) spec.variants.push_back(run);
     }
   }
-  if (node["metrics"]) spec.metrics = r.Strings(node["metrics"], "report.metrics");
+  if (node["metrics"]) {
+    spec.metrics = r.Strings(node["metrics"], "report.metrics");
+    // a column of the report's table: some run must report it
+    std::vector<std::string> known;
+    for (const std::vector<std::string>& names : metric_names) {
+      for (const std::string& name : names) {
+        if (!Has(known, name)) known.push_back(name);
+      }
+    }
+    for (size_t i = 0; i < spec.metrics.size(); ++i) {
+      if (!Has(known, spec.metrics[i])) {
+        r.Fail(node["metrics"][i], "report.metrics[" + std::to_string(i) + "]",
+               "unknown metric '" + spec.metrics[i] + "'; expected one of: " + Join(known, ", "));
+      }
+    }
+  }
   if (node["claims"]) {
     const YAML::Node& claims = node["claims"];
     if (!claims.IsSequence()) r.Fail(claims, "report.claims", "expected a list of claims");
@@ -96,7 +133,7 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
       const YAML::Node& checks = claims[i]["checks"];
       if (!checks.IsSequence() || checks.size() == 0) r.Fail(checks, path + ".checks", "expected a list of checks");
       for (size_t k = 0; k < checks.size(); ++k) {
-        for (const ClaimCheck& c : ParseCheck(r, checks[k], path + ".checks[" + std::to_string(k) + "]", file)) {
+        for (const ClaimCheck& c : ParseCheck(r, checks[k], path + ".checks[" + std::to_string(k) + "]", file, metric_names)) {
           claim.checks.push_back(c);
         }
       }

@@ -9,10 +9,12 @@
 
 namespace xstiff {
 
-// Variant and metric names are checked against the file's variants (metrics by name only,
-// because kinds of run report different ones). In a file with a `sweep:`, a check that names
+// Variant and metric names are checked against the file's runs: metric_names[i] are the
+// metrics file.variants[i] reports (a check's metric must be one of its run's; a report.metrics
+// name one of some run's). In a file with a `sweep:`, a check that names
 // variants as written applies at every grid point (c above u → c_λ=10 above u_λ=10, ...), and
 // `report.variants` may name them too.
-ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file);
+ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
+                              const std::vector<std::vector<std::string>>& metric_names);
 
 }  // namespace xstiff

@@ -16,6 +16,7 @@
 #include "scenario/scenario.h"
 #include "scenario/sweep_section.h"
 #include "scenario/variant_parser.h"
+#include "scenario/yaml_document_check.h"
 #include "scenario/yaml_reader.h"
 
 namespace xstiff {
@@ -54,14 +55,10 @@ YAML::Node KeyNode(const YAML::Node& over, const std::string& key, const YAML::N
   return fallback;
 }
 
-// Whether a later entry of `map` than `it` has the same key: a key given twice keeps its last
-// value, as a yaml-cpp assignment would (tests write a base key again to override it).
-bool GivenAgain(const YAML::Node& map, YAML::const_iterator it) {
-  const std::string key = it->first.Scalar();
-  for (++it; it != map.end(); ++it) {
-    if (it->first.Scalar() == key) return true;
-  }
-  return false;
+// Names become path components (output folders): a safe character set, and not `.`, `..` or
+// any other name of dots alone, which a path resolves to the folder itself or its parent.
+bool IsFolderName(const std::string& name, const std::regex& allowed) {
+  return std::regex_match(name, allowed) && name.find_first_not_of('.') != std::string::npos;
 }
 
 // Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
@@ -76,9 +73,9 @@ YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& 
                            " levels deep where merged over the base; does an alias (*name) refer to its own anchor?");
   }
   YAML::Node out(YAML::NodeType::Map);
-  for (auto it = base.begin(); it != base.end(); ++it) {
-    if (GivenAgain(base, it)) continue;
-    const auto& item = *it;
+  r.NoteOrigin(out, over);  // an error about the merged mapping points at the variant's
+  // no key is given twice in a mapping (CheckDocumentTree)
+  for (const auto& item : base) {
     const std::string key = item.first.Scalar();
     if (over[key]) {
       out.force_insert(KeyNode(over, key, item.first), Merge(r, item.second, over[key], path, depth + 1));
@@ -86,8 +83,8 @@ YAML::Node Merge(const YamlReader& r, const YAML::Node& base, const YAML::Node& 
       out.force_insert(item.first, item.second);
     }
   }
-  for (auto it = over.begin(); it != over.end(); ++it) {
-    if (!base[it->first.Scalar()] && !GivenAgain(over, it)) out.force_insert(it->first, it->second);
+  for (const auto& item : over) {
+    if (!base[item.first.Scalar()]) out.force_insert(item.first, item.second);
   }
   return out;
 }
@@ -125,19 +122,6 @@ std::string ReadFile(const std::string& path) {
   return bytes.str();
 }
 
-YAML::Node ParseYaml(const std::string& bytes, const std::string& path) {
-  try {
-    return YAML::Load(bytes);
-  } catch (const YAML::DeepRecursion& e) {
-    // yaml-cpp's own message for this is "bad file"
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": YAML syntax error: nested too deeply for the YAML parser");
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                     ": YAML syntax error: " + e.msg);
-  }
-}
-
 // A resolved scenario (it has `source_file:`) is one run written out whole by
 // ResolvedScenarioYaml: its `variant:` names the run and its source is the file it came from.
 // Its paths were resolved at load time, relative to the working folder, as source_file is, so
@@ -158,12 +142,101 @@ bool ParseResolvedKeys(const YamlReader& r, const YAML::Node& root, Scenario& de
   if (root["source_hash"]) defaults.source_hash = r.String(root["source_hash"], "source_hash");
   if (root["variant"]) {
     defaults.variant = r.String(root["variant"], "variant");
-    if (!std::regex_match(defaults.variant, kRunName)) {
-      r.Fail(root["variant"], "variant", "expected letters, digits, '_', '-', '.', '+' or '=' (it names the output folder)");
+    if (!IsFolderName(defaults.variant, kRunName)) {
+      r.Fail(root["variant"], "variant",
+             "expected letters, digits, '_', '-', '.', '+' or '=', not dots alone (it names the output folder)");
     }
   }
   defaults.base_variant = defaults.variant;
   return true;
+}
+
+
+// The scenario in root: its name, the variants merged over the base, the sweep grid expanded,
+// each run parsed; then the report section, which names runs.
+ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std::string& bytes,
+                               const std::string& path) {
+  CheckDocumentTree(r, root);  // duplicate keys, alias bombs: before anything reads the tree
+  r.RejectUnknownKeys(root, "", TopKeys());
+
+  ScenarioFile file;
+  file.path = path;
+  file.hash = HashHex(bytes);
+  file.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
+  if (!IsFolderName(file.name, kSafeName)) {
+    r.Fail(root["name"] ? root["name"] : YAML::Node(), "name",
+           "expected letters, digits, '_', '-' or '.', not dots alone (it names the output folder)");
+  }
+
+  Scenario defaults;
+  defaults.name = file.name;
+  defaults.source_file = path;
+  defaults.source_hash = file.hash;
+  const bool resolved = ParseResolvedKeys(r, root, defaults);
+
+  // the keys themselves are shared too (force_insert), so that an error about a key can point at it
+  YAML::Node base(YAML::NodeType::Map);
+  for (const auto& item : root) {
+    if (IsVariantKey(item.first.Scalar())) base.force_insert(item.first, item.second);
+  }
+  // the variants' names, checked and counted before any is merged
+  const YAML::Node variants = root["variants"];
+  std::vector<std::string> variant_names = {defaults.variant};
+  if (variants) {
+    r.RequireMap(variants, "variants");
+    if (variants.size() == 0) r.Fail(variants, "variants", "expected at least one variant");
+    if (variants.size() > kMaxRuns) {
+      r.Fail(r.KeyOf(root, "variants"), "variants", std::to_string(variants.size()) + " variants; a file runs at most " +
+                                                        std::to_string(kMaxRuns) + "; split it over several files");
+    }
+    variant_names.clear();
+    for (const auto& item : variants) {
+      const std::string name = r.String(item.first, "variants");
+      if (!IsFolderName(name, kSafeName)) {
+        r.Fail(item.first, "variants." + name,
+               "expected letters, digits, '_', '-' or '.', not dots alone (it names the output folder)");
+      }
+      variant_names.push_back(name);
+    }
+  }
+  file.base_variants = variant_names;
+  // the grid's size (variants x values per axis) is checked here, before any run is built
+  std::vector<SweepAxisNodes> axes;
+  if (root["sweep"]) axes = ParseSweepSection(r, root["sweep"], file.base_variants, VariantKeys());
+  for (const SweepAxisNodes& axis : axes) file.sweep.push_back(axis.axis);
+
+  // a resolved run's render.compare names variants of its source, not of this file
+  const VariantContext context{r, resolved ? "" : fs::path(path).parent_path().string(),
+                               resolved ? std::vector<std::string>{} : variant_names, resolved};
+
+  // the variants as written: (name, document merged over the base)
+  std::vector<std::pair<std::string, YAML::Node>> documents;
+  if (!variants) {
+    documents.emplace_back(defaults.variant, base);
+  } else {
+    for (const auto& item : variants) {
+      const std::string name = item.first.Scalar();
+      if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + name, VariantKeys());
+      documents.emplace_back(name, item.second.IsNull() ? base : Merge(r, base, item.second, "variants." + name));
+    }
+  }
+
+  const std::vector<std::vector<size_t>> grid = SweepGrid(axes);  // one empty point without a sweep
+  std::vector<std::vector<std::string>> metric_names;  // per run, the metrics it reports
+  for (const auto& [name, doc] : documents) {
+    for (const std::vector<size_t>& point : grid) {
+      Scenario s = defaults;
+      s.base_variant = name;
+      for (size_t a = 0; a < axes.size(); ++a) {
+        s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
+      }
+      s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
+      metric_names.emplace_back();
+      file.variants.push_back(ParseVariant(context, DocumentAt(r, doc, name, axes, point, 0), s, &metric_names.back()));
+    }
+  }
+  if (root["report"]) file.report = ParseReportSection(r, root["report"], file, metric_names);
+  return file;
 }
 
 }  // namespace
@@ -183,76 +256,18 @@ ScenarioFile LoadScenarioFile(const std::string& path) { return LoadScenarioText
 
 ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path) {
   RejectOversized(path, bytes.size());  // again here: text may not come from a file
+  CheckScenarioBytes(bytes, path);
   YamlReader r(path);
-  const YAML::Node root = ParseYaml(bytes, path);
+  const YAML::Node root = LoadOneDocument(bytes, path);
   if (!root || root.IsNull()) throw InputError(path + ": the scenario file is empty");
-  r.RejectUnknownKeys(root, "", TopKeys());
-
-  ScenarioFile file;
-  file.path = path;
-  file.hash = HashHex(bytes);
-  file.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
-  if (!std::regex_match(file.name, kSafeName)) {
-    r.Fail(root["name"], "name", "expected letters, digits, '_', '-' or '.' (it names the output folder)");
+  try {
+    return ParseScenarioFile(r, root, bytes, path);
+  } catch (const YAML::Exception& e) {
+    // a node read in a way its type does not allow: a loader bug, but still the user's file
+    const std::string where =
+        e.mark.is_null() ? path : path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw InputError(where + ": unexpected YAML structure: " + e.msg);
   }
-
-  Scenario defaults;
-  defaults.name = file.name;
-  defaults.source_file = path;
-  defaults.source_hash = file.hash;
-  const bool resolved = ParseResolvedKeys(r, root, defaults);
-
-  // the keys themselves are shared too (force_insert), so that an error about a key can point at it
-  YAML::Node base(YAML::NodeType::Map);
-  for (auto it = root.begin(); it != root.end(); ++it) {
-    if (IsVariantKey(it->first.Scalar()) && !GivenAgain(root, it)) base.force_insert(it->first, it->second);
-  }
-  // from the parsed root, never by reading `path` again: the bytes may not be that file's
-  std::vector<std::string> variant_names = {defaults.variant};
-  if (root["variants"] && root["variants"].IsMap()) {
-    variant_names.clear();
-    for (const auto& item : root["variants"]) variant_names.push_back(item.first.Scalar());
-  }
-  // a resolved run's render.compare names variants of its source, not of this file
-  const VariantContext context{r, resolved ? "" : fs::path(path).parent_path().string(),
-                               resolved ? std::vector<std::string>{} : variant_names};
-
-  // the variants as written: (name, document merged over the base)
-  std::vector<std::pair<std::string, YAML::Node>> documents;
-  const YAML::Node variants = root["variants"];
-  if (!variants) {
-    documents.emplace_back(defaults.variant, base);
-  } else {
-    r.RequireMap(variants, "variants");
-    if (variants.size() == 0) r.Fail(variants, "variants", "expected at least one variant");
-    for (const auto& item : variants) {
-      const std::string name = r.String(item.first, "variants");
-      if (!std::regex_match(name, kSafeName)) {
-        r.Fail(item.first, "variants." + name, "expected letters, digits, '_', '-' or '.' (it names the output folder)");
-      }
-      if (!item.second.IsNull()) r.RejectUnknownKeys(item.second, "variants." + name, VariantKeys());
-      documents.emplace_back(name, item.second.IsNull() ? base : Merge(r, base, item.second, "variants." + name));
-    }
-  }
-  for (const auto& [name, doc] : documents) file.base_variants.push_back(name);
-
-  std::vector<SweepAxisNodes> axes;
-  if (root["sweep"]) axes = ParseSweepSection(r, root["sweep"], file.base_variants, VariantKeys());
-  for (const SweepAxisNodes& axis : axes) file.sweep.push_back(axis.axis);
-  const std::vector<std::vector<size_t>> grid = SweepGrid(axes);  // one empty point without a sweep
-  for (const auto& [name, doc] : documents) {
-    for (const std::vector<size_t>& point : grid) {
-      Scenario s = defaults;
-      s.base_variant = name;
-      for (size_t a = 0; a < axes.size(); ++a) {
-        s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
-      }
-      s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
-      file.variants.push_back(ParseVariant(context, DocumentAt(r, doc, name, axes, point, 0), s));
-    }
-  }
-  if (root["report"]) file.report = ParseReportSection(r, root["report"], file);
-  return file;
 }
 
 }  // namespace xstiff

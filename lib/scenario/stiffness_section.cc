@@ -43,6 +43,11 @@ class ParamReader : public ParamVisitor {
     if (!Given(key, info)) return;
     const YAML::Node& list = node_[key];
     if (!list.IsSequence()) r_.Fail(list, Path(key), "expected a list of rows");
+    // counted before the rows are read: a list of aliased rows can be long
+    if (list.size() != law_joints_.size()) {
+      r_.Fail(list, Path(key), "expected " + std::to_string(law_joints_.size()) + " rows (one per joint: " +
+                                   Join(law_joints_, ", ") + "), got " + std::to_string(list.size()));
+    }
     rows.clear();
     for (size_t i = 0; i < list.size(); ++i) {
       if (!list[i].IsSequence()) r_.Fail(list[i], Path(key), "expected each row to be a list of numbers");
@@ -102,7 +107,7 @@ class ParamWriter : public ParamVisitor {
 }  // namespace
 
 void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
-                    const std::vector<std::string>& names, Scenario& s) {
+                    const std::vector<std::string>& names, bool resolved, Scenario& s) {
   auto path = [&](const std::string& key) { return (key.empty() ? "stiffness" : "stiffness." + key) + label; };
   StiffnessSpec& spec = s.stiffness;
   if (!node) {
@@ -129,7 +134,9 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
   // the joints the law acts on (empty = all), which per-joint values are counted against
   std::vector<std::string> law_joints = names;
   if (node["joints"]) {
-    spec.joints = r.Strings(node["joints"], path("joints"));
+    // `joints: []` (all joints) only as a resolved scenario's default written out
+    const bool written_default = resolved && node["joints"].IsSequence() && node["joints"].size() == 0;
+    if (!written_default) spec.joints = r.DistinctNames(node["joints"], path("joints"));
     for (size_t i = 0; i < spec.joints.size(); ++i) {
       if (std::find(names.begin(), names.end(), spec.joints[i]) == names.end()) {
         r.Fail(node["joints"][i], path("joints"),

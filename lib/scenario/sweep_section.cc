@@ -9,10 +9,6 @@
 namespace xstiff {
 namespace {
 
-// A grid is expanded in memory and every run is validated at load; beyond this a sweep is
-// a typo (a value list pasted twice) or a job for several files and `--shard`.
-constexpr size_t kMaxSweepRuns = 10000;
-
 struct PathStep {
   std::string key;  // a mapping key, or
   int index = -1;   // an index into a list
@@ -120,6 +116,7 @@ YAML::Node Set(const YamlReader& r, const YAML::Node& node, const std::vector<Pa
   if (step.index < 0) {
     if (node && !node.IsNull() && !node.IsMap()) r.Fail(where, "sweep", "'" + path + "' goes through a value that is not a mapping");
     YAML::Node out(YAML::NodeType::Map);
+    r.NoteOrigin(out, where);  // errors about the changed mapping: the sweep value that changed it
     std::optional<YAML::Node> key, child;  // the path's entry, if the mapping has it
     if (node && node.IsMap()) {
       for (const auto& item : node) {
@@ -131,7 +128,9 @@ YAML::Node Set(const YamlReader& r, const YAML::Node& node, const std::vector<Pa
         }
       }
     }
-    out.force_insert(key ? *key : YAML::Node(step.key),
+    YAML::Node new_key(step.key);
+    r.NoteOrigin(new_key, where);  // a key the sweep adds is at the sweep value
+    out.force_insert(key ? *key : new_key,
                      Set(r, child ? *child : YAML::Node(YAML::NodeType::Undefined), steps, i + 1, value, where, path));
     return out;
   }
@@ -141,6 +140,7 @@ YAML::Node Set(const YamlReader& r, const YAML::Node& node, const std::vector<Pa
                                std::to_string(node.size()) + " entries");
   }
   YAML::Node out(YAML::NodeType::Sequence);
+  r.NoteOrigin(out, node);
   for (size_t k = 0; k < node.size(); ++k) {
     out.push_back(static_cast<int>(k) == step.index ? Set(r, node[k], steps, i + 1, value, where, path) : node[k]);
   }
@@ -169,8 +169,8 @@ std::vector<SweepAxisNodes> ParseSweepSection(const YamlReader& r, const YAML::N
       }
     }
     runs *= axes.back().values.size();
-    if (runs > kMaxSweepRuns) {
-      r.Fail(item.first, "sweep", "the grid expands to more than " + std::to_string(kMaxSweepRuns) +
+    if (runs > kMaxRuns) {
+      r.Fail(item.first, "sweep", "the grid expands to more than " + std::to_string(kMaxRuns) +
                                       " runs; split it over several files (and --shard)");
     }
   }

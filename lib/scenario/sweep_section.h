@@ -18,6 +18,11 @@
 
 namespace xstiff {
 
+// Runs of one file (variants x sweep grid): the grid is expanded in memory and every run is
+// validated at load; beyond this a sweep is a typo (a value list pasted twice) or a job for
+// several files and `--shard`.
+constexpr size_t kMaxRuns = 10000;
+
 struct SweepAxisNodes {
   SweepAxis axis;
   std::vector<YAML::Node> values;              // kept as nodes: each keeps its line and column

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "scenario/expectations_section.h"
 #include "scenario/optimal_control_section.h"
 #include "scenario/render_section.h"
@@ -49,6 +50,17 @@ class CoreKeys {
     }
   }
 
+  // One value for all joints or one per joint; `damping: []` only as a resolved scenario's
+  // default written out. Checked here, at the key, once the model's joints are known.
+  void CheckDamping(const YAML::Node& doc, const std::vector<std::string>& names, bool resolved, Scenario& s) const {
+    if (!doc["damping"]) return;
+    const size_t n = s.damping.size();
+    if ((n == 0 && !resolved) || (n > 1 && n != names.size())) {
+      r_.Fail(doc["damping"], Path("damping"), "expected one value or one per joint (" + std::to_string(names.size()) +
+                                                   ": " + Join(names, ", ") + "), got " + std::to_string(n));
+    }
+  }
+
   void ParseInitial(const YAML::Node& node, const mjModel* m, const std::vector<std::string>& names, Scenario& s) const {
     s.initial.q.assign(m->qpos0, m->qpos0 + m->nq);
     s.initial.qd.assign(m->nv, 0.0);
@@ -62,7 +74,13 @@ class CoreKeys {
     if (node) {
       r_.RejectUnknownKeys(node, Path("record"), {"rate", "site"});
       if (node["rate"]) s.record.rate = r_.PositiveNumber(node["rate"], Path("record.rate"));
-      if (node["site"]) s.record.site = r_.String(node["site"], Path("record.site"));
+      if (node["site"]) s.record.site = r_.Name(node["site"], Path("record.site"));
+    }
+    if (1.0 / s.record.rate > s.duration) {
+      std::ostringstream msg;
+      msg << "the sampling interval 1/rate = " << 1.0 / s.record.rate << " s is longer than the run (duration "
+          << s.duration << " s); nothing after t = 0 would be recorded";
+      r_.Fail(node && node["rate"] ? node["rate"] : (node ? node : YAML::Node()), Path("record.rate"), msg.str());
     }
     const double steps = 1.0 / (s.record.rate * s.timestep);
     if (steps < 1 - 1e-9 || std::abs(steps - std::round(steps)) > 1e-6 * steps) {
@@ -92,21 +110,28 @@ const std::vector<std::string>& VariantKeys() {
   return keys;
 }
 
-Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s) {
+Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s,
+                      std::vector<std::string>* metric_names) {
   const YamlReader& r = c.r;
   const std::string label = s.variant == "default" ? "" : " (variant " + s.variant + ")";
   r.RejectUnknownKeys(doc, "", VariantKeys());
   const CoreKeys core(r, label);
   core.ParseTop(doc, c.dir, s);
 
+  // the model without the damping first: a wrong damping count is the damping key's error
+  std::vector<double> damping = std::move(s.damping);
+  s.damping.clear();
   ModelPtr m = r.Located(doc["model"], "model" + label, [&] { return PrepareModel(s); });
   const std::vector<ScalarJoint> joints = r.Located(doc["model"], "model" + label, [&] { return ScalarJoints(m.get()); });
   std::vector<std::string> names;
   for (const ScalarJoint& j : joints) names.push_back(j.name);
+  s.damping = std::move(damping);
+  core.CheckDamping(doc, names, c.resolved, s);
+  ApplyDamping(m.get(), s.damping);
 
   core.ParseInitial(doc["initial"], m.get(), names, s);
   core.ParseRecord(doc["record"], m.get(), s);
-  ParseStiffness(r, doc["stiffness"], label, m.get(), names, s);
+  ParseStiffness(r, doc["stiffness"], label, m.get(), names, c.resolved, s);
   if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
   // the run kind: at most one section naming it
   if (doc["optimal_control"] && doc["virtual"]) {
@@ -119,6 +144,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
   if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);
+  if (metric_names) *metric_names = KnownMetricNames(names, s);
   return s;
 }
 

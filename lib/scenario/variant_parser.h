@@ -21,9 +21,12 @@ struct VariantContext {
   const YamlReader& r;
   std::string dir;                         // folder relative paths resolve from; "" = the working folder
   std::vector<std::string> variant_names;  // the file's, in file order, for render.compare; empty = not known
+  bool resolved = false;                   // a resolved scenario: its empty lists are defaults written out
 };
 
 // s carries name, variant and source; the rest is filled from doc and validated against the model.
-Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s);
+// metric_names, if given, receives the names of the metrics the run reports (for report:).
+Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s,
+                      std::vector<std::string>* metric_names = nullptr);
 
 }  // namespace xstiff

@@ -13,15 +13,16 @@ namespace xstiff {
 
 void ParseInteractions(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
                        const std::vector<std::string>& names, const std::vector<std::string>& active,
-                       std::vector<InteractionSpec>& out);
+                       double duration, std::vector<InteractionSpec>& out);
 void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& interactions);
 
 namespace {
 
 const std::vector<std::string> kPaperActiveJoints = {"joint1", "joint2", "joint4"};  // paper §3.2 footnote
 
-void ParseRobot(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
-                const Scenario& s, RobotSpec& robot) {
+// where: the place of an error about a value the file does not give (robot:, else virtual:)
+void ParseRobot(const YamlReader& r, const YAML::Node& node, const YAML::Node& where, const std::string& label,
+                const mjModel* m, const Scenario& s, RobotSpec& robot) {
   const std::string path = "robot" + label;
   if (node) {
     r.RejectUnknownKeys(node, path, {"control_rate", "filter_cutoff", "stiffness", "damping_ratio", "velocity_limit",
@@ -33,7 +34,7 @@ void ParseRobot(const YamlReader& r, const YAML::Node& node, const std::string& 
   }
   const double ticks = 1.0 / (robot.control_rate * s.timestep);
   if (ticks < 1 - 1e-9 || std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
-    r.Fail(node && node["control_rate"] ? node["control_rate"] : node, path + ".control_rate",
+    r.Fail(node && node["control_rate"] ? node["control_rate"] : where, path + ".control_rate",
            "1/control_rate must be a whole number of timesteps");
   }
   // per-joint values: given here, else the model's <custom> numerics; resolved now (so the
@@ -46,9 +47,12 @@ void ParseRobot(const YamlReader& r, const YAML::Node& node, const std::string& 
                             "franka_jerk_limit", "franka_torque_limit"};
   for (size_t i = 0; i < 5; ++i) {
     const bool given = node && node[keys[i].first];
-    const YAML::Node value = given ? node[keys[i].first] : node;
+    const YAML::Node value = given ? node[keys[i].first] : where;
     if (given) {
       *keys[i].second = r.Numbers(value, path + "." + keys[i].first);
+      if (keys[i].second->empty()) {
+        r.Fail(value, path + "." + keys[i].first, "expected one value or one per joint, got an empty list");
+      }
       for (double v : *keys[i].second) {
         if (!(v > 0)) r.Fail(value, path + "." + keys[i].first, "expected positive values");
       }
@@ -123,9 +127,9 @@ void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std:
   }
 
   VirtualCouplingSpec vc;
-  ParseRobot(r, doc["robot"], label, m, s, vc.robot);
+  ParseRobot(r, doc["robot"], doc["robot"] ? r.KeyOf(doc, "robot") : r.KeyOf(doc, "virtual"), label, m, s, vc.robot);
   ParseVirtual(r, node, label, s, vc.virtual_system);
-  if (doc["interactions"]) ParseInteractions(r, doc["interactions"], label, m, names, s.stiffness.joints, vc.interactions);
+  if (doc["interactions"]) ParseInteractions(r, doc["interactions"], label, m, names, s.stiffness.joints, s.duration, vc.interactions);
   s.kind = vc;
 }
 

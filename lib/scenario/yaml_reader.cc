@@ -11,9 +11,31 @@
 namespace xstiff {
 
 std::string YamlReader::Where(const YAML::Node& node) const {
-  const YAML::Mark mark = node.Mark();
+  if (!node.IsDefined()) return file_;  // a missing key: Mark() would throw InvalidNode
+  YAML::Mark mark = node.Mark();
+  // a built node: the place of what it stands for (origins are older than what they made)
+  YAML::Node at = node;
+  for (auto it = origins_.rbegin(); mark.is_null() && it != origins_.rend(); ++it) {
+    if (it->first.is(at)) {
+      at = it->second;
+      mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+    }
+  }
+  if (node.IsNull()) {
+    const auto key = null_keys_.find({mark.line, mark.column});
+    if (key != null_keys_.end()) mark = key->second;
+  }
   if (mark.line < 0) return file_;
   return file_ + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+void YamlReader::NoteNullValue(const YAML::Node& value, const YAML::Node& key) {
+  const YAML::Mark mark = value.Mark();
+  if (!mark.is_null()) null_keys_.emplace(std::make_pair(mark.line, mark.column), key.Mark());
+}
+
+void YamlReader::NoteOrigin(const YAML::Node& made, const YAML::Node& origin) const {
+  if (origin.IsDefined()) origins_.emplace_back(made, origin);
 }
 
 void YamlReader::Fail(const YAML::Node& node, const std::string& path, const std::string& message) const {
@@ -87,6 +109,12 @@ std::string YamlReader::String(const YAML::Node& node, const std::string& path) 
   return node.Scalar();
 }
 
+std::string YamlReader::Name(const YAML::Node& node, const std::string& path) const {
+  const std::string name = String(node, path);
+  if (name.empty()) Fail(node, path, "expected a name, got an empty string");
+  return name;
+}
+
 std::string YamlReader::Choice(const YAML::Node& node, const std::string& path,
                                const std::vector<std::string>& choices) const {
   const std::string value = String(node, path);
@@ -109,6 +137,20 @@ std::vector<std::string> YamlReader::Strings(const YAML::Node& node, const std::
   std::vector<std::string> values;
   for (size_t i = 0; i < node.size(); ++i) values.push_back(String(node[i], path + "[" + std::to_string(i) + "]"));
   return values;
+}
+
+std::vector<std::string> YamlReader::DistinctNames(const YAML::Node& node, const std::string& path) const {
+  if (!node.IsSequence()) Fail(node, path, "expected a list of names");
+  if (node.size() == 0) Fail(node, path, "expected at least one name; leave the key out for the default");
+  std::vector<std::string> names;
+  for (size_t i = 0; i < node.size(); ++i) {
+    const std::string name = Name(node[i], path + "[" + std::to_string(i) + "]");
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      Fail(node[i], path + "[" + std::to_string(i) + "]", "'" + name + "' is named twice");
+    }
+    names.push_back(name);
+  }
+  return names;
 }
 
 std::vector<double> YamlReader::JointValues(const YAML::Node& node, const std::string& path,

@@ -4,7 +4,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/enum_names.h"
@@ -19,7 +21,14 @@ class YamlReader {
 
   // Throws InputError "file:line:col: path: message".
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path, const std::string& message) const;
-  std::string Where(const YAML::Node& node) const;  // "file:line:col"
+  // "file:line:col"; a null value at its key (yaml-cpp marks a null at the next token), a
+  // node with no place (missing, or built by the loader) as the file alone
+  std::string Where(const YAML::Node& node) const;
+  // Remembers that null `value` is the value of `key` (yaml_document_check.cc, for Where).
+  void NoteNullValue(const YAML::Node& value, const YAML::Node& key);
+  // Remembers that `made`, a node the loader built (a variant merged over the base, a sweep
+  // value set into a document), stands for `origin` in the file, for Where.
+  void NoteOrigin(const YAML::Node& made, const YAML::Node& origin) const;
   // Runs f; an InputError it throws (from the model or stiffness layers, which know no YAML)
   // comes out located at node and path.
   template <class F>
@@ -38,6 +47,7 @@ class YamlReader {
   double NonNegativeNumber(const YAML::Node& node, const std::string& path) const;
   bool Bool(const YAML::Node& node, const std::string& path) const;
   std::string String(const YAML::Node& node, const std::string& path) const;
+  std::string Name(const YAML::Node& node, const std::string& path) const;  // a non-empty string
   std::string Choice(const YAML::Node& node, const std::string& path, const std::vector<std::string>& choices) const;
   // One of an enum's names (common/enum_names.h), as the enum.
   template <class E, std::size_t N>
@@ -49,6 +59,8 @@ class YamlReader {
   // A number or a sequence of numbers.
   std::vector<double> Numbers(const YAML::Node& node, const std::string& path) const;
   std::vector<std::string> Strings(const YAML::Node& node, const std::string& path) const;
+  // At least one name, none empty, none twice (a list of joints or sites).
+  std::vector<std::string> DistinctNames(const YAML::Node& node, const std::string& path) const;
   // Per-joint values: a sequence in the order of `joints`, or a map joint name → value
   // (joints not named keep `defaults`).
   std::vector<double> JointValues(const YAML::Node& node, const std::string& path,
@@ -58,6 +70,9 @@ class YamlReader {
 
  private:
   std::string file_;
+  std::map<std::pair<int, int>, YAML::Mark> null_keys_;  // a null value's (line, column) → its key's mark
+  // built node → the node of the file it stands for; filled while the runs are built, so mutable
+  mutable std::vector<std::pair<YAML::Node, YAML::Node>> origins_;
 };
 
 

@@ -1,0 +1,4 @@
+name: a
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+name: b

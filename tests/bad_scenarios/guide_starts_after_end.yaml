@@ -1,0 +1,9 @@
+model: ../../models/panda.xml
+integrator: Euler
+virtual: {}
+stiffness: {law: diagonal, k: 10, joints: [joint1, joint2, joint4]}
+duration: 1
+interactions:
+  - guide:
+      site: ee
+      start: 2

@@ -1,0 +1,3 @@
+name: ''
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}

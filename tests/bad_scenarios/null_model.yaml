@@ -1,0 +1,3 @@
+model:
+stiffness: {law: diagonal, k: 50}
+duration: 1

@@ -1,0 +1,5 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+record:
+  rate:
+  site: ee

@@ -1,0 +1,7 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+duration: 2
+variants:
+  short:
+    duration: 0.5
+    record: {rate: 1}

@@ -1,0 +1,6 @@
+model: ../../models/panda.xml
+integrator: Euler
+virtual: {}
+stiffness: {law: diagonal, k: 10, joints: [joint1, joint2, joint4]}
+robot:
+  torque_limit: []

@@ -1,0 +1,2 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50, joints: []}

@@ -1,0 +1,6 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+variants:
+  a:
+    duration:
+    gravity: false

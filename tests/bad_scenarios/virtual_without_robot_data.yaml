@@ -1,0 +1,4 @@
+model: ../../models/double_pendulum.xml
+integrator: Euler
+stiffness: {law: diagonal, k: 50, joints: [joint1, joint2]}
+virtual:
