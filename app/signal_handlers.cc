@@ -9,10 +9,13 @@ namespace {
 
 extern "C" void OnSignal(int signal) {
   RequestCancellation(signal);
+  ArmCancellationWatchdog();  // whatever does not poll within 1 s is cut short
   std::signal(signal, SIG_DFL);
 }
 
 }  // namespace
+
+int InterruptedExitCode() { return 128 + InterruptSignal(); }
 
 void InstallInterruptHandlers() {
   std::signal(SIGINT, OnSignal);
