@@ -75,7 +75,9 @@ TEST(OcpScenario, BadSectionsFailWithFileLineColumn) {
 TEST(OcpScenario, RejectsWhatEquationTwelveCannotRepresent) {
   const std::string section = "  T: 0.5\n";
   auto with = [&](const std::string& stiffness, const std::string& extra) {
-    return "model: " + DoublePendulumPath() + "\ninitial: {q: [0, 0]}\nstiffness: " + stiffness + "\n" + extra +
+    // extra may set initial: itself (a key given twice is an error)
+    const std::string initial = extra.rfind("initial:", 0) == 0 ? "" : "initial: {q: [0, 0]}\n";
+    return "model: " + DoublePendulumPath() + "\n" + initial + "stiffness: " + stiffness + "\n" + extra +
            "optimal_control:\n" + section;
   };
   const std::string fixed = "{law: scaled_inertia, lambda: 50, mode: fixed}";

@@ -18,10 +18,14 @@ namespace {
 std::string WriteScenario(const std::string& name, const std::string& extra) {
   const auto dir = test::TempDir(name);
   const std::string path = (dir / (name + ".yaml")).string();
-  test::WriteText(path, "model: " + test::SourcePath("models/panda.xml") +
-                            "\n"
-                            "integrator: Euler\n"
-                            "initial: {q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n" +
+  // a key of extra replaces the default line (a key given twice is an error)
+  const auto unless_given = [&](const std::string& key, const std::string& line) {
+    const bool given = extra.rfind(key + ":", 0) == 0 || extra.find("\n" + key + ":") != std::string::npos;
+    return given ? std::string() : line;
+  };
+  test::WriteText(path, "model: " + test::SourcePath("models/panda.xml") + "\n" +
+                            unless_given("integrator", "integrator: Euler\n") +
+                            unless_given("initial", "initial: {q: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]}\n") +
                             extra);
   return path;
 }

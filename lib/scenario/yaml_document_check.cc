@@ -64,35 +64,55 @@ int SecondDocumentLine(const std::string& bytes) {
   return 0;
 }
 
+// The key path of a node, as links to its parent: built into text only for an error, so that
+// a walk of a million nodes allocates nothing for it.
+struct PathLink {
+  const PathLink* parent = nullptr;
+  const std::string* key = nullptr;  // a mapping key, or
+  size_t index = 0;                  // an index into a list
+
+  std::string Text() const {
+    std::string text = parent ? parent->Text() : "";
+    if (key) {
+      text += (text.empty() ? "" : ".") + *key;
+    } else if (parent) {
+      text += "[" + std::to_string(index) + "]";
+    }
+    // a path through a cycle is as long as the nesting limit
+    return text.size() <= 80 ? text : text.substr(0, 80) + "...";
+  }
+};
+
 class TreeCheck {
  public:
   explicit TreeCheck(YamlReader& r) : r_(r) {}
 
-  void Walk(const YAML::Node& node, const std::string& path, int depth) {
+  void Walk(const YAML::Node& node, const PathLink& path, int depth) {
     if (++visits_ > kMaxNodeVisits) {
-      r_.Fail(node, Short(path), "the document expands to more than " + std::to_string(kMaxNodeVisits) +
+      r_.Fail(node, path.Text(), "the document expands to more than " + std::to_string(kMaxNodeVisits) +
                                      " nodes through its aliases (*name); a scenario needs a few hundred");
     }
     if (depth > kMaxNestingDepth) {
-      r_.Fail(node, Short(path), "nested more than " + std::to_string(kMaxNestingDepth) +
+      r_.Fail(node, path.Text(), "nested more than " + std::to_string(kMaxNestingDepth) +
                                      " levels deep; does an alias (*name) refer to its own anchor?");
     }
     if (node.IsSequence()) {
       if (node.size() > kMaxListEntries) {
-        r_.Fail(node, Short(path), "a list of " + std::to_string(node.size()) + " entries; the limit is " +
+        r_.Fail(node, path.Text(), "a list of " + std::to_string(node.size()) + " entries; the limit is " +
                                        std::to_string(kMaxListEntries));
       }
       size_t i = 0;
-      for (const YAML::Node& item : node) Walk(item, path + "[" + std::to_string(i++) + "]", depth + 1);
+      for (const YAML::Node& item : node) Walk(item, PathLink{&path, nullptr, i++}, depth + 1);
     } else if (node.IsMap()) {
       std::map<std::string, YAML::Mark> seen;  // key → where it was first given
+      static const std::string kComplexKey = "?";
       for (const auto& item : node) {
-        std::string key = "?";
+        const std::string* key = &kComplexKey;
         if (item.first.IsScalar()) {
-          key = item.first.Scalar();
-          const auto [it, first] = seen.emplace(key, item.first.Mark());
+          const auto [it, first] = seen.emplace(item.first.Scalar(), item.first.Mark());
+          key = &it->first;
           if (!first) {
-            r_.Fail(item.first, Short(Child(path, key)),
+            r_.Fail(item.first, PathLink{&path, key}.Text(),
                     "key given twice in one mapping (lines " + std::to_string(it->second.line + 1) + " and " +
                         std::to_string(item.first.Mark().line + 1) + "); give it once");
           }
@@ -100,18 +120,12 @@ class TreeCheck {
           Walk(item.first, path, depth + 1);
         }
         if (item.second.IsNull()) r_.NoteNullValue(item.second, item.first);
-        Walk(item.second, Child(path, key), depth + 1);
+        Walk(item.second, PathLink{&path, key}, depth + 1);
       }
     }
   }
 
  private:
-  static std::string Child(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-  // a path through a cycle is as long as the nesting limit
-  static std::string Short(const std::string& path) { return path.size() <= 80 ? path : path.substr(0, 80) + "..."; }
-
   YamlReader& r_;
   size_t visits_ = 0;
 };
@@ -165,6 +179,6 @@ YAML::Node LoadOneDocument(const std::string& bytes, const std::string& path) {
   return documents.front();
 }
 
-void CheckDocumentTree(YamlReader& r, const YAML::Node& root) { TreeCheck(r).Walk(root, "", 0); }
+void CheckDocumentTree(YamlReader& r, const YAML::Node& root) { TreeCheck(r).Walk(root, PathLink{}, 0); }
 
 }  // namespace xstiff
