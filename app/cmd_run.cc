@@ -32,6 +32,7 @@ BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions op
   options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
   // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); exit code 1
   InstallInterruptHandlers();
+  std::cerr << ModelSettingsNotice(files);  // what of the models' own settings stays on, once
   const BatchResult result = RunBatch(files, AllRuns(files), options);
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal()

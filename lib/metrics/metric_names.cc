@@ -6,6 +6,7 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
   std::vector<std::string> names;
   for (const std::string& j : joints) names.push_back("fit:" + j);
   for (const std::string& j : joints) names.push_back("omega:" + j);
+  for (const std::string& j : joints) names.push_back("still:" + j);
   for (const char* name : {"fit_min", "freq_spread", "directedness_q", "directedness_ee", "orbit_closure",
                            "energy_drift"}) {
     names.push_back(name);

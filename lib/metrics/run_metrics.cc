@@ -18,16 +18,33 @@ MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
   if (rec.rows() < 8 || in.joints.empty()) return values;
 
   // single-frequency fit of each joint's velocity (docs/metrics.md: velocities, not positions,
-  // reveal a fast mode that carries little displacement)
+  // reveal a fast mode that carries little displacement). A still joint is not fitted: under
+  // K = λM a joint started at rest stays at rest, and its round-off motion (|q̇| ~ 1e-17 rad/s,
+  // ε·|q̇| of the moving joints) would fit as a signal of arbitrary frequency. Still means its
+  // peak |q̇| is below kStillFloor × the largest joint's peak |q̇|: 1e-9 sits 7 orders above
+  // double round-off (ε ≈ 2e-16) and far below any motion a plot or a fit resolves.
+  constexpr double kStillFloor = 1e-9;
+  std::vector<double> peak;
+  double largest = 0;
+  for (const std::string& j : in.joints) {
+    peak.push_back(rec.Column("qd:" + j).cwiseAbs().maxCoeff());
+    largest = std::max(largest, peak.back());
+  }
   std::vector<SinusoidFit> fits;
   double fit_min = 1;
-  for (const std::string& j : in.joints) {
+  for (size_t i = 0; i < in.joints.size(); ++i) {
+    const std::string& j = in.joints[i];
+    if (peak[i] <= kStillFloor * largest) {
+      values["still:" + j] = 1;
+      continue;
+    }
     const SinusoidFit fit = FitSingleSinusoid(rec.Column("qd:" + j), dt);
     values["fit:" + j] = fit.fit;
     values["omega:" + j] = fit.omega;
     fit_min = std::min(fit_min, fit.fit);
     fits.push_back(fit);
   }
+  if (fits.empty()) return values;  // nothing moves: no fit to report
   values["fit_min"] = fit_min;
   values["freq_spread"] = FrequencySpread(fits);
 

@@ -49,6 +49,15 @@ ModelPtr LoadElasticModel(const Scenario& s) {
   XSTIFF_CHECK(m->nv == plain->nv);
   m->opt = plain->opt;
   mju_copy(m->dof_damping, plain->dof_damping, m->nv);
+  mju_copy(m->dof_frictionloss, plain->dof_frictionloss, m->nv);
+  mju_copy(m->jnt_stiffness, plain->jnt_stiffness, m->njnt);
+  // the model's own actuators as PrepareModel left them; the motors added above keep theirs
+  if (s.model_actuators == ModelActuators::kOff) {
+    for (int i = 0; i < m->nu; ++i) {
+      const char* name = mj_id2name(m.get(), mjOBJ_ACTUATOR, i);
+      if (!name || std::string(name).rfind("xstiff_motor:", 0) != 0) SilenceActuator(m.get(), i);
+    }
+  }
   return m;
 }
 

@@ -104,7 +104,7 @@ void WriteComparison(const ScenarioFolder& folder, const ScenarioFile& file,
   md << "\n|---|";
   for (size_t i = 0; i < outcomes.size(); ++i) md << "---|";
   md << "\n| status |";
-  for (const VariantOutcome& o : outcomes) md << " " << (o.run.diverged ? std::string(RunStatusText(o.run)) + ": " + o.run.reason : "ok") << " |";
+  for (const VariantOutcome& o : outcomes) md << " " << (HasReason(o.run) ? std::string(RunStatusText(o.run)) + ": " + o.run.reason : "ok") << " |";
   md << "\n";
   for (const std::string& metric : MetricOrder(outcomes)) {
     md << "| " << metric << " |";

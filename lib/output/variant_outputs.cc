@@ -30,9 +30,10 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   j["status"] = RunStatusText(o.run);
   j["passed"] = o.passed();
   j["stop_time"] = o.run.stop_time;
-  if (o.run.diverged) j["reason"] = o.run.reason;
+  if (HasReason(o.run)) j["reason"] = o.run.reason;
   j["timeseries"] = csv;
   j["warnings"] = o.run.warnings;
+  j["model_settings"] = o.model_settings;
   j["metrics"] = MetricsJson(o.metrics);
   j["expectations"] = ChecksJson(o.checks);
   j["provenance"] = Provenance(o.scenario);

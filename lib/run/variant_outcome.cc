@@ -1,13 +1,24 @@
 #include "run/variant_outcome.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "run/run_kinds.h"
+#include "scenario/scenario_model.h"
 
 namespace xstiff {
+namespace {
+
+// a virtual-coupling run stopped by a violated limit (virtual_metrics.h, `aborted` = 1)
+bool Aborted(const RunResult& run) {
+  const auto it = run.extra_metrics.find("aborted");
+  return it != run.extra_metrics.end() && it->second == 1;
+}
+
+}  // namespace
 
 bool VariantOutcome::passed() const {
-  if (run.diverged) return false;
+  if (run.diverged || Aborted(run)) return false;
   for (const ExpectationResult& c : checks) {
     if (!c.pass) return false;
   }
@@ -19,6 +30,7 @@ VariantOutcome RunVariant(const Scenario& s) {
   VariantOutcome o;
   o.scenario = s;
   o.run = RunScenario(s);
+  o.model_settings = ModelSettingsLeftOn(s, PrepareModel(s).get());
   MetricInputs in;
   for (const std::string& column : o.run.recording.columns()) {
     if (column.rfind("q:", 0) == 0) in.joints.push_back(column.substr(2));
@@ -32,12 +44,28 @@ VariantOutcome RunVariant(const Scenario& s) {
   return o;
 }
 
+std::string ModelSettingsNotice(const std::vector<ScenarioFile>& files) {
+  std::string notice;
+  std::vector<std::string> seen;
+  for (const ScenarioFile& file : files) {
+    for (const Scenario& s : file.variants) {
+      std::string lines;
+      for (const std::string& line : ModelSettingsLeftOn(s, PrepareModel(s).get())) lines += "  " + line + "\n";
+      if (lines.empty() || std::find(seen.begin(), seen.end(), s.model + lines) != seen.end()) continue;
+      seen.push_back(s.model + lines);
+      notice += "model settings left on (" + s.name + "/" + s.variant + ", " + s.model + "):\n" + lines;
+    }
+  }
+  return notice;
+}
+
 const char* RunStatusName(RunStatus status) {
   switch (status) {
     case RunStatus::kPassed: return "passed";
     case RunStatus::kFailed: return "failed";
     case RunStatus::kDiverged: return "diverged";
     case RunStatus::kSolverFailed: return "solver_failed";
+    case RunStatus::kAborted: return "aborted";
     case RunStatus::kError: return "error";
     case RunStatus::kSkipped: return "skipped";
     case RunStatus::kNotRun: return "not run";
@@ -48,13 +76,15 @@ const char* RunStatusName(RunStatus status) {
 RunStatus StatusOf(const VariantOutcome& o) {
   if (o.run.solver_failed) return RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up
   if (o.run.diverged) return RunStatus::kDiverged;
+  if (Aborted(o.run)) return RunStatus::kAborted;
   return o.passed() ? RunStatus::kPassed : RunStatus::kFailed;
 }
 
 std::string StatusDetail(const VariantOutcome& o) {
   switch (StatusOf(o)) {
     case RunStatus::kSolverFailed: return o.run.reason;  // Ipopt's status is in the reason
-    case RunStatus::kDiverged: return "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
+    case RunStatus::kDiverged:
+    case RunStatus::kAborted: return "t = " + std::to_string(o.run.stop_time) + " s: " + o.run.reason;
     case RunStatus::kFailed: {
       std::string detail;
       for (const ExpectationResult& c : o.checks) {
@@ -67,12 +97,15 @@ std::string StatusDetail(const VariantOutcome& o) {
 }
 
 const char* RunStatusText(const RunResult& run) {
-  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : "ok";
+  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : Aborted(run) ? "aborted" : "ok";
 }
+
+bool HasReason(const RunResult& run) { return run.diverged || Aborted(run); }
 
 void SetRunEnding(const std::string& status_text, RunResult& run) {
   run.solver_failed = status_text == "solver_failed";
   run.diverged = run.solver_failed || status_text == "diverged";
+  if (status_text == "aborted") run.extra_metrics["aborted"] = 1;
 }
 
 }  // namespace xstiff

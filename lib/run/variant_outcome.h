@@ -17,6 +17,8 @@ struct VariantOutcome {
   Scenario scenario;
   RunResult run;
   MetricValues metrics;
+  // what of the model's own settings stays on (scenario_model.h ModelSettingsLeftOn), metrics.json "model_settings"
+  std::vector<std::string> model_settings;
   std::vector<ExpectationResult> checks;
   double wall_seconds = 0;  // console only: never written, outputs stay byte-identical
 
@@ -25,11 +27,16 @@ struct VariantOutcome {
 
 VariantOutcome RunVariant(const Scenario& s);
 
+// The model settings left on in each run of the files, once per distinct list, as lines for the
+// console ("" when every model starts clean); `run` and `check` print it on stderr.
+std::string ModelSettingsNotice(const std::vector<ScenarioFile>& files);
+
 // How a run of a batch ended. passed/failed/diverged/solver_failed come from an outcome
 // (StatusOf); error (an exception), skipped (resumed) and not run from the batch.
-enum class RunStatus { kPassed, kFailed, kDiverged, kSolverFailed, kError, kSkipped, kNotRun };
+// aborted: a virtual-coupling run stopped by a violated limit (its reason says which).
+enum class RunStatus { kPassed, kFailed, kDiverged, kSolverFailed, kAborted, kError, kSkipped, kNotRun };
 
-// "passed", "failed", "diverged", "solver_failed", "error", "skipped", "not run"
+// "passed", "failed", "diverged", "solver_failed", "aborted", "error", "skipped", "not run"
 const char* RunStatusName(RunStatus status);
 
 RunStatus StatusOf(const VariantOutcome& o);
@@ -38,9 +45,13 @@ RunStatus StatusOf(const VariantOutcome& o);
 // or the failed expectations; "" for a passed run.
 std::string StatusDetail(const VariantOutcome& o);
 
-// metrics.json's "status": how the run itself ended, "ok", "diverged", or "solver_failed"
-// (Ipopt did not succeed); expectations are reported apart from it.
+// metrics.json's "status": how the run itself ended, "ok", "diverged", "solver_failed"
+// (Ipopt did not succeed) or "aborted" (a limit stopped a virtual-coupling run); expectations
+// are reported apart from it.
 const char* RunStatusText(const RunResult& run);
+
+// true when the run's reason is part of its outcome (diverged, solver_failed, aborted)
+bool HasReason(const RunResult& run);
 
 // The inverse of RunStatusText, for an outcome read back from metrics.json.
 void SetRunEnding(const std::string& status_text, RunResult& run);

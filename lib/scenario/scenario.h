@@ -24,6 +24,11 @@ enum class Integrator { kEuler, kRK4, kImplicit };
 inline constexpr EnumName<Integrator> kIntegratorNames[] = {
     {Integrator::kRK4, "RK4"}, {Integrator::kEuler, "Euler"}, {Integrator::kImplicit, "implicit"}};
 
+// Whether the model's own actuators act (scenario_model.h: a testbed starts clean).
+enum class ModelActuators { kOff, kKeep };
+inline constexpr EnumName<ModelActuators> kModelActuatorsNames[] = {
+    {ModelActuators::kOff, "off"}, {ModelActuators::kKeep, "keep"}};
+
 struct InitialState {
   std::vector<double> q;   // rad, one per model joint, model order (default: model's qpos0)
   std::vector<double> qd;  // rad/s, one per model joint (default: 0)
@@ -78,7 +83,9 @@ struct Scenario {
   Integrator integrator = Integrator::kRK4;
   bool gravity = true;         // false: model gravity set to zero
   bool cancel_bias = false;    // true: Coriolis/centrifugal terms cancelled (Eq. 1)
-  std::vector<double> damping; // N·m·s/rad per joint (one value = all); empty = model's own
+  std::vector<double> damping; // N·m·s/rad per joint (one value = all); empty = none, or the model's own
+  bool damping_model = false;  // `damping: model`: keep the model's own damping and frictionloss
+  ModelActuators model_actuators = ModelActuators::kOff;  // the model's actuators: off (no force) or keep
 
   InitialState initial;
   StiffnessSpec stiffness;

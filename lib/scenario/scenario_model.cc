@@ -1,8 +1,24 @@
 #include "scenario/scenario_model.h"
 
+#include <sstream>
+
 #include "common/errors.h"
 
 namespace xstiff {
+namespace {
+
+std::string Line(const std::string& what, const std::string& name, double value, const char* unit) {
+  std::ostringstream out;
+  out << what << ": " << name << " " << value << " " << unit;
+  return out.str();
+}
+
+}  // namespace
+
+void SilenceActuator(mjModel* m, int i) {
+  mju_zero(m->actuator_gainprm + i * mjNGAIN, mjNGAIN);
+  mju_zero(m->actuator_biasprm + i * mjNBIAS, mjNBIAS);
+}
 
 ModelPtr PrepareModel(const Scenario& s) {
   ModelPtr m = LoadModel(s.model);
@@ -13,6 +29,16 @@ ModelPtr PrepareModel(const Scenario& s) {
     case Integrator::kImplicit: m->opt.integrator = mjINT_IMPLICIT; break;
   }
   if (!s.gravity) mju_zero3(m->opt.gravity);
+
+  // start clean (header): the model's own forces off unless the scenario keeps them
+  if (s.model_actuators == ModelActuators::kOff) {
+    for (int i = 0; i < m->nu; ++i) SilenceActuator(m.get(), i);
+  }
+  mju_zero(m->jnt_stiffness, m->njnt);
+  if (!s.damping_model) {
+    mju_zero(m->dof_damping, m->nv);
+    mju_zero(m->dof_frictionloss, m->nv);
+  }
   if (!s.damping.empty()) {
     const std::vector<ScalarJoint> joints = ScalarJoints(m.get());
     if (s.damping.size() != 1 && s.damping.size() != joints.size()) {
@@ -23,6 +49,28 @@ ModelPtr PrepareModel(const Scenario& s) {
     }
   }
   return m;
+}
+
+std::vector<std::string> ModelSettingsLeftOn(const Scenario& s, const mjModel* m) {
+  std::vector<std::string> lines;
+  for (const ScalarJoint& j : ScalarJoints(m)) {
+    const int dof = j.dof_adr;
+    if (m->dof_damping[dof] != 0) {
+      lines.push_back(Line(s.damping.empty() ? "damping (model)" : "damping (scenario)", j.name, m->dof_damping[dof],
+                           "N·m·s/rad"));
+    }
+    if (m->dof_frictionloss[dof] != 0) lines.push_back(Line("frictionloss (model)", j.name, m->dof_frictionloss[dof], "N·m"));
+    if (m->dof_armature[dof] != 0) lines.push_back(Line("armature (model, part of M(q))", j.name, m->dof_armature[dof], "kg·m²"));
+  }
+  for (int i = 0; i < m->nu; ++i) {
+    bool acts = false;
+    for (int k = 0; k < mjNGAIN; ++k) acts = acts || m->actuator_gainprm[i * mjNGAIN + k] != 0;
+    for (int k = 0; k < mjNBIAS; ++k) acts = acts || m->actuator_biasprm[i * mjNBIAS + k] != 0;
+    if (!acts) continue;
+    const char* name = mj_id2name(m, mjOBJ_ACTUATOR, i);
+    lines.push_back("actuator (model, kept): " + (name ? std::string(name) : "#" + std::to_string(i)));
+  }
+  return lines;
 }
 
 }  // namespace xstiff

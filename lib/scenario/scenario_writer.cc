@@ -36,7 +36,15 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   out << YAML::Key << "gravity" << YAML::Value << s.gravity;
   out << YAML::Key << "cancel_bias" << YAML::Value << s.cancel_bias;
   out << YAML::Key << "damping" << YAML::Value;
-  Numbers(out, s.damping);
+  if (s.damping_model) {
+    out << "model";
+  } else {
+    Numbers(out, s.damping);
+  }
+  // written only when kept, so the resolved scenarios of models without actuators stay as they were
+  if (s.model_actuators != ModelActuators::kOff) {
+    out << YAML::Key << "model_actuators" << YAML::Value << NameOf(kModelActuatorsNames, s.model_actuators);
+  }
 
   out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "q" << YAML::Value;

@@ -41,7 +41,13 @@ class CoreKeys {
     if (doc["integrator"]) s.integrator = r_.Enum(doc["integrator"], Path("integrator"), kIntegratorNames);
     if (doc["gravity"]) s.gravity = r_.Bool(doc["gravity"], Path("gravity"));
     if (doc["cancel_bias"]) s.cancel_bias = r_.Bool(doc["cancel_bias"], Path("cancel_bias"));
-    if (doc["damping"]) {
+    if (doc["model_actuators"]) {
+      s.model_actuators = r_.Enum(doc["model_actuators"], Path("model_actuators"), kModelActuatorsNames);
+    }
+    // damping: model keeps the model's own damping and frictionloss; numbers set it per joint
+    if (doc["damping"] && doc["damping"].IsScalar() && doc["damping"].Scalar() == "model") {
+      s.damping_model = true;
+    } else if (doc["damping"]) {
       s.damping = r_.Numbers(doc["damping"], Path("damping"));
       for (double c : s.damping) {
         if (c < 0) r_.Fail(doc["damping"], Path("damping"), "expected damping >= 0 (N·m·s/rad)");
@@ -87,7 +93,7 @@ class CoreKeys {
 const std::vector<std::string>& VariantKeys() {
   static const std::vector<std::string> keys = {
       "description", "model",        "duration", "timestep", "integrator",      "gravity", "cancel_bias",
-      "damping",     "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
+      "damping",     "model_actuators", "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
       "robot",       "virtual",      "interactions", "render", "divergence"};
   return keys;
 }

@@ -1,0 +1,33 @@
+# Bring your own arm (docs/byo.md): Universal Robots UR5e (Menagerie universal_robots_ur5e)
+# Free oscillation from the model's home keyframe under Eq. (1) exactly: no gravity,
+# Coriolis/centrifugal terms cancelled, every joint given an initial velocity. Coupled
+# K = 50·M(q0) (scaled_inertia, mode fixed) vs uncoupled diag(50).
+# Timestep 0.1 ms: diag(50) puts the wrist modes at up to ~280 rad/s (xstiff modes); RK4's
+# energy error per step grows like (ω·h)^6, so at ω·h = 0.028 the drift over 5 s stays near
+# 1e-7, where 1 ms (ω·h = 0.28) loses ~1e-2.
+description: >-
+  Universal Robots UR5e (Menagerie universal_robots_ur5e) — free oscillation from the home keyframe, K = 50·M(q0) coupled vs diag(50) uncoupled,
+  no gravity, Coriolis cancelled.
+model: ../../models/menagerie/ur5e.xml
+duration: 5.0
+timestep: 0.0001
+integrator: RK4
+gravity: false
+cancel_bias: true
+initial:
+  q: [-1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0]
+  qd: [0.1, -0.1, 0.1, -0.1, 0.1, -0.1]
+record:
+  rate: 1000
+  site: attachment_site
+
+variants:
+  coupled:
+    stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
+    expect:
+      fit_min: {min: 0.999}
+      freq_spread: {max: 0.01}
+  uncoupled:
+    stiffness: {law: diagonal, k: 50}
+    expect:
+      freq_spread: {min: 0.5}
