@@ -79,7 +79,7 @@ TEST(ModelSettings, ModelDampingIsOffByDefaultAndKeptWithDampingModel) {
 }
 
 // actuators: a position servo pulling the elbow to 0 has no effect by default (the elbow stays
-// at 0.2 with no stiffness and no velocity); kept, it pulls the elbow to 0 and is listed
+// at 0.2 with no stiffness and no velocity); kept, it pulls the elbow through 0 and is listed
 TEST(ModelSettings, ModelActuatorsExertNoForceByDefault) {
   Scenario s = ArmScenario("actuators", 0, "elbow");
   const VariantOutcome off = RunVariant(s);
@@ -88,8 +88,11 @@ TEST(ModelSettings, ModelActuatorsExertNoForceByDefault) {
   EXPECT_NEAR(FinalQ(off.run, "shoulder"), 0.3, 1e-12);
 
   s.model_actuators = ModelActuators::kKeep;
+  s.divergence.energy_growth = 0;  // the servo's work is not in E:total: the growth check would stop the run
   const VariantOutcome kept = RunVariant(s);
-  EXPECT_GT(std::abs(FinalQ(kept.run, "elbow") - 0.2), 0.05);
+  ASSERT_FALSE(kept.run.diverged) << kept.run.reason;
+  // an undamped servo: the elbow swings about 0 between ±0.2, so it passes through q < 0
+  EXPECT_LT(kept.run.recording.Column("q:elbow").minCoeff(), -0.1);
   bool listed = false;
   for (const std::string& line : kept.model_settings) listed = listed || line == "actuator (model, kept): servo";
   EXPECT_TRUE(listed) << ::testing::PrintToString(kept.model_settings);
