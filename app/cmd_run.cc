@@ -33,6 +33,7 @@ BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions op
   // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); the command
   // then exits with 128 + the signal (InterruptedExitCode)
   InstallInterruptHandlers();
+  std::cerr << ModelSettingsNotice(files);  // what of the models' own settings stays on, once
   const BatchResult result = RunBatch(files, AllRuns(files), options);
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal()
