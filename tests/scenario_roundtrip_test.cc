@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "common/errors.h"
+#include "output/provenance.h"
 #include "output/variant_outputs.h"
 #include "scenario/scenario.h"
 #include "test_support.h"

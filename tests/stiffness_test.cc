@@ -14,19 +14,21 @@
 #include "stiffness/scaled_inertia_law.h"
 #include "stiffness/stiffness_builder.h"
 #include "stiffness/stiffness_check.h"
+#include "stiffness/uncoupled_twin_law.h"
 #include "test_support.h"
 
 namespace xstiff {
 namespace {
 
-// A spec of that law on the double pendulum: K = diag(50), 50·M or [[60, 5], [5, 20]]; a law
-// not listed here gets its parameters' defaults.
+// A spec of that law on the double pendulum: K = diag(50), 50·M, [[60, 5], [5, 20]] or the
+// Frobenius twin of 50·M; a law not listed here gets its parameters' defaults.
 StiffnessSpec Spec(const std::string& law, StiffnessMode mode = StiffnessMode::kFixed) {
   StiffnessSpec spec;
   spec.law = law;
   if (law == "diagonal") spec.params = DiagonalParams{{50}};
   if (law == "scaled_inertia") spec.params = ScaledInertiaParams{50, mode};
   if (law == "matrix") spec.params = MatrixParams{{{60, 5}, {5, 20}}};
+  if (law == "uncoupled_twin") spec.params = UncoupledTwinParams{50, TwinMatch::kFrobenius, {}};
   return spec;
 }
 
@@ -180,7 +182,8 @@ TEST(GravityAware, RestoresTheSingleResonanceAndWarnsWhenIndefinite) {
 // The parameter list of each law is the order the resolved scenario writes its keys in.
 TEST(LawParams, EachLawListsItsKeysOnceInTheOrderTheyAreWritten) {
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"none", {}}, {"diagonal", {"k"}}, {"scaled_inertia", {"lambda", "mode", "gravity_aware"}}, {"matrix", {"K"}}};
+      {"none", {}}, {"diagonal", {"k"}}, {"scaled_inertia", {"lambda", "mode", "gravity_aware"}}, {"matrix", {"K"}},
+      {"uncoupled_twin", {"lambda", "match", "direction"}}};
   ASSERT_EQ(StiffnessLaws().size(), expected.size());
   for (const LawEntry& entry : StiffnessLaws()) EXPECT_EQ(entry.keys(), expected.at(entry.name)) << entry.name;
   // a copy of the parameters is a copy, not a second handle
@@ -240,7 +243,7 @@ TEST_F(ModelCustomStiffness, MalformedOrMissingFieldsNameTheField) {
   EXPECT_EQ(Error(R"(<text name="xstiff_law" data="matrix"/><numeric name="xstiff_K" data="1 2 3"/>)"),
             "<custom> numeric xstiff_K: expected n² values (an n x n matrix, row by row), got 3");
   EXPECT_EQ(Error(R"(<text name="xstiff_law" data="springy"/>)"),
-            "<custom> text xstiff_law: unknown stiffness law 'springy', expected none | diagonal | scaled_inertia | matrix");
+            "<custom> text xstiff_law: unknown stiffness law 'springy', expected none | diagonal | scaled_inertia | matrix | uncoupled_twin");
 }
 
 }  // namespace

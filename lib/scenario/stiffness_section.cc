@@ -113,7 +113,7 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
     }
     spec = *from_model;
     const BuiltStiffness built = r.Located(YAML::Node(), path("") + " from the model's <custom> fields",
-                                           [&] { return BuildStiffness(m, spec, s.initial.q); });
+                                           [&] { return BuildStiffness(m, spec, s.initial.q, s.initial.qd); });
     if (s.metrics.omega_nominal == 0) s.metrics.omega_nominal = built.omega_nominal;
     return;
   }
@@ -154,7 +154,7 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
   spec.params.VisitFields(reader);
 
   // build once here so that a bad K fails at load, before any output exists
-  const BuiltStiffness built = r.Located(node, path(""), [&] { return BuildStiffness(m, spec, s.initial.q); });
+  const BuiltStiffness built = r.Located(node, path(""), [&] { return BuildStiffness(m, spec, s.initial.q, s.initial.qd); });
   if (s.metrics.omega_nominal == 0) s.metrics.omega_nominal = built.omega_nominal;
 }
 

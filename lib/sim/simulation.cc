@@ -19,7 +19,7 @@ Simulation::Simulation(const Scenario& s) : m_(PrepareModel(s)) {
   mju_copy(d_->qpos, s.initial.q.data(), m_->nq);
   mju_copy(d_->qvel, s.initial.qd.data(), m_->nv);
 
-  BuiltStiffness built = BuildStiffness(m_.get(), s.stiffness, s.initial.q);
+  BuiltStiffness built = BuildStiffness(m_.get(), s.stiffness, s.initial.q, s.initial.qd);
   warnings_ = built.warnings;
   forces_ = std::make_unique<PassiveForceSet>(m_.get(), d_.get());
   auto spring = MakeSpringForce(m_.get(), std::move(built));

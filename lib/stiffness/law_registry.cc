@@ -7,6 +7,7 @@ LawEntry NoStiffnessEntry();
 LawEntry DiagonalEntry();
 LawEntry ScaledInertiaEntry();
 LawEntry MatrixEntry();
+LawEntry UncoupledTwinEntry();
 
 const std::vector<LawEntry>& StiffnessLaws() {
   static const std::vector<LawEntry> laws = {
@@ -14,6 +15,7 @@ const std::vector<LawEntry>& StiffnessLaws() {
       DiagonalEntry(),
       ScaledInertiaEntry(),
       MatrixEntry(),
+      UncoupledTwinEntry(),
   };
   return laws;
 }

@@ -7,7 +7,8 @@
 
 namespace xstiff {
 
-BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const std::vector<double>& q_initial) {
+BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const std::vector<double>& q_initial,
+                              const std::vector<double>& qd_initial) {
   const LawEntry* entry = FindLaw(spec.law);
   if (!entry) throw InputError("law: unknown stiffness law '" + spec.law + "', expected " + LawNames());
 
@@ -38,7 +39,15 @@ BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const
     }
   }
 
-  LawContext ctx{m, n, built.q_ref, built.M_ref, built.G_ref};
+  // the initial state on the law's joints: deflection from q_ref and velocity
+  XSTIFF_CHECK(qd_initial.empty() || static_cast<int>(qd_initial.size()) == m->nv);
+  Eigen::VectorXd d_initial(n), qd_on_joints = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    d_initial[i] = q_initial[built.joints[i].qpos_adr] - built.q_ref[i];
+    if (!qd_initial.empty()) qd_on_joints[i] = qd_initial[built.joints[i].dof_adr];
+  }
+
+  LawContext ctx{m, n, built.q_ref, built.M_ref, built.G_ref, d_initial, qd_on_joints};
   built.law = entry->make(spec, ctx);
   built.K_ref.setZero(n, n);
   built.law->Evaluate({built.q_ref, built.M_ref}, built.K_ref);

@@ -23,8 +23,11 @@ struct BuiltStiffness {
   double omega_nominal = 0;  // rad/s the law's parameters set (LawEntry::omega_nominal): √λ, √k, else 0
 };
 
-// q_initial: the full qpos the scenario starts from (default for q_ref). Throws InputError.
-BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const std::vector<double>& q_initial);
+// q_initial: the full qpos the scenario starts from (default for q_ref); qd_initial: the full
+// qvel it starts with (empty = at rest), which only laws that look at the initial state use
+// (uncoupled_twin, match energy). Throws InputError.
+BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const std::vector<double>& q_initial,
+                              const std::vector<double>& qd_initial = {});
 
 // The spring force of a built stiffness anchored at q_ref.
 std::unique_ptr<SpringForce> MakeSpringForce(const mjModel* m, BuiltStiffness built);

@@ -31,13 +31,16 @@ class StiffnessLaw {
 };
 
 // What a law's factory may use: the model and the reference configuration, with M and the
-// gravity stiffness G = ∂g/∂q already evaluated there on the selected joints.
+// gravity stiffness G = ∂g/∂q already evaluated there on the selected joints, and the state
+// the run starts from on those joints.
 struct LawContext {
   const mjModel* m = nullptr;
   int n = 0;                  // number of joints the law acts on
   Eigen::VectorXd q_ref;      // (n) rad
   Eigen::MatrixXd M_ref;      // (n x n) M(q_ref) block
   Eigen::MatrixXd G_ref;      // (n x n) ∂g/∂q at q_ref block; zero without gravity
+  Eigen::VectorXd d_initial;  // (n) rad, q(0) − q_ref
+  Eigen::VectorXd qd_initial; // (n) rad/s, q̇(0); zero when the caller gives none
 };
 
 // A law that never changes: diagonal, explicit matrix, scaled_inertia in fixed mode.
