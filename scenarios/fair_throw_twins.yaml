@@ -115,9 +115,9 @@ report:
       checks:
         - {variant: twin_lowest_frequency, metric: control_switches, above: coupled, factor: 1.5}
   note: >-
-    Only diag(K_c) loses to the coupled K on speed (6.37 against 8.06 m/s) and on order (both
-    its links peak at T); its switches equal the coupled ones (5). The three k·I twins are
-    stiffer at the distal joint (31.8 to 79 against 9.1 N·m/rad) and throw faster (9.7 to
-    12.1 m/s), proximo-distally too, with 14 to 18 switches. Coupling buys coordination, not
-    speed or the sequence. The energy twin's direction [1, 0] is a choice: the throw starts
-    at rest at q_ref, with no deflection to match.
+    Against diag(K_c) coupling wins on speed (8.06 against 6.37 m/s) and on order (both of the
+    twin's links peak at T), but not on coordination: both switch 5 times. The three k·I twins
+    are much stiffer at the distal joint (55.8 to 79 against 9.1 N·m/rad) and throw faster
+    (9.7 to 12.1 m/s) and proximo-distally too; against them coupling keeps only the simpler
+    control (5 switches against 14 to 18). The energy twin's direction [1, 0] is a choice: the
+    throw starts at rest at q_ref, with no deflection to match.
