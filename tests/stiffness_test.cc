@@ -243,7 +243,8 @@ TEST_F(ModelCustomStiffness, MalformedOrMissingFieldsNameTheField) {
   EXPECT_EQ(Error(R"(<text name="xstiff_law" data="matrix"/><numeric name="xstiff_K" data="1 2 3"/>)"),
             "<custom> numeric xstiff_K: expected n² values (an n x n matrix, row by row), got 3");
   EXPECT_EQ(Error(R"(<text name="xstiff_law" data="springy"/>)"),
-            "<custom> text xstiff_law: unknown stiffness law 'springy', expected none | diagonal | scaled_inertia | matrix | uncoupled_twin");
+            "<custom> text xstiff_law: unknown stiffness law 'springy', expected none | diagonal | scaled_inertia | "
+            "matrix | uncoupled_twin");
 }
 
 }  // namespace

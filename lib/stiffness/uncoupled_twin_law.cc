@@ -78,7 +78,8 @@ std::unique_ptr<StiffnessLaw> Make(const UncoupledTwinParams& p, const LawContex
 LawEntry UncoupledTwinEntry() {
   return MakeLawEntry<UncoupledTwinParams>(
       "uncoupled_twin",
-      "an uncoupled K matched to K_c = λ·M(q_ref): diag(K_c), or k·I of equal energy, Frobenius norm or lowest frequency",
+      "an uncoupled K matched to K_c = λ·M(q_ref): diag(K_c), or k·I of equal energy, Frobenius norm or "
+      "lowest frequency",
       Make,
       // metrics.omega_nominal: √λ, the coupled law's frequency (the lowest_frequency twin's lowest mode)
       [](const UncoupledTwinParams& p) { return p.lambda > 0 ? std::sqrt(p.lambda) : 0.0; });
