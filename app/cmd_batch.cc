@@ -20,7 +20,9 @@ int Finish(const BatchResult& result, const std::string& out_dir) {
   if (result.interrupted) {
     std::cerr << "interrupted by signal " << InterruptSignal() << ": runs in flight stopped within a step and were not written, the rest not run\n";
   }
-  return result.Failed() == 0 && !result.interrupted ? 0 : 1;
+  // a stopped batch exits as the shell convention has it (128 + the signal: 130, 143), like run
+  if (result.interrupted) return InterruptedExitCode();
+  return result.Failed() == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -37,7 +39,7 @@ Command AddBatch(CLI::App& app) {
   auto o = std::make_shared<Options>();
   cmd->add_option("files", o->files, "scenario YAML files or folders")->required();
   cmd->add_option("--out", o->out, "output folder")->required();
-  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(kJobsRange);
   cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario, model files and xstiff version");
   cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
   cmd->add_flag("--render", o->render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");

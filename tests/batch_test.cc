@@ -185,6 +185,26 @@ TEST(Batch, ResumeSkipsCompleteRunsAndRerunsChangedOnes) {
   EXPECT_NE(test::ReadText(dir / "out" / "many" / "k1" / "timeseries.csv"), before);
 }
 
+// --resume reads an earlier run's metrics.json as untrusted: a FIFO put in its place does not
+// block the batch, and a marker of another shape (keys of the wrong type) means "run again".
+TEST(Batch, ResumeRerunsARunWhoseMarkerIsAFifoOrMalformed) {
+  const fs::path dir = test::TempDir("batch_resume_hostile");
+  test::WriteText(dir / "many.yaml", ManyVariants(2, 1, false));
+  const std::string args = "batch " + (dir / "many.yaml").string() + " --jobs 1 --out " + (dir / "out").string();
+  ASSERT_EQ(test::RunCli(args).exit_code, 0);
+  const fs::path k0 = dir / "out" / "many" / "k0" / "metrics.json";
+  const fs::path k1 = dir / "out" / "many" / "k1" / "metrics.json";
+  fs::remove(k0);
+  ASSERT_EQ(mkfifo(k0.c_str(), 0600), 0);
+  test::WriteText(k1, "{\"status\": 5, \"timeseries\": [], \"metrics\": 3, \"provenance\": \"x\"}\n");
+  const test::CliResult again = test::RunCli(args + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const std::string summary = test::ReadText(dir / "out" / "summary.json");
+  EXPECT_EQ(summary.find("\"skipped\""), std::string::npos) << summary;  // both ran again
+  EXPECT_TRUE(fs::is_regular_file(k0));
+  EXPECT_NE(test::ReadText(k1).find("\"status\": \"ok\""), std::string::npos);
+}
+
 // --resume keys a run on its inputs too: the model file, the files it includes, the tool's
 // version. The model is a copy in a temporary folder, split into a main file and an include.
 TEST(Batch, ResumeRerunsARunWhoseModelFilesChanged) {
@@ -247,7 +267,7 @@ TEST(Batch, ADivergingRunFailsAloneAndKeepsItsDataUnderAClearName) {
   EXPECT_FALSE(fs::exists(dir / "out" / "d" / "blows_up" / "timeseries.csv"));
 }
 
-// SIGTERM mid-batch: prompt non-zero exit, no temporary or half-written file left behind.
+// SIGTERM mid-batch: prompt exit with 143 (128 + SIGTERM), no temporary or half-written file left behind.
 TEST(Batch, SigtermStopsPromptlyAndLeavesNoHalfWrittenFiles) {
   const fs::path dir = test::TempDir("batch_signal");
   test::WriteText(dir / "long.yaml", ManyVariants(80, 5, false));  // ~80 × 0.1 s at one job
@@ -267,7 +287,7 @@ TEST(Batch, SigtermStopsPromptlyAndLeavesNoHalfWrittenFiles) {
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status)) << test::ReadText(dir / "log.txt");
-  EXPECT_EQ(WEXITSTATUS(status), 1) << test::ReadText(dir / "log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << test::ReadText(dir / "log.txt");
   EXPECT_NE(test::ReadText(dir / "out" / "summary.json").find("\"interrupted\": true"), std::string::npos);
   int complete = 0;
   for (const auto& e : fs::recursive_directory_iterator(dir / "out")) {

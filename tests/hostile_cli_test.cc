@@ -125,13 +125,15 @@ TEST(HostileCli, AnUnknownVerbIsNamedWithTheVerbsThatExist) {
 
 TEST(HostileCli, OutOfRangeCountsPrintTheRangeNotAThreeHundredDigitNumber) {
   const std::string scenario = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
+  const std::string batch_out = (test::TempDir("hostile_cli_jobs") / "out").string();
   for (const std::string jobs : {"-1", "99999999999999999999999", "1e9", "two"}) {
-    for (const std::string verb : {"run", "check"}) {
+    for (const std::string& verb : std::vector<std::string>{"run", "check", "batch --out " + batch_out}) {
       const test::CliResult r = test::RunCliBounded(verb + " " + scenario + " --jobs " + jobs);
       ExpectRefused(r, "--jobs: Value " + jobs + " not in range 0 to 1024");
       EXPECT_LT(r.output.size(), 200u) << r.output;
     }
   }
+  EXPECT_FALSE(std::filesystem::exists(batch_out));
   ExpectRefused(test::RunCliBounded("bench --steps 0"), "--steps: Value 0 not in range 1 to 100000000");
   ExpectRefused(test::RunCliBounded("bench --load -3"), "--load: Value -3 not in range 1 to 1000000");
 }

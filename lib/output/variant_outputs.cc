@@ -1,9 +1,10 @@
 #include "output/variant_outputs.h"
 
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
+#include "common/errors.h"
+#include "common/input_file.h"
 #include "output/outcome_json.h"
 #include "output/provenance.h"
 #include "record/atomic_file.h"
@@ -40,12 +41,25 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
 }
 
-std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
-  std::ifstream in(folder.Metrics());
-  if (!in) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+namespace {
+
+// metrics.json of an earlier run, or a discarded value if it is absent, not a regular file (a
+// FIFO put in the output folder must not block --resume), over its size limit or not JSON
+nlohmann::json ReadMetricsJson(const std::string& path) {
+  if (!fs::exists(path)) return nlohmann::json::value_t::discarded;
+  try {
+    // far above any metrics.json xstiff writes (a few kB; sweeps of per-joint metrics ~100 kB)
+    return nlohmann::json::parse(ReadInputFile({path, "earlier run's metrics.json", std::size_t{16} << 20}), nullptr,
+                                 false);
+  } catch (const InputError&) {
+    return nlohmann::json::value_t::discarded;
+  }
+}
+
+std::optional<VariantOutcome> ParseRecordedOutcome(const nlohmann::json& j, const VariantFolder& folder,
+                                                   const Scenario& s) {
   // made from the same resolved scenario, model files and tool version: else stale
-  if (j.is_discarded() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s) ||
+  if (!j.is_object() || j.value("/provenance/resolved_hash"_json_pointer, "") != ResolvedHash(s) ||
       j.value("/provenance/inputs_hash"_json_pointer, "") != InputsHash(s)) {
     return std::nullopt;
   }
@@ -59,11 +73,23 @@ std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, c
   }
   o.run.reason = j.value("reason", "");
   o.run.stop_time = j.value("stop_time", 0.0);
+  if (!j.contains("metrics") || !j["metrics"].is_object()) return std::nullopt;
   for (const auto& [name, value] : j["metrics"].items()) {
     o.metrics[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
   }
   o.checks = EvaluateExpectations(s.expect, o.metrics);
   return o;
+}
+
+}  // namespace
+
+std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
+  const nlohmann::json j = ReadMetricsJson(folder.Metrics());
+  try {
+    return ParseRecordedOutcome(j, folder, s);
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;  // a key of the wrong type: not a marker this version wrote, so run again
+  }
 }
 
 }  // namespace xstiff

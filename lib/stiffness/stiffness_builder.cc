@@ -15,6 +15,8 @@ BuiltStiffness BuildStiffness(const mjModel* m, const StiffnessSpec& spec, const
   BuiltStiffness built;
   built.joints = spec.joints.empty() ? ScalarJoints(m) : SelectJoints(m, spec.joints);
   const int n = static_cast<int>(built.joints.size());
+  // the loader refuses such a model (model_validation.h); a library caller gets the same answer
+  if (n == 0) throw InputError("the model has no hinge or slide joint: a stiffness law needs at least one");
 
   Eigen::VectorXd q_full = Eigen::Map<const Eigen::VectorXd>(q_initial.data(), m->nq);
   if (!spec.q_ref.empty()) {
