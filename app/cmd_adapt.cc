@@ -8,6 +8,7 @@
 
 #include "adapt/mjcf_adapt.h"
 #include "commands.h"
+#include "path_checks.h"
 #include "common/errors.h"
 #include "record/atomic_file.h"
 
@@ -21,7 +22,7 @@ Command AddAdapt(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("in", o->in, "the MJCF model as published")->required();
-  cmd->add_option("out", o->out, "the adapted model to write")->required();
+  cmd->add_option("out", o->out, "the adapted model to write")->required()->check(kOutputFile);
   cmd->add_flag("--no-meshes", o->no_meshes,
                 "remove mesh geoms and assets and add simple display geoms (needs explicit <inertial>s)");
   return [o] {

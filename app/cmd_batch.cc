@@ -7,6 +7,7 @@
 #include "batch/child_run.h"
 #include "batch/progress.h"
 #include "commands.h"
+#include "path_checks.h"
 #include "common/cancellation.h"
 #include "signal_handlers.h"
 
@@ -38,7 +39,7 @@ Command AddBatch(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("files", o->files, "scenario YAML files or folders")->required();
-  cmd->add_option("--out", o->out, "output folder")->required();
+  cmd->add_option("--out", o->out, "output folder")->required()->check(kOutputFolder);
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(kJobsRange);
   cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario, model files and xstiff version");
   cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
@@ -71,8 +72,10 @@ Command AddMerge(CLI::App& app) {
   auto shards = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("files", *files, "the scenario files or folders the shards ran")->required();
-  cmd->add_option("--shards", *shards, "the shards' output folders (may include --out itself)")->required();
-  cmd->add_option("--out", *out, "merged output folder")->required();
+  cmd->add_option("--shards", *shards, "the shards' output folders (may include --out itself)")
+      ->required()
+      ->check(kExistingFolder);
+  cmd->add_option("--out", *out, "merged output folder")->required()->check(kOutputFolder);
   return [=] { return Finish(MergeBatch(LoadScenarioFiles(*files, ""), *shards, *out), *out); };
 }
 

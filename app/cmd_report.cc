@@ -3,6 +3,7 @@
 
 #include "batch/batch_runner.h"
 #include "commands.h"
+#include "path_checks.h"
 #include "common/errors.h"
 #include "report/reproduction_report.h"
 
@@ -12,7 +13,7 @@ Command AddReport(CLI::App& app) {
   auto* cmd = app.add_subcommand("report", "write DIR/report.md and report.html: every paper figure, claim and verdict");
   auto dir = std::make_shared<std::string>();
   auto scenarios = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"scenarios"});
-  cmd->add_option("dir", *dir, "a batch's output folder")->required();
+  cmd->add_option("dir", *dir, "a batch's output folder")->required()->check(kExistingFolder);
   cmd->add_option("--scenarios", *scenarios, "the scenario files or folders that were run (default scenarios/)");
   return [=] {
     const std::vector<ScenarioFile> files = LoadScenarioFiles(*scenarios, "");

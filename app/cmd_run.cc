@@ -9,6 +9,7 @@
 #include "signal_handlers.h"
 #include "batch/progress.h"
 #include "commands.h"
+#include "path_checks.h"
 #include "common/errors.h"
 
 namespace xstiff::cli {
@@ -51,7 +52,7 @@ Command AddRun(CLI::App& app) {
   auto variant = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(0);
   cmd->add_option("files", *files, "scenario YAML files or folders")->required();
-  cmd->add_option("--out", *out, "output folder (default renders/)");
+  cmd->add_option("--out", *out, "output folder (default renders/)")->check(kOutputFolder);
   cmd->add_option("--variant", *variant, "run only this variant (with a sweep: a variant as written runs at every grid point)");
   cmd->add_option("--jobs", *jobs, "worker threads (default: all cores); outputs do not depend on it")
       ->check(kJobsRange);
@@ -81,7 +82,7 @@ Command AddCheck(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(0);
   cmd->add_option("files", *files, "scenario YAML files or folders")->required();
-  cmd->add_option("--out", *out, "also write outputs to this folder");
+  cmd->add_option("--out", *out, "also write outputs to this folder")->check(kOutputFolder);
   cmd->add_option("--jobs", *jobs, "worker threads (default: all cores)")->check(kJobsRange);
   return [=] {
     BatchOptions options;

@@ -123,6 +123,49 @@ TEST(HostileCli, AnUnknownVerbIsNamedWithTheVerbsThatExist) {
   EXPECT_EQ(test::RunCliBounded("--version").exit_code, 0);
 }
 
+// Output paths are checked before anything runs: an empty --out (the working folder), a file,
+// a device, a FIFO or a dangling symlink under the --out name, or as adapt's OUT, is refused
+// with exit 2, and nothing is written, neither there nor in the working folder.
+TEST(HostileCli, OutputPathsThatCannotBeAFolderOrAFileAreRefusedBeforeAnyRun) {
+  const fs::path dir = test::TempDir("hostile_out_paths");
+  const fs::path cwd = dir / "cwd";
+  fs::create_directories(cwd);
+  test::WriteText(dir / "s.yaml", Scenario(test::SourcePath("models/double_pendulum.xml")));
+  test::WriteText(dir / "a_file", "keep\n");
+  fs::create_symlink(dir / "nowhere", dir / "dangling");
+  test::GuardedFifo fifo(dir / "fifo");
+  ASSERT_TRUE(fifo.ok());
+  const std::string scenario = (dir / "s.yaml").string();
+  auto in_cwd = [&](const std::string& args) {
+    return test::RunShell("cd " + cwd.string() + " && timeout -k 5 60 " + std::string(XSTIFF_CLI) + " " + args +
+                          " 2>&1 </dev/null");
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"''", "--out: an empty path would write into the working folder"},
+      {(dir / "a_file").string(), "a_file is a regular file; expected a folder"},
+      {"/dev/null", "--out: /dev/null is a device; expected a folder"},
+      {fifo.path(), "fifo is a FIFO (named pipe); expected a folder"},
+      {(dir / "dangling").string(), "dangling is a symlink to nothing; expected a folder"}};
+  for (const auto& [out, message] : cases) {
+    for (const std::string verb : {"run", "check", "batch"}) {
+      ExpectRefused(in_cwd(verb + " " + scenario + " --out " + out), message);
+    }
+    ExpectRefused(in_cwd("merge " + scenario + " --shards " + dir.string() + " --out " + out), message);
+  }
+  ExpectRefused(in_cwd("report " + (dir / "a_file").string()), "a_file is a regular file; expected a folder");
+  ExpectRefused(in_cwd("merge " + scenario + " --out o --shards " + fifo.path()), "--shards: ");
+  ExpectRefused(in_cwd("adapt " + test::SourcePath("models/double_pendulum.xml") + " /dev/null"),
+                "/dev/null is a device; expected a regular file to write (it is not replaced)");
+  ExpectRefused(in_cwd("adapt " + test::SourcePath("models/double_pendulum.xml") + " " + fifo.path()),
+                "is a FIFO (named pipe); expected a regular file to write");
+  EXPECT_EQ(CountEntries(cwd), 0u);
+  EXPECT_EQ(test::ReadText(dir / "a_file"), "keep\n");
+  EXPECT_TRUE(fs::is_symlink(dir / "dangling"));
+  struct stat null_device {};
+  ASSERT_EQ(::stat("/dev/null", &null_device), 0);
+  EXPECT_TRUE(S_ISCHR(null_device.st_mode));
+}
+
 TEST(HostileCli, OutOfRangeCountsPrintTheRangeNotAThreeHundredDigitNumber) {
   const std::string scenario = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
   const std::string batch_out = (test::TempDir("hostile_cli_jobs") / "out").string();

@@ -84,6 +84,22 @@ TEST_F(RenderPngTest, UnwritableFolderIsAClearError) {
                                           "output folder");
 }
 
+// The atomic write's rename would replace any non-folder under the final name: a FIFO or a
+// device there is refused and stays what it was (as root, a rename onto /dev/null succeeds).
+TEST_F(RenderPngTest, AtomicWriteNeverReplacesAFifoOrADevice) {
+  const ScopedFolder scoped("atomic_special");
+  CheckWritableFolder(scoped.Path());
+  const std::string fifo = scoped.Path() + "/fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectThrowMatching<RunError>([&] { WriteFileAtomic(fifo, "x"); }, "cannot write .*fifo: a device, FIFO or socket");
+  struct stat after {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &after), 0);
+  EXPECT_TRUE(S_ISFIFO(after.st_mode));
+  ExpectThrowMatching<RunError>([&] { WriteFileAtomic("/dev/null", "x"); }, "cannot write /dev/null");
+  ASSERT_EQ(::stat("/dev/null", &after), 0);
+  EXPECT_TRUE(S_ISCHR(after.st_mode));
+}
+
 TEST_F(RenderPngTest, QueueWritesEveryFrameAndReportsErrors) {
   const ScopedFolder scoped("queue");
   const std::string& folder = scoped.Path();

@@ -1,6 +1,7 @@
 #include "record/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -46,6 +47,14 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::error_code ec;
+  // the rename below replaces whatever has the final name: a device, FIFO or socket there is
+  // refused, never replaced (as root a rename onto /dev/null would succeed); a symlink is
+  // replaced itself, never its target, and a folder makes the rename fail
+  struct stat existing {};
+  if (::lstat(path.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode) && !S_ISLNK(existing.st_mode) &&
+      !S_ISDIR(existing.st_mode)) {
+    throw RunError("cannot write " + path + ": a device, FIFO or socket has that name; it is not replaced");
+  }
   if (target.has_parent_path()) {
     // the folders made here are entries in their parents: flushed too, top down
     std::vector<fs::path> made;
