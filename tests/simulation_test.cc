@@ -147,6 +147,25 @@ TEST(Simulation, DivergenceIsReported) {
   EXPECT_LT(r.stop_time, s.duration);
 }
 
+// MuJoCo's own checks reset the state to qpos0 at rest when a value is bad, and only count a
+// warning: each kind of reset is a divergence, even though the state is finite afterwards.
+TEST(Simulation, AnyStateResetByMujocoIsADivergence) {
+  const ModelPtr m = LoadModel(test::SourcePath("models/double_pendulum.xml"));
+  for (const int warning : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
+    DataPtr d = MakeData(m.get());
+    mj_forward(m.get(), d.get());
+    EXPECT_EQ(DivergenceReason(m.get(), d.get()), "");
+    d->warning[warning].number = 1;
+    EXPECT_NE(DivergenceReason(m.get(), d.get()).find("state was reset"), std::string::npos) << warning;
+  }
+  // as MuJoCo meets it: a velocity above mjMAXVAL is reset at the first step
+  DataPtr d = MakeData(m.get());
+  d->qvel[0] = 1e11;
+  mj_step(m.get(), d.get());
+  EXPECT_EQ(d->qvel[0], 0);
+  EXPECT_NE(DivergenceReason(m.get(), d.get()).find("qvel"), std::string::npos);
+}
+
 // RK4 at ωh ≈ 3.6 (k = 5000, h = 10 ms; RK4 is stable up to 2.83): the fast mode's energy grows
 // ~20× per step. The energy check stops the run while every recorded value is still finite;
 // with the check off the same run goes on until the state is no longer finite.

@@ -36,7 +36,8 @@ class CoreKeys {
     if (doc["timestep"]) s.timestep = r_.PositiveNumber(doc["timestep"], Path("timestep"));
     if (s.timestep > s.duration) r_.Fail(doc["timestep"], Path("timestep"), "timestep is longer than the duration");
     if (s.duration / s.timestep > kMaxSteps) {
-      r_.Fail(doc["timestep"] ? doc["timestep"] : doc, Path("timestep"),
+      const char* key = doc["timestep"] ? "timestep" : "duration";  // the key given: the other is a default
+      r_.Fail(doc[key] ? doc[key] : doc, Path(key),
               "duration / timestep exceeds " + std::to_string(static_cast<long>(kMaxSteps)) + " steps");
     }
     if (doc["integrator"]) s.integrator = r_.Enum(doc["integrator"], Path("integrator"), kIntegratorNames);
@@ -74,6 +75,22 @@ class CoreKeys {
     r_.RejectUnknownKeys(node, Path("initial"), {"q", "qd"});
     if (node["q"]) s.initial.q = r_.JointValues(node["q"], Path("initial.q"), names, s.initial.q);
     if (node["qd"]) s.initial.qd = r_.JointValues(node["qd"], Path("initial.qd"), names, s.initial.qd);
+    for (const char* key : {"q", "qd"}) {
+      if (node[key]) RequireBelowMujocoLimit(node[key], Path(std::string("initial.") + key));
+    }
+  }
+
+  // MuJoCo resets the whole state to qpos0 at rest when |qpos| or |qvel| exceeds mjMAXVAL
+  // (1e10): a run from such a state would go on, finite and meaningless
+  void RequireBelowMujocoLimit(const YAML::Node& values, const std::string& path) const {
+    for (const auto& item : values) {
+      const YAML::Node value = values.IsMap() ? item.second : item;
+      const std::string at = values.IsMap() ? path + "." + r_.String(item.first, path) : path;
+      const double v = r_.Number(value, at);
+      if (!(std::abs(v) <= mjMAXVAL)) {
+        r_.Fail(value, at, "|value| above 1e10 (MuJoCo's mjMAXVAL): MuJoCo would reset the state to rest");
+      }
+    }
   }
 
   void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) const {

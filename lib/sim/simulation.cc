@@ -56,7 +56,12 @@ std::string DivergenceReason(const mjModel* m, const mjData* d) {
   for (int i = 0; i < m->nv; ++i) {
     if (!std::isfinite(d->qvel[i])) return "non-finite joint velocity";
   }
+  // MuJoCo resets the state when it finds a bad value (mj_checkPos/Vel/Acc): the run goes on
+  // from qpos0 at rest, finite and wrong, so each of these warnings is a divergence
+  if (d->warning[mjWARN_BADQPOS].number > 0) return "MuJoCo: NaN, Inf or huge value in qpos (state was reset)";
+  if (d->warning[mjWARN_BADQVEL].number > 0) return "MuJoCo: NaN, Inf or huge value in qvel (state was reset)";
   if (d->warning[mjWARN_BADQACC].number > 0) return "MuJoCo: NaN, Inf or huge value in qacc (state was reset)";
+  if (d->warning[mjWARN_BADCTRL].number > 0) return "MuJoCo: NaN, Inf or huge value in ctrl (state was reset)";
   return "";
 }
 
