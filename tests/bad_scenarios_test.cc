@@ -27,6 +27,7 @@ const std::map<std::string, std::string> kExpected = {
     {"duration_too_many_steps", R"(:4:11: duration: duration / timestep exceeds 200000000 steps)"},
     {"initial_qd_above_mujoco_limit", R"(:6:8: initial\.qd: \|value\| above 1e10 \(MuJoCo's mjMAXVAL\): MuJoCo would reset the state to rest)"},
     {"initial_q_above_mujoco_limit_map", R"(:5:15: initial\.q\.joint2: \|value\| above 1e10)"},
+    {"ocp_T_too_many_replay_steps", R"(:5:22: optimal_control\.T: T / timestep exceeds 200000000 replay steps)"},
     {"damping_empty", R"(:3:10: damping: expected one value or one per joint \(2: joint1, joint2\), got 0)"},
     {"damping_negative", R"(:3:10: damping: expected damping >= 0)"},
     {"damping_wrong_count", R"(:3:10: damping: expected one value or one per joint \(2: joint1, joint2\), got 3)"},

@@ -117,6 +117,10 @@ class SectionParser {
       msg << "T = " << spec.T << " s must be a whole number of timesteps (" << s.timestep << " s) for the replay";
       r_.Fail(node["T"] ? node["T"] : node, Path("T"), msg.str());
     }
+    if (steps > kMaxRunSteps) {
+      r_.Fail(node["T"] ? node["T"] : node, Path("T"),
+              "T / timestep exceeds " + std::to_string(static_cast<long>(kMaxRunSteps)) + " replay steps");
+    }
     if (s.metrics.skip >= spec.T) r_.Fail(node["T"] ? node["T"] : node, Path("T"), "metrics.skip must be shorter than T");
   }
 

@@ -29,6 +29,10 @@ enum class ModelActuators { kOff, kKeep };
 inline constexpr EnumName<ModelActuators> kModelActuatorsNames[] = {
     {ModelActuators::kOff, "off"}, {ModelActuators::kKeep, "keep"}};
 
+// The most steps one run may take (duration or T over timestep): a few minutes of stepping;
+// beyond that a timestep or a duration is a typo, and the recording would not fit in memory.
+inline constexpr double kMaxRunSteps = 2e8;
+
 struct InitialState {
   std::vector<double> q;   // rad, one per model joint, model order (default: model's qpos0)
   std::vector<double> qd;  // rad/s, one per model joint (default: 0)

@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxSteps = 2e8;  // ~ a few minutes of stepping: beyond that a timestep is a typo
 
 class CoreKeys {
  public:
@@ -35,10 +34,10 @@ class CoreKeys {
     if (doc["duration"]) s.duration = r_.PositiveNumber(doc["duration"], Path("duration"));
     if (doc["timestep"]) s.timestep = r_.PositiveNumber(doc["timestep"], Path("timestep"));
     if (s.timestep > s.duration) r_.Fail(doc["timestep"], Path("timestep"), "timestep is longer than the duration");
-    if (s.duration / s.timestep > kMaxSteps) {
+    if (s.duration / s.timestep > kMaxRunSteps) {
       const char* key = doc["timestep"] ? "timestep" : "duration";  // the key given: the other is a default
       r_.Fail(doc[key] ? doc[key] : doc, Path(key),
-              "duration / timestep exceeds " + std::to_string(static_cast<long>(kMaxSteps)) + " steps");
+              "duration / timestep exceeds " + std::to_string(static_cast<long>(kMaxRunSteps)) + " steps");
     }
     if (doc["integrator"]) s.integrator = r_.Enum(doc["integrator"], Path("integrator"), kIntegratorNames);
     if (doc["gravity"]) s.gravity = r_.Bool(doc["gravity"], Path("gravity"));
