@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "output/metric_order.h"
 #include "output/outcome_json.h"
 #include "output/provenance.h"
 #include "output/sweep_table.h"
@@ -14,18 +15,6 @@
 
 namespace xstiff {
 namespace {
-
-// Metric names in the order of the first variant's map, then any others.
-std::vector<std::string> MetricOrder(const std::vector<VariantOutcome>& outcomes) {
-  std::vector<std::string> order;
-  std::set<std::string> seen;
-  for (const VariantOutcome& o : outcomes) {
-    for (const auto& item : o.metrics) {
-      if (seen.insert(item.first).second) order.push_back(item.first);
-    }
-  }
-  return order;
-}
 
 std::string Cell(const VariantOutcome& o, const std::string& metric) {
   auto it = o.metrics.find(metric);
@@ -106,7 +95,9 @@ void WriteComparison(const ScenarioFolder& folder, const ScenarioFile& file,
   md << "\n| status |";
   for (const VariantOutcome& o : outcomes) md << " " << (HasReason(o.run) ? std::string(RunStatusText(o.run)) + ": " + o.run.reason : "ok") << " |";
   md << "\n";
-  for (const std::string& metric : MetricOrder(outcomes)) {
+  std::vector<const VariantOutcome*> listed;
+  for (const VariantOutcome& o : outcomes) listed.push_back(&o);
+  for (const std::string& metric : MetricDisplayOrder(listed)) {
     md << "| " << metric << " |";
     for (const VariantOutcome& o : outcomes) md << " " << Cell(o, metric) << " |";
     md << "\n";

@@ -11,6 +11,7 @@
 
 #include "record/atomic_file.h"
 #include "report/claims.h"
+#include "output/metric_order.h"
 #include "output/provenance.h"
 #include "output/sweep_table.h"
 
@@ -79,11 +80,7 @@ std::vector<const VariantOutcome*> Columns(const Section& s) {
 
 std::vector<std::string> Rows(const Section& s, const std::vector<const VariantOutcome*>& columns) {
   if (!s.file->report.metrics.empty()) return s.file->report.metrics;
-  std::set<std::string> names;
-  for (const VariantOutcome* o : columns) {
-    for (const auto& item : o->metrics) names.insert(item.first);
-  }
-  return {names.begin(), names.end()};
+  return MetricDisplayOrder(columns);
 }
 
 std::string Cell(const VariantOutcome& o, const std::string& metric) {
