@@ -59,8 +59,11 @@ RenderSettings SettingsOf(const RenderSpec& spec) {
   return settings;
 }
 
-ViewOptions ViewOf(const RenderSpec& spec, const std::string& label) {
+// The view of a run: its camera and the phase panels of the joints that take part.
+ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s) {
+  const std::string& label = s.variant;
   ViewOptions options;
+  options.phase_joints = s.joints;
   if (!spec.camera.empty()) {
     options.camera = ModelCamera{spec.camera};
   } else if (spec.free_camera) {
@@ -88,13 +91,20 @@ void AddPlots(std::vector<TimeSeriesPlot>& plots, const std::string& quantity, c
   }
 }
 
-// Joint velocities, energies and, for a throw, the controls u = θ̇ (Fig. 8, 10, 12).
-std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec) {
+// Joint velocities (of the joints that take part), energies and, for a throw, the controls
+// u = θ̇ (Fig. 8, 10, 12).
+std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec, const std::vector<std::string>& joints) {
   bool slide = false;
   for (int j = 0; j < m->njnt; ++j) slide = slide || m->jnt_type[j] == mjJNT_SLIDE;
   const std::string rate = slide ? "rad/s or m/s" : "rad/s";
   std::vector<TimeSeriesPlot> plots;
-  AddPlots(plots, "joint velocity qd", rate, CurvesWithPrefix(rec, "qd:"));
+  std::vector<std::string> qd_columns, qd_labels;
+  for (const std::string& j : joints) {
+    qd_columns.push_back("qd:" + j);
+    qd_labels.push_back(j);
+  }
+  AddPlots(plots, "joint velocity qd", rate,
+           joints.empty() ? CurvesWithPrefix(rec, "qd:") : CurvesOf(rec, qd_columns, qd_labels));
   AddPlots(plots, "energy E", "J",
            CurvesOf(rec, {"E:kin", "E:spring", "E:gravity", "E:total"}, {"kinetic", "spring", "gravity", "total"}));
   AddPlots(plots, "control u = motor velocity", rate, CurvesWithPrefix(rec, "u:"));
@@ -130,7 +140,7 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
     if (wanted && static_cast<int>(variants.size()) < kPaletteSize) variants.push_back({k->variant, &k->phase});
   }
   if (variants.empty()) return;
-  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m.get(), variants));
+  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m.get(), variants, file.variants.front().joints));
 }
 
 void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
@@ -144,8 +154,8 @@ void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, 
   XSTIFF_CHECK(ls && rs);
   const ModelPtr lm = PrepareModel(*ls), rm = PrepareModel(*rs);
   FrameRenderer renderer(lm.get(), SettingsOf(spec));
-  RenderView lv(lm.get(), left.full, ViewOf(spec, left.variant));
-  RenderView rv(rm.get(), right.full, ViewOf(spec, right.variant));
+  RenderView lv(lm.get(), left.full, ViewOf(spec, *ls));
+  RenderView rv(rm.get(), right.full, ViewOf(spec, *rs));
   WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
                 [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
 }
@@ -185,13 +195,13 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
   // still figures, always: what the reproduction report shows
   FigureRenderer& figures = ThreadFigures();
   const std::vector<NamedTrajectory> self = {{s.variant, &traj}};
-  WriteFigure(folder.PhasePortrait(), figures.PhasePortrait(m, self));
+  WriteFigure(folder.PhasePortrait(), figures.PhasePortrait(m, self, s.joints));
   WriteFigure(folder.EePath(), figures.SitePathFigure(m, self, spec.trace_site));
-  WriteFigure(folder.TimeseriesFigure(), figures.TimeSeries(RunPlots(m, outcome.run.recording)));
+  WriteFigure(folder.TimeseriesFigure(), figures.TimeSeries(RunPlots(m, outcome.run.recording, s.joints)));
 
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
-    RenderView view(m, traj, ViewOf(spec, s.variant));
+    RenderView view(m, traj, ViewOf(spec, s));
     WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
                   [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
   }

@@ -32,8 +32,11 @@ VariantOutcome RunVariant(const Scenario& s) {
   o.run = RunScenario(s);
   o.model_settings = ModelSettingsLeftOn(s, PrepareModel(s).get());
   MetricInputs in;
-  for (const std::string& column : o.run.recording.columns()) {
-    if (column.rfind("q:", 0) == 0) in.joints.push_back(column.substr(2));
+  in.joints = s.joints;  // the joints that take part, else every recorded joint
+  if (in.joints.empty()) {
+    for (const std::string& column : o.run.recording.columns()) {
+      if (column.rfind("q:", 0) == 0) in.joints.push_back(column.substr(2));
+    }
   }
   in.omega_nominal = s.metrics.omega_nominal;
   in.skip = s.metrics.skip;

@@ -91,6 +91,12 @@ struct Scenario {
   bool damping_model = false;  // `damping: model`: keep the model's own damping and frictionloss
   ModelActuators model_actuators = ModelActuators::kOff;  // the model's actuators: off (no force) or keep
 
+  // The joints that take part (`joints:`): the metrics, phase panels, plots and comparisons use
+  // only these, and the stiffness law acts on them unless stiffness.joints says otherwise (a
+  // throw's law acts on every joint: Eq. 12). Resolved at load: `joints:`, else the law's
+  // joints, else empty = every hinge and slide joint of the model.
+  std::vector<std::string> joints;
+
   InitialState initial;
   StiffnessSpec stiffness;
   RecordSpec record;

@@ -45,6 +45,8 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   if (s.model_actuators != ModelActuators::kOff) {
     out << YAML::Key << "model_actuators" << YAML::Value << NameOf(kModelActuatorsNames, s.model_actuators);
   }
+  // written only when a subset takes part: the scenarios that use every joint stay as they were
+  if (!s.joints.empty()) out << YAML::Key << "joints" << YAML::Value << YAML::Flow << s.joints;
 
   out << YAML::Key << "initial" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "q" << YAML::Value;

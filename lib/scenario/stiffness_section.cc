@@ -107,9 +107,18 @@ class ParamWriter : public ParamVisitor {
 }  // namespace
 
 void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
-                    const std::vector<std::string>& names, bool resolved, Scenario& s) {
+                    const std::vector<std::string>& names, bool resolved,
+                    const std::vector<std::string>& default_joints, Scenario& s) {
   auto path = [&](const std::string& key) { return (key.empty() ? "stiffness" : "stiffness." + key) + label; };
   StiffnessSpec& spec = s.stiffness;
+  // `joints:` chose a subset: the law acts on it, and a stiffness.joints may only repeat it
+  const bool subset = default_joints != names;
+  auto check_same = [&](const YAML::Node& at, const std::vector<std::string>& law_joints) {
+    if (subset && !law_joints.empty() && law_joints != default_joints) {
+      r.Fail(at, path("joints"), "the law's joints (" + Join(law_joints, ", ") + ") differ from the scenario's joints (" +
+                                     Join(default_joints, ", ") + "); give the joints once, in `joints:`");
+    }
+  };
   if (!node) {
     // the model's <custom> xstiff_* fields are the default (model_custom_stiffness.h)
     const auto from_model = r.Located(YAML::Node(), path(""), [&] { return StiffnessFromModel(m); });
@@ -117,6 +126,8 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
       r.Fail(YAML::Node(), path(""), "missing required key (use law: none for no spring), and the model has no <custom> xstiff_law");
     }
     spec = *from_model;
+    check_same(YAML::Node(), spec.joints);
+    if (subset) spec.joints = default_joints;
     const BuiltStiffness built = r.Located(YAML::Node(), path("") + " from the model's <custom> fields",
                                            [&] { return BuildStiffness(m, spec, s.initial.q, s.initial.qd); });
     if (s.metrics.omega_nominal == 0) s.metrics.omega_nominal = built.omega_nominal;
@@ -132,7 +143,8 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
   r.RejectUnknownKeys(node, path(""), allowed);
 
   // the joints the law acts on (empty = all), which per-joint values are counted against
-  std::vector<std::string> law_joints = names;
+  std::vector<std::string> law_joints = default_joints;
+  if (subset) spec.joints = default_joints;
   if (node["joints"]) {
     // `joints: []` (all joints) only as a resolved scenario's default written out
     const bool written_default = resolved && node["joints"].IsSequence() && node["joints"].size() == 0;
@@ -143,6 +155,7 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
                "unknown joint '" + spec.joints[i] + "'; expected one of: " + Join(names, ", "));
       }
     }
+    check_same(node["joints"], spec.joints);
     if (!spec.joints.empty()) law_joints = spec.joints;
   }
   if (node["q_ref"]) {

@@ -92,6 +92,18 @@ class CoreKeys {
     }
   }
 
+  // `joints:` (scenario.h): distinct joints of the model; `joints: []` only as a resolved
+  // scenario's default written out (every joint)
+  void ParseJoints(const YAML::Node& node, const std::vector<std::string>& names, bool resolved, Scenario& s) const {
+    if (!node || (resolved && node.IsSequence() && node.size() == 0)) return;
+    s.joints = r_.DistinctNames(node, Path("joints"));
+    for (size_t i = 0; i < s.joints.size(); ++i) {
+      if (std::find(names.begin(), names.end(), s.joints[i]) == names.end()) {
+        r_.Fail(node[i], Path("joints"), "unknown joint '" + s.joints[i] + "'; expected one of: " + Join(names, ", "));
+      }
+    }
+  }
+
   void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) const {
     if (node) {
       r_.RejectUnknownKeys(node, Path("record"), {"rate", "site"});
@@ -127,7 +139,7 @@ class CoreKeys {
 const std::vector<std::string>& VariantKeys() {
   static const std::vector<std::string> keys = {
       "description", "model",        "duration", "timestep", "integrator",      "gravity", "cancel_bias",
-      "damping",     "model_actuators", "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
+      "damping",     "model_actuators", "joints", "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
       "robot",       "virtual",      "interactions", "render", "divergence"};
   return keys;
 }
@@ -153,7 +165,10 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
 
   core.ParseInitial(doc["initial"], m.get(), names, s);
   core.ParseRecord(doc["record"], m.get(), s);
-  ParseStiffness(r, doc["stiffness"], label, m.get(), names, c.resolved, s);
+  core.ParseJoints(doc["joints"], names, c.resolved, s);
+  // the joints that take part are the law's too, unless it is a throw's (Eq. 12: every joint)
+  const bool law_on_joints = !s.joints.empty() && !doc["optimal_control"];
+  ParseStiffness(r, doc["stiffness"], label, m.get(), names, c.resolved, law_on_joints ? s.joints : names, s);
   if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
   // the run kind: at most one section naming it
   if (doc["optimal_control"] && doc["virtual"]) {
@@ -163,6 +178,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   }
   if (doc["optimal_control"]) ParseOptimalControl(r, doc["optimal_control"], label, m.get(), names, s);
   ParseVirtualCoupling(r, doc, label, m.get(), names, s);  // robot:, virtual:, interactions:
+  if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
   if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);
