@@ -74,7 +74,7 @@ xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 xstiff_layer(analysis xstiff_common)
 xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
 # layer 4
-xstiff_layer(sim xstiff_scenario xstiff_record)
+xstiff_layer(sim xstiff_scenario xstiff_analysis xstiff_record)
 xstiff_layer(robot xstiff_scenario)
 xstiff_layer(interaction xstiff_scenario)
 # layer 5

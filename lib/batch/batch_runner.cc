@@ -94,7 +94,11 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
         }
         o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
       }
-      row = RowFor(o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      // a child's outcome is read back from its files, which hold no wall time: the parent's
+      // measure of the child (start to read-back) is the run's, else the table says "(0.00 s)"
+      if (in_child(s)) o.wall_seconds = seconds;
+      row = RowFor(o, seconds);
       outcomes[i] = std::move(o);
     } catch (const std::exception& e) {
       row.status = RunStatus::kError;

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -111,11 +112,16 @@ void WriteComparison(const ScenarioFolder& folder, const ScenarioFile& file,
 std::string ComparisonTable(const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
   std::ostringstream out;
   out << file.name << "\n";
+  // the longest variant name and two spaces: "uncoupled_coriolis  PASS", never "...coriolisPASS"
+  size_t width = 16;
+  for (const VariantOutcome& o : outcomes) width = std::max(width, o.scenario.variant.size());
   for (const VariantOutcome& o : outcomes) {
-    out << "  " << std::left << std::setw(18) << o.scenario.variant << (o.passed() ? "PASS" : "FAIL");
+    out << "  " << std::left << std::setw(static_cast<int>(width + 2)) << o.scenario.variant
+        << (o.passed() ? "PASS" : "FAIL");
     if (o.run.solver_failed) out << "  solver failed: " << o.run.reason;
     else if (o.run.diverged) out << "  diverged at t = " << o.run.stop_time << " s: " << o.run.reason;
     out << "  (" << std::fixed << std::setprecision(2) << o.wall_seconds << " s)\n" << std::defaultfloat;
+    for (const std::string& w : o.run.warnings) out << "      warning: " << w << "\n";
     for (const ExpectationResult& c : o.checks) {
       out << "      " << (c.pass ? "ok   " : "FAIL ") << DescribeBound(c.expectation) << "   value "
           << (c.has_value ? FormatDouble(c.value) : std::string("missing")) << "\n";

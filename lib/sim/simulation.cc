@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "sim/timestep_advice.h"
 #include "stiffness/bias_cancellation.h"
 #include "stiffness/stiffness_builder.h"
 #include "scenario/scenario_model.h"
@@ -21,6 +22,8 @@ Simulation::Simulation(const Scenario& s) : m_(PrepareModel(s)) {
 
   BuiltStiffness built = BuildStiffness(m_.get(), s.stiffness, s.initial.q, s.initial.qd);
   warnings_ = built.warnings;
+  const std::string advice = TimestepAdvice(HighestModeFrequency(built), m_->opt.timestep, s.duration, s.integrator);
+  if (!advice.empty()) warnings_.push_back(advice);
   forces_ = std::make_unique<PassiveForceSet>(m_.get(), d_.get());
   auto spring = MakeSpringForce(m_.get(), std::move(built));
   spring_ = spring.get();
