@@ -15,4 +15,7 @@ mkdir -p docs/reproduction
   while read -r png; do cp --parents "$png" "$OLDPWD/docs/reproduction/"; done)
 # image links are relative to the batch folder; in docs/ they live under reproduction/
 sed -E 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' "$out/report.md" > docs/reproduction.md
+# the fair-comparison tables span two scenario files: kept by hand in docs/fair_comparisons.md
+printf '\n' >> docs/reproduction.md
+cat docs/fair_comparisons.md >> docs/reproduction.md
 echo "docs/reproduction.md updated"
