@@ -283,7 +283,8 @@ std::vector<GeneratedCase> GeneratedCases() {
       {"duration", "1"},       {"timestep", "0.001"},        {"integrator", "RK4"},  {"gravity", "true"},
       {"cancel_bias", "false"}, {"damping", "0"},            {"initial", "{}"},      {"record", "{}"},
       {"metrics", "{}"},       {"expect", "{}"},             {"render", "{}"},       {"divergence", "{}"},
-      {"report", "{}"},        {"variants", "{a: {}}"},      {"sweep", "{duration: [1]}"}};
+      {"report", "{}"},        {"variants", "{a: {}}"},      {"sweep", "{duration: [1]}"},
+      {"joints", "[joint1]"},  {"model_actuators", "off"}};
   for (const auto& [key, value] : keys) {
     std::string text;
     if (key != "model") text += "model: " + model + "\n";
