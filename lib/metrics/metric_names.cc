@@ -32,7 +32,8 @@ std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::strin
                                     "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",
                                     "ellipse_repeatability", "distal_share_before", "distal_share_after",
                                     "track_err_rms", "track_err_max", "track_err_rel", "limit_violations",
-                                    "torque_saturations", "aborted", "free_from"};
+                                    "torque_saturations", "aborted", "free_from", "release_angle_to_draw",
+                                    "release_angle_to_displacement", "release_angle_to_force", "draw_displacement"};
   for (const std::string& j : active) names.push_back("closure:" + j);
   return names;
 }

@@ -186,6 +186,14 @@ RunResult RunVirtualCoupling(const Scenario& s) {
       facts.hold_end = interactions[i]->ended();
     }
     if (const GuideSpec* g = std::get_if<GuideSpec>(&vc.interactions[i]); g && g->path == GuidePath::kEllipse) facts.ellipse = true;
+    // the first line guide that let go: the slingshot's draw, hold and release
+    if (const GuideSpec* g = std::get_if<GuideSpec>(&vc.interactions[i]);
+        g && g->path == GuidePath::kLine && !facts.draw_direction && !std::isnan(interactions[i]->ended())) {
+      facts.draw_direction = Eigen::Vector3d(g->offset.data()).normalized();
+      facts.draw_begin = interactions[i]->began();
+      facts.hold_begin_line = facts.draw_begin + g->draw;
+      facts.draw_release = interactions[i]->ended();
+    }
   }
   facts.torque_saturations = robot.torque_saturations();
   if (!result.diverged) result.extra_metrics = VirtualCouplingMetrics(result.recording, facts);

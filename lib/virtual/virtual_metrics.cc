@@ -1,6 +1,8 @@
 #include "virtual/virtual_metrics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "metrics/directedness.h"
 #include "metrics/ellipse_fit.h"
@@ -9,6 +11,42 @@
 
 namespace xstiff {
 namespace {
+
+// deg between a and b; NaN if either is zero
+double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double n = a.norm() * b.norm();
+  if (!(n > 0)) return std::numeric_limits<double>::quiet_NaN();
+  return std::acos(std::clamp(a.dot(b) / n, -1.0, 1.0)) * 180 / M_PI;
+}
+
+// the recorded end-effector position at the first sample at or after t
+Eigen::Vector3d EeAt(const Recording& rec, const Eigen::VectorXd& time, double t) {
+  Eigen::Index k = 0;
+  while (k + 1 < time.size() && time[k] < t - 1e-12) ++k;
+  return Eigen::Vector3d(rec.at(k, rec.Find("ee:x")), rec.at(k, rec.Find("ee:y")), rec.at(k, rec.Find("ee:z")));
+}
+
+// The slingshot of §3.1: where the end effector goes in the first quarter period after the
+// release, against the draw direction, the displacement drawn and the hand's force (header).
+void AddSlingshotMetrics(const Recording& rec, const VirtualRunFacts& f, double period,
+                         std::map<std::string, double>& out) {
+  const Eigen::VectorXd time = rec.Column("time");
+  if (time.size() == 0 || f.draw_release + period / 4 > time[time.size() - 1]) return;  // ends too soon
+  const Eigen::Vector3d drawn = EeAt(rec, time, f.draw_release) - EeAt(rec, time, f.draw_begin);
+  const Eigen::Vector3d back = EeAt(rec, time, f.draw_release + period / 4) - EeAt(rec, time, f.draw_release);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  long samples = 0;
+  for (Eigen::Index k = 0; k < time.size(); ++k) {
+    if (time[k] < f.hold_begin_line || time[k] > f.draw_release) continue;
+    force += Eigen::Vector3d(rec.at(k, rec.Find("f_ext:x")), rec.at(k, rec.Find("f_ext:y")), rec.at(k, rec.Find("f_ext:z")));
+    ++samples;
+  }
+  out["release_angle_to_draw"] = AngleDeg(back, -*f.draw_direction);
+  out["release_angle_to_displacement"] = AngleDeg(back, -drawn);
+  if (samples > 0) out["release_angle_to_force"] = AngleDeg(back, -force / static_cast<double>(samples));
+  out["draw_displacement"] = drawn.norm();
+}
+
 
 // Rows [first, last) of the samples with t0 ≤ t < t1.
 std::pair<Eigen::Index, Eigen::Index> Window(const Eigen::VectorXd& time, double t0, double t1) {
@@ -93,6 +131,8 @@ std::map<std::string, double> VirtualCouplingMetrics(const Recording& rec, const
     }
     if (f.ellipse) out["ellipse_residual"] = FitPlanarEllipse(ee).residual;
   }
+
+  if (f.draw_direction && period > 0) AddSlingshotMetrics(rec, f, period, out);
 
   if (f.hold_begin && f.hold_end && period > 0) {
     const auto [b0, b1] = Window(time, *f.hold_begin - period, *f.hold_begin);

@@ -11,6 +11,12 @@
 //   distal_share_before|after  ⟨E_distal⟩/⟨Σ_i E_i⟩, E_i = ½M_ii q̇_i² + ½K_ii (q_i − q̂0_i)²,
 //                     before = the period P before the hold, after = from the hold's end
 //   track_err_rms|max|rel  q̇ − q̇_des over the active joints and the whole run
+//   slingshot (a line guide: draw back, hold, let go; paper §3.1), with b = x(t_r + P/4) − x(t_r)
+//   the first quarter period of free motion after the release t_r:
+//     release_angle_to_draw          deg between b and −(the guide's offset direction)
+//     release_angle_to_displacement  deg between b and −(x(t_r) − x(t_draw)), what the hand moved
+//     release_angle_to_force         deg between b and −f̄, f̄ the hand's mean force over the hold
+//     draw_displacement              |x(t_r) − x(t_draw)|, m
 //   limit_violations, torque_saturations, aborted
 #pragma once
 
@@ -33,6 +39,10 @@ struct VirtualRunFacts {
   std::optional<Eigen::Vector3d> push_direction, mobility_direction;
   std::optional<double> hold_begin, hold_end;  // s
   bool ellipse = false;                     // a guided ellipse happened
+  // a line guide (the slingshot): its offset direction, when it began, when its hold began
+  // (the draw ended) and when it let go
+  std::optional<Eigen::Vector3d> draw_direction;
+  double draw_begin = 0, hold_begin_line = 0, draw_release = 0;
   long limit_violations = 0;
   long torque_saturations = 0;
   bool aborted = false;
