@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "record/atomic_file.h"
+#include "report/claim_points.h"
 #include "report/claims.h"
 #include "output/metric_order.h"
 #include "output/provenance.h"
@@ -24,6 +25,7 @@ struct Section {
   const ScenarioFile* file;
   const std::vector<VariantOutcome>* outcomes;
   std::vector<ClaimResult> claims;
+  std::vector<std::string> claim_points;  // per claim, for a sweep: the grid points it holds at
   Verdict verdict = Verdict::kUnknown;
   int passed = 0, failed = 0;        // expectations
   std::vector<std::string> images;   // relative to the report folder
@@ -43,13 +45,16 @@ std::string Number(double x) {
 }
 
 Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
-  Section s{&file, &outcomes, {}, Verdict::kUnknown, 0, 0, {}};
+  Section s{&file, &outcomes, {}, {}, Verdict::kUnknown, 0, 0, {}};
   MetricsByVariant metrics;
   for (const VariantOutcome& o : outcomes) {
     metrics[o.scenario.variant] = o.metrics;
     for (const ExpectationResult& c : o.checks) (c.pass ? s.passed : s.failed)++;
   }
-  for (const Claim& claim : file.report.claims) s.claims.push_back(EvaluateClaim(claim, metrics));
+  for (const Claim& claim : file.report.claims) {
+    s.claims.push_back(EvaluateClaim(claim, metrics));
+    s.claim_points.push_back(ClaimByPointLine(ClaimByPoint(claim, file, metrics)));
+  }
   s.verdict = OverallVerdict(s.claims);
   const fs::path root = out.ScenarioDir(file.name).dir();
   std::error_code ec;
@@ -154,9 +159,11 @@ std::string Markdown(const std::vector<Section>& sections) {
       md << s.outcomes->front().scenario.description << "\n\n";
     }
     md << "**Verdict: " << VerdictName(s.verdict) << ".**\n\n";
-    for (const ClaimResult& c : s.claims) {
+    for (size_t k = 0; k < s.claims.size(); ++k) {
+      const ClaimResult& c = s.claims[k];
       md << "- *" << c.claim->text << "* — **" << (c.holds ? "holds" : c.known ? "does not hold" : "not judged")
          << "**\n";
+      if (!s.claim_points[k].empty()) md << "  - by grid point: " << s.claim_points[k] << "\n";
       for (const std::string& e : c.evidence) md << "  - " << e << "\n";
     }
     if (!r.note.empty()) md << "\n" << r.note << "\n";
@@ -203,8 +210,10 @@ std::string Html(const std::vector<Section>& sections) {
     h << "<h2 id=\"" << s.file->name << "\">" << Figures(r) << " — " << Escape(r.title.empty() ? s.file->name : r.title)
       << "</h2>\n";
     h << "<p class=\"" << css(s.verdict) << "\"><b>Verdict: " << VerdictName(s.verdict) << ".</b></p><ul>\n";
-    for (const ClaimResult& c : s.claims) {
+    for (size_t k = 0; k < s.claims.size(); ++k) {
+      const ClaimResult& c = s.claims[k];
       h << "<li><i>" << Escape(c.claim->text) << "</i> — <b>" << (c.holds ? "holds" : "does not hold") << "</b><ul>";
+      if (!s.claim_points[k].empty()) h << "<li>by grid point: " << Escape(s.claim_points[k]) << "</li>";
       for (const std::string& e : c.evidence) h << "<li>" << Escape(e) << "</li>";
       h << "</ul></li>\n";
     }
