@@ -6,8 +6,10 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh > /dev/null
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-build/bin/xstiff batch scenarios/ --out "$out" || true   # failures are findings in the report
-build/bin/xstiff report "$out" --scenarios scenarios/
+# scenarios/sensing/: the Panda claims under a noisy torque estimate, swept up to where they
+# break (some runs abort there, as a real robot would: findings, not CI failures)
+build/bin/xstiff batch scenarios/ scenarios/sensing/ --out "$out" || true   # failures are findings in the report
+build/bin/xstiff report "$out" --scenarios scenarios/ scenarios/sensing/
 rm -rf docs/reproduction
 mkdir -p docs/reproduction
 # only the images the report shows (a sweep shows its plots, not every run's figures)
