@@ -59,6 +59,20 @@ TEST_F(SolveThrowTest, DefectsAndBoundsHoldOnTheSolvedTrajectory) {
   EXPECT_LT((result_->trajectory.x.row(0).transpose() - tr.x_init()).norm(), 1e-12);
 }
 
+// The control a replay applies is the piecewise quadratic between the points: it stays within
+// |u| ≤ θ̇_max at every instant (control_shape.h), not only at the nodes and midpoints. Without
+// the shape rows this optimum's interpolant reached 2.48 rad/s (issue 14). The coupled throw is
+// bang-bang with switches, where an unconstrained quadratic overshoots.
+TEST_F(SolveThrowTest, TheInterpolatedControlStaysWithinItsBoundEverywhere) {
+  double peak = 0;
+  for (int k = 0; k <= 100000; ++k) {
+    peak = std::max(peak, ControlAt(result_->trajectory, problem_->T * k / 100000.0).cwiseAbs().maxCoeff());
+  }
+  // Ipopt meets inequalities to its constraint tolerance (1e-8 here, relaxed bounds 1e-8 relative)
+  EXPECT_LE(peak, problem_->theta_dot_max * (1 + 1e-7));
+  EXPECT_GE(peak, problem_->theta_dot_max * (1 - 1e-6));  // bang-bang: it does reach the bound
+}
+
 TEST_F(SolveThrowTest, ReplayEndsNearTheCollocationFinalState) {
   const ElasticJointModel model = MakeElasticJointModel(problem_->model, problem_->K);
   ElasticJointData data = MakeElasticJointData(model);

@@ -3,6 +3,7 @@
 
 #include "common/cancellation.h"
 #include "common/errors.h"
+#include "ocp/control_shape.h"
 
 namespace xstiff {
 
@@ -13,8 +14,8 @@ bool ThrowNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_l
                             IndexStyleEnum& index_style) {
   const HermiteSimpsonLayout& layout = transcription_.layout();
   n = layout.NumVariables();
-  m = layout.NumConstraints();
-  nnz_jac_g = layout.JacobianNonzeros();
+  m = layout.NumConstraints() + ControlShapeRows(layout);  // defects, then the control's shape
+  nnz_jac_g = layout.JacobianNonzeros() + ControlShapeNonzeros(layout);
   nnz_h_lag = layout.HessianNonzeros();
   index_style = C_STYLE;
   return true;
@@ -24,7 +25,14 @@ bool ThrowNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Numbe
                                Number* g_u) {
   XSTIFF_CHECK(n == transcription_.layout().NumVariables());
   transcription_.Bounds(x_l, x_u);
-  for (Index i = 0; i < m; ++i) g_l[i] = g_u[i] = 0;  // defects are equalities
+  const HermiteSimpsonLayout& layout = transcription_.layout();
+  const Index defects = layout.NumConstraints();
+  XSTIFF_CHECK(m == defects + ControlShapeRows(layout));
+  for (Index i = 0; i < defects; ++i) g_l[i] = g_u[i] = 0;  // defects are equalities
+  for (Index i = defects; i < m; ++i) {                     // |u(t)| ≤ θ̇_max between the points
+    g_l[i] = -transcription_.theta_dot_max();
+    g_u[i] = transcription_.theta_dot_max();
+  }
   return true;
 }
 
@@ -47,17 +55,23 @@ bool ThrowNlp::eval_grad_f(Index, const Number* x, bool, Number* grad_f) {
 }
 
 bool ThrowNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
+  const HermiteSimpsonLayout& layout = transcription_.layout();
   transcription_.Constraints(x, g);
+  ControlShapeValues(layout, x, g + layout.NumConstraints());
   return true;
 }
 
 bool ThrowNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, Index* iRow,
                           Index* jCol, Number* values) {
-  XSTIFF_CHECK(nele_jac == transcription_.layout().JacobianNonzeros());
+  const HermiteSimpsonLayout& layout = transcription_.layout();
+  const Index defect_nonzeros = layout.JacobianNonzeros();
+  XSTIFF_CHECK(nele_jac == defect_nonzeros + ControlShapeNonzeros(layout));
   if (values == nullptr) {
     transcription_.JacobianStructure(iRow, jCol);
+    ControlShapeJacobian(layout, layout.NumConstraints(), iRow + defect_nonzeros, jCol + defect_nonzeros, nullptr);
   } else {
     transcription_.JacobianValues(x, values);
+    ControlShapeJacobian(layout, layout.NumConstraints(), nullptr, nullptr, values + defect_nonzeros);
   }
   return true;
 }

@@ -27,6 +27,7 @@ class ThrowTranscription {
   const ElasticJointModel& model() const { return model_; }
   double h() const { return h_; }                      // s, interval length T/N
   const Eigen::VectorXd& x_init() const { return x_init_; }
+  double theta_dot_max() const { return problem_.theta_dot_max; }  // rad/s, |u| bound
 
   void Bounds(double* z_l, double* z_u) const;
 
