@@ -79,13 +79,14 @@ ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics) {
 
 Verdict OverallVerdict(const std::vector<ClaimResult>& results) {
   if (results.empty()) return Verdict::kUnknown;
-  int holding = 0;
+  int holding = 0, somewhere = 0;
   for (const ClaimResult& r : results) {
-    if (!r.known) return Verdict::kUnknown;
+    if (!r.known && !r.holds_somewhere) return Verdict::kUnknown;
     holding += r.holds ? 1 : 0;
+    somewhere += r.holds || r.holds_somewhere ? 1 : 0;
   }
   if (holding == static_cast<int>(results.size())) return Verdict::kReproduced;
-  return holding == 0 ? Verdict::kNotReproduced : Verdict::kPartly;
+  return somewhere == 0 ? Verdict::kNotReproduced : Verdict::kPartly;
 }
 
 }  // namespace xstiff

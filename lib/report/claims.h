@@ -17,6 +17,7 @@ struct ClaimResult {
   const Claim* claim = nullptr;
   bool holds = false;
   bool known = false;             // every metric it needs was computed
+  bool holds_somewhere = false;   // a sweep: it holds at some grid points (claim_points.h)
   std::vector<std::string> evidence;  // one line per check, with the numbers
 };
 
@@ -24,8 +25,8 @@ using MetricsByVariant = std::map<std::string, MetricValues>;
 
 ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics);
 
-// reproduced: every claim holds; not reproduced: none does; partly: some; unknown: no claims
-// or a metric is missing.
+// reproduced: every claim holds; not reproduced: none does, nor at any grid point of a sweep;
+// partly: some (or some only at some grid points); unknown: no claims or a metric is missing.
 Verdict OverallVerdict(const std::vector<ClaimResult>& results);
 
 }  // namespace xstiff

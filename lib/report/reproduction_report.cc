@@ -53,7 +53,9 @@ Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vect
   }
   for (const Claim& claim : file.report.claims) {
     s.claims.push_back(EvaluateClaim(claim, metrics));
-    s.claim_points.push_back(ClaimByPointLine(ClaimByPoint(claim, file, metrics)));
+    const std::vector<ClaimAtPoint> points = ClaimByPoint(claim, file, metrics);
+    for (const ClaimAtPoint& p : points) s.claims.back().holds_somewhere |= p.holds;
+    s.claim_points.push_back(ClaimByPointLine(points));
   }
   s.verdict = OverallVerdict(s.claims);
   const fs::path root = out.ScenarioDir(file.name).dir();
@@ -161,7 +163,7 @@ std::string Markdown(const std::vector<Section>& sections) {
     md << "**Verdict: " << VerdictName(s.verdict) << ".**\n\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
       const ClaimResult& c = s.claims[k];
-      md << "- *" << c.claim->text << "* — **" << (c.holds ? "holds" : c.known ? "does not hold" : "not judged")
+      md << "- *" << c.claim->text << "* — **" << (c.holds ? "holds" : c.holds_somewhere ? "holds at some grid points only" : c.known ? "does not hold" : "not judged")
          << "**\n";
       if (!s.claim_points[k].empty()) md << "  - by grid point: " << s.claim_points[k] << "\n";
       for (const std::string& e : c.evidence) md << "  - " << e << "\n";
@@ -212,7 +214,7 @@ std::string Html(const std::vector<Section>& sections) {
     h << "<p class=\"" << css(s.verdict) << "\"><b>Verdict: " << VerdictName(s.verdict) << ".</b></p><ul>\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
       const ClaimResult& c = s.claims[k];
-      h << "<li><i>" << Escape(c.claim->text) << "</i> — <b>" << (c.holds ? "holds" : "does not hold") << "</b><ul>";
+      h << "<li><i>" << Escape(c.claim->text) << "</i> — <b>" << (c.holds ? "holds" : c.holds_somewhere ? "holds at some grid points only" : "does not hold") << "</b><ul>";
       if (!s.claim_points[k].empty()) h << "<li>by grid point: " << Escape(s.claim_points[k]) << "</li>";
       for (const std::string& e : c.evidence) h << "<li>" << Escape(e) << "</li>";
       h << "</ul></li>\n";
