@@ -166,6 +166,31 @@ TEST(HostileCli, OutputPathsThatCannotBeAFolderOrAFileAreRefusedBeforeAnyRun) {
   EXPECT_TRUE(S_ISCHR(null_device.st_mode));
 }
 
+// Two files of one scenario name (the same `name:`, the same stem in two folders, or one file
+// given twice) would write one output folder: refused before anything runs, naming both.
+TEST(HostileCli, TwoScenarioFilesOfOneNameAreRefusedNamingBoth) {
+  const fs::path dir = test::TempDir("hostile_same_name");
+  fs::create_directories(dir / "other");
+  const std::string body = Scenario(test::SourcePath("models/double_pendulum.xml"));
+  test::WriteText(dir / "a.yaml", "name: same\n" + body);
+  test::WriteText(dir / "b.yaml", "name: same\n" + body);
+  test::WriteText(dir / "p.yaml", body);
+  test::WriteText(dir / "other" / "p.yaml", body);
+  const fs::path out = dir / "out";
+  for (const std::string verb : {"run", "check", "batch"}) {
+    ExpectRefused(test::RunCliBounded(verb + " " + (dir / "a.yaml").string() + " " + (dir / "b.yaml").string() +
+                                      " --out " + out.string()),
+                  (dir / "a.yaml").string() + " and " + (dir / "b.yaml").string() + " both name their scenario 'same'");
+  }
+  ExpectRefused(test::RunCliBounded("batch " + (dir / "p.yaml").string() + " " + (dir / "other" / "p.yaml").string() +
+                                    " --out " + out.string()),
+                "both name their scenario 'p'");
+  ExpectRefused(test::RunCliBounded("run " + (dir / "p.yaml").string() + " " + (dir / "p.yaml").string() + " --out " +
+                                    out.string()),
+                "both name their scenario 'p'");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(HostileCli, OutOfRangeCountsPrintTheRangeNotAThreeHundredDigitNumber) {
   const std::string scenario = test::SourcePath("scenarios/fig02_free_oscillation.yaml");
   const std::string batch_out = (test::TempDir("hostile_cli_jobs") / "out").string();
