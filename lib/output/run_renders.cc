@@ -105,8 +105,18 @@ std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec, con
   }
   AddPlots(plots, "joint velocity qd", rate,
            joints.empty() ? CurvesWithPrefix(rec, "qd:") : CurvesOf(rec, qd_columns, qd_labels));
-  AddPlots(plots, "energy E", "J",
-           CurvesOf(rec, {"E:kin", "E:spring", "E:gravity", "E:total"}, {"kinetic", "spring", "gravity", "total"}));
+  // gravity and total as changes from t = 0: their absolute values (80 J of a Panda's links
+  // above the floor) would squash kinetic and spring energy, the exchange the figure is about
+  std::vector<Curve> energies =
+      CurvesOf(rec, {"E:kin", "E:spring", "E:gravity", "E:total"}, {"kinetic", "spring", "gravity - E_g(0)", "total - E(0)"});
+  for (Curve& c : energies) {
+    if (c.name.find("(0)") == std::string::npos || c.y.empty()) continue;
+    const double start = c.y.front();
+    for (double& y : c.y) y -= start;
+  }
+  AddPlots(plots, "energy E", "J", energies);
+  // a virtual-coupling run: each active joint's energy (Fig. 8: the transfer from q2 to q4)
+  AddPlots(plots, "joint energy E_i = M_ii qd_i^2/2 + K_ii (q_i - q0_i)^2/2", "J", CurvesWithPrefix(rec, "E_joint:"));
   AddPlots(plots, "control u = motor velocity", rate, CurvesWithPrefix(rec, "u:"));
   return plots;
 }

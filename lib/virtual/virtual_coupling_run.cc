@@ -31,6 +31,9 @@ std::vector<std::string> Columns(const std::vector<ScalarJoint>& joints, const s
   for (const ScalarJoint& j : joints) columns.push_back("qd_des:" + j.name);
   for (const ScalarJoint& j : joints) columns.push_back("tau_ext:" + j.name);
   for (const char* c : {"f_ext:x", "f_ext:y", "f_ext:z"}) columns.push_back(c);
+  // each active joint's own energy, ½M_ii q̇_i² + ½K_ii (q_i − q̂0_i)² (virtual_metrics.h,
+  // distal_share): what Fig. 8 shows moving from q2 to q4
+  for (const ScalarJoint& j : active) columns.push_back("E_joint:" + j.name);
   return columns;
 }
 
@@ -158,6 +161,10 @@ RunResult RunVirtualCoupling(const Scenario& s) {
       for (int i = 0; i < nv; ++i) row[c++] = qd_des[i];
       for (int i = 0; i < nv; ++i) row[c++] = tau_meas[i];
       for (int a = 0; a < 3; ++a) row[c++] = human.force[a];
+      for (int i = 0; i < n; ++i) {
+        const double qd = d->qvel[active[i].dof_adr], dq = d->qpos[active[i].qpos_adr] - facts.q_hat0[i];
+        row[c++] = 0.5 * facts.M_diag[i] * qd * qd + 0.5 * facts.K_diag[i] * dq * dq;
+      }
       result.recording.Append(row.data());
     }
     if (facts.aborted || k == steps) break;
