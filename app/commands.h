@@ -1,4 +1,4 @@
-// The xstiff CLI's verbs. Each registers its subcommand and options; main() dispatches.
+// The xstiff CLI's verbs. Each registers its subcommand and options; RunCommandLine dispatches.
 // Exit codes: 0 success, 1 a run failed (diverged, expectation failed, write error), 2 bad input
 // (usage, scenario, model), 128 + N stopped by signal N (130 SIGINT, 143 SIGTERM).
 #pragma once
@@ -13,6 +13,10 @@
 namespace xstiff::cli {
 
 using Command = std::function<int()>;
+
+// Parses argv and runs the verb it names; returns the exit code above (app/command_line.cc).
+// main() installs the process-wide handlers first (MuJoCo's, SIGXFSZ ignored).
+int RunCommandLine(int argc, char** argv);
 
 Command AddRun(CLI::App& app);
 Command AddCheck(CLI::App& app);

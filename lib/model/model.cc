@@ -99,7 +99,8 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
     mjVFS* vfs;
     ~VfsDeleter() { mj_deleteVFS(vfs); }
   } deleter{vfs.get()};
-  for (const auto& [name, same] : by_name) {
+  for (const auto& entry : by_name) {
+    const std::vector<const MjcfFile*>& same = entry.second;  // clang 14: a lambda cannot capture a structured binding
     const bool one_content = std::all_of(same.begin(), same.end(), [&](const MjcfFile* f) { return f->bytes == same[0]->bytes; });
     if (!one_content) {
       for (const MjcfFile* f : same) CheckObjMaterials(*f);
