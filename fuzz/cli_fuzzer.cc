@@ -139,6 +139,16 @@ bool Under(const fs::path& relative, const std::vector<fs::path>& roots) {
   return false;
 }
 
+// A folder on the way to an output folder (`--out a/b` makes a/ too).
+bool AncestorOfRoot(const fs::path& relative, const std::vector<fs::path>& roots) {
+  for (const fs::path& root : roots) {
+    auto r = root.begin(), p = relative.begin();
+    while (r != root.end() && p != relative.end() && *r == *p) ++r, ++p;
+    if (p == relative.end()) return true;
+  }
+  return false;
+}
+
 void CopyFixtures() {
   std::error_code ec;
   fs::remove_all(g.run, ec);
@@ -154,6 +164,7 @@ void CheckWrites(const std::vector<std::string>& args) {
   for (auto it = fs::recursive_directory_iterator(g.run, ec); it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const fs::path relative = it->path().lexically_relative(g.run);
     if (relative == "fifo" || Under(relative, roots)) continue;
+    if (it->is_directory(ec) && !it->is_symlink(ec) && AncestorOfRoot(relative, roots)) continue;
     const std::string key = relative.string();
     const bool fixture_dir = fs::is_directory(g.fixtures / relative, ec) && it->is_directory(ec) && !it->is_symlink(ec);
     if (fixture_dir) continue;
