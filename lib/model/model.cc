@@ -11,6 +11,7 @@
 #include <sstream>
 #include <cstring>
 #include <map>
+#include <mutex>
 
 #include "common/errors.h"
 #include "common/input_file.h"
@@ -137,9 +138,25 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
 ModelPtr LoadModel(const std::string& path) {
   // every file the model brings in is read here, checked and handed to MuJoCo in memory
   const std::vector<MjcfFile> files = ReadMjcfFiles(path);
+  // A compiled model is kept per content: a sweep of 10,000 points loads its model 10,000
+  // times (the loader validates every point), and compiling it each time took minutes
+  // (fuzz/open_findings). The key is every file's path and bytes, read afresh above, so an
+  // edited file compiles again; a copy (mj_copyModel) is handed out, never the kept model.
+  std::string key = path;
+  for (const MjcfFile& f : files) key += '\0' + f.path + '\0' + std::to_string(f.bytes.size()) + '\0' + f.bytes;
+  static std::mutex mutex;
+  static std::map<std::string, ModelPtr> compiled;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto it = compiled.find(key);
+    if (it != compiled.end()) return ModelPtr(mj_copyModel(nullptr, it->second.get()));
+  }
   ModelPtr m = CompileInMemory(path, files);
   RequireFiniteModel(m.get(), path);
   RequireElasticJoints(m.get(), path);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (compiled.size() >= 16) compiled.clear();  // a few models per process; bounded all the same
+  compiled.emplace(key, ModelPtr(mj_copyModel(nullptr, m.get())));
   return m;
 }
 

@@ -224,17 +224,40 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
   }
 
   const std::vector<std::vector<size_t>> grid = SweepGrid(axes);  // one empty point without a sweep
+  auto parse_point = [&](const std::string& name, const YAML::Node& doc, const std::vector<size_t>& point,
+                         std::vector<std::string>* metrics) {
+    Scenario s = defaults;
+    s.base_variant = name;
+    for (size_t a = 0; a < axes.size(); ++a) {
+      s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
+    }
+    s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
+    const size_t origins = r.OriginCount();
+    Scenario parsed = ParseVariant(context, DocumentAt(r, doc, name, axes, point, 0), s, metrics);
+    r.ForgetOriginsSince(origins);  // the point's document is not needed once its run is parsed
+    return parsed;
+  };
+  // A bad value anywhere on an axis fails within the first Σ axis lengths points, not after
+  // thousands of good ones (a 100 x 100 grid with one bad value 68th on the first axis took
+  // 6,700 points, ~20 s, to fail): every value of every axis is tried once first, the others
+  // at their first value. Every point is a grid point, so an error names a real run.
+  if (grid.size() > 1) {
+    for (const auto& [name, doc] : documents) {
+      parse_point(name, doc, std::vector<size_t>(axes.size(), 0), nullptr);  // the grid's first point first
+      for (size_t a = 0; a < axes.size(); ++a) {
+        for (size_t v = 1; v < axes[a].values.size(); ++v) {
+          std::vector<size_t> point(axes.size(), 0);
+          point[a] = v;
+          parse_point(name, doc, point, nullptr);
+        }
+      }
+    }
+  }
   std::vector<std::vector<std::string>> metric_names;  // per run, the metrics it reports
   for (const auto& [name, doc] : documents) {
     for (const std::vector<size_t>& point : grid) {
-      Scenario s = defaults;
-      s.base_variant = name;
-      for (size_t a = 0; a < axes.size(); ++a) {
-        s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
-      }
-      s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
       metric_names.emplace_back();
-      file.variants.push_back(ParseVariant(context, DocumentAt(r, doc, name, axes, point, 0), s, &metric_names.back()));
+      file.variants.push_back(parse_point(name, doc, point, &metric_names.back()));
     }
   }
   if (root["report"]) file.report = ParseReportSection(r, root["report"], file, metric_names);

@@ -29,6 +29,11 @@ class YamlReader {
   // Remembers that `made`, a node the loader built (a variant merged over the base, a sweep
   // value set into a document), stands for `origin` in the file, for Where.
   void NoteOrigin(const YAML::Node& made, const YAML::Node& origin) const;
+  // The origins noted so far, and forgetting those noted since: a sweep point's built
+  // document is dropped once its run is parsed (kept, 10,000 points held 9 GB and every
+  // Where() walked them all).
+  size_t OriginCount() const { return origins_.size(); }
+  void ForgetOriginsSince(size_t count) const { origins_.resize(count); }
   // Runs f; an InputError it throws (from the model or stiffness layers, which know no YAML)
   // comes out located at node and path.
   template <class F>
