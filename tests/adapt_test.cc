@@ -127,15 +127,19 @@ TEST(Adapt, MeshFolderFollowsTheOutputFile) {
 TEST(Adapt, WhatCannotBeMappedIsRefusedWithItsElement) {
   const fs::path dir = test::TempDir("adapt_refuse");
   const std::pair<const char*, const char*> cases[] = {
-      {"<mujoco>\n<worldbody>\n<body gravcomp=\"1\"><joint/><geom size=\"0.1\"/></body>\n</worldbody></mujoco>",
-       R"(:3: <body>: cannot be adapted to MuJoCo 2\.2\.2: gravcomp: gravity compensation)"},
+      {"<mujoco>\n<compiler alignfree=\"true\"/>\n<worldbody/></mujoco>",
+       R"(:2: <compiler>: cannot be adapted to MuJoCo 2\.2\.2: alignfree: changes free-body frames)"},
       {"<mujoco>\n<worldbody>\n<frame pos=\"0 0 1\"><body><joint/><geom size=\"0.1\"/></body></frame>\n</worldbody></mujoco>",
        R"(:3: <frame>: cannot be adapted to MuJoCo 2\.2\.2: <frame> is not in MuJoCo 2\.2\.2)"},
       {"<mujoco>\n<asset><mesh name=\"m\" file=\"m.stl\"/></asset>\n<worldbody>\n<body><joint/><geom type=\"mesh\" mesh=\"m\"/></body>\n"
        "</worldbody></mujoco>",
        R"(:4: <geom mesh="m">: cannot be adapted .*has no <inertial>)"},
+      // a free body moves too: its mesh gives its inertia
+      {"<mujoco>\n<asset><mesh name=\"m\" file=\"m.stl\"/></asset>\n<worldbody>\n<body><freejoint/>\n<geom mesh=\"m\"/></body>\n"
+       "</worldbody></mujoco>",
+       R"(:5: <geom mesh="m">: cannot be adapted .*has no <inertial>)"},
       {"<mujoco>\n<worldbody>\n<body><joint/><geom size=\"0.1\" shinyness=\"2\"/></body>\n</worldbody></mujoco>",
-       R"(<geom> attribute 'shinyness': MuJoCo 2\.2\.2 does not know it and xstiff adapt has no rule)"},
+       R"(in\.xml:3: <geom> attribute 'shinyness': MuJoCo 2\.2\.2 does not know it and xstiff adapt has no rule)"},
       {"<mujoco>\n<include file=\"in.xml\"/>\n</mujoco>", R"(more than 64 included files)"},
       {"<robot name=\"urdf\"/>", R"(expected an MJCF file \(root element <mujoco>\))"},
       {"<mujoco><worldbody>", R"(:1: XML error)"},
@@ -149,6 +153,105 @@ TEST(Adapt, WhatCannotBeMappedIsRefusedWithItsElement) {
     EXPECT_TRUE(std::regex_search(r.output, std::regex(message))) << xml << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << xml;
   }
+}
+
+// Menagerie's gravcomp="1" (Piper, ARX L5, Fanuc CRX-5iA, Rizon 4) stands in for the robot
+// controller's gravity compensation: dropped, said so, and nothing else about the body changes.
+TEST(Adapt, GravityCompensationIsDroppedAndSaidSo) {
+  const fs::path dir = test::TempDir("adapt_gravcomp");
+  test::WriteText(dir / "in.xml", R"(<mujoco>
+  <worldbody>
+    <body name="link" gravcomp="1">
+      <inertial pos="0 0 0.1" mass="2" diaginertia="0.01 0.01 0.01"/>
+      <joint name="j" axis="0 1 0" actuatorgravcomp="true"/>
+      <geom type="capsule" fromto="0 0 0 0 0 0.2" size="0.02" mass="0"/>
+    </body>
+  </worldbody>
+</mujoco>)");
+  const test::CliResult r = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "out.xml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(":3: <body name=\"link\">: drop: gravcomp: gravity compensation"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(":5: <joint name=\"j\">: drop: actuatorgravcomp"), std::string::npos) << r.output;
+  const ModelPtr m = LoadModel((dir / "out.xml").string());
+  EXPECT_EQ(m->body_mass[1], 2);
+  EXPECT_DOUBLE_EQ(m->body_ipos[3 * 1 + 2], 0.1);
+}
+
+// Without the mesh files, a mesh geom is lost only where it gives a moving body its inertia. A
+// robot's base welded to the world (FR3, Rizon 4, Doosan M1013, SO-100, ARX L5) and massless
+// mesh geoms (mass or density 0 from a default class) lose nothing: removed, not refused.
+TEST(Adapt, MeshesThatCarryNoMovingInertiaAreRemoved) {
+  const fs::path dir = test::TempDir("adapt_static_base");
+  test::WriteText(dir / "in.xml", R"(<mujoco>
+  <default>
+    <default class="collision"><geom type="mesh" mass="0"/></default>
+    <default class="visual"><geom type="mesh" density="0"/></default>
+  </default>
+  <asset><mesh name="base" file="base.stl"/><mesh name="link" file="link.stl"/></asset>
+  <worldbody>
+    <body name="base">
+      <geom mesh="base"/>
+      <body name="link" pos="0 0 0.3">
+        <joint name="j" axis="0 1 0"/>
+        <geom class="collision" mesh="link"/>
+        <geom class="visual" mesh="link"/>
+        <geom type="box" size="0.1 0.1 0.1" mass="3"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>)");
+  const test::CliResult r = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "out.xml").string() +
+                                         " --no-meshes");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("<body name=\"base\">: remove: 1 mesh geom(s) (the body is welded to the world"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("<body name=\"link\">: remove: 2 mesh geom(s) (massless"), std::string::npos) << r.output;
+  const ModelPtr m = LoadModel((dir / "out.xml").string());
+  EXPECT_EQ(m->nmesh, 0);
+  EXPECT_EQ(m->body_mass[1], 0);  // the base's display geom is massless too
+  EXPECT_EQ(m->body_mass[2], 3);  // the link keeps exactly its box
+}
+
+// An <?xml?> declaration (onshape-to-robot's Dynamixel 2R) stays the first node: the header
+// comment goes after it, and the file written is the one compiled.
+TEST(Adapt, XmlDeclarationStaysFirstAndTheWrittenFileLoads) {
+  const fs::path dir = test::TempDir("adapt_declaration");
+  test::WriteText(dir / "in.xml", R"(<?xml version="1.0"?>
+<!-- generated -->
+<mujoco>
+  <worldbody><body><joint range="-1 1"/><geom size="0.1"/></body></worldbody>
+</mujoco>)");
+  const test::CliResult r = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "out.xml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string out = test::ReadText(dir / "out.xml");
+  EXPECT_EQ(out.rfind("<?xml version=\"1.0\"?>", 0), 0u) << out;
+  EXPECT_NE(out.find("Adapted for MuJoCo 2.2.2"), std::string::npos) << out;
+  const ModelPtr m = LoadModel((dir / "out.xml").string());
+  EXPECT_TRUE(m->jnt_limited[0]);
+}
+
+// 3.x sizing, integrator and actuator/sensor-history attributes 2.2.2 rejects: dropped, each said.
+TEST(Adapt, NewerSizingAndHistoryAttributesAreDropped) {
+  const fs::path dir = test::TempDir("adapt_newer");
+  test::WriteText(dir / "in.xml", R"(<mujoco>
+  <size memory="10M"/>
+  <option><flag eulerdamp="disable"/></option>
+  <worldbody><body><joint name="j"/><geom size="0.1"/></body></worldbody>
+  <tendon><fixed name="t" actuatorfrcrange="-1 1"><joint joint="j" coef="1"/></fixed></tendon>
+  <actuator><position joint="j" kp="1" nsample="2" interp="linear" delay="0.01"/></actuator>
+  <sensor><jointpos joint="j" nsample="2"/></sensor>
+</mujoco>)");
+  const test::CliResult r = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "out.xml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* said : {":2: <size>: drop: memory", ":3: <flag>: drop: eulerdamp", ":5: <fixed name=\"t\">: drop: actuatorfrcrange",
+                           ":6: <position joint=\"j\">: drop: delay", ":7: <jointpos joint=\"j\">: drop: nsample"}) {
+    EXPECT_NE(r.output.find(said), std::string::npos) << said << "\n" << r.output;
+  }
+  const ModelPtr m = LoadModel((dir / "out.xml").string());
+  EXPECT_EQ(m->ntendon, 1);
+  EXPECT_EQ(m->nu, 1);
+  EXPECT_EQ(m->nsensor, 1);
 }
 
 TEST(Adapt, RefusesAFifoAndTheInputAsOutput) {

@@ -8,6 +8,9 @@ namespace {
 constexpr const char* kDisplay = "display only";
 constexpr const char* kActuation =
     "actuation only (xstiff turns a model's own actuators off unless a scenario keeps them)";
+constexpr const char* kGravcomp =
+    "gravity compensation is the controller's job (MuJoCo 2.2.2 has no equivalent): without it gravity acts "
+    "fully on this body when a scenario turns gravity on; with gravity: false nothing changes";
 
 const AttributeRule kRules[] = {
     // cameras and lights: what a picture looks like, not the physics
@@ -42,12 +45,22 @@ const AttributeRule kRules[] = {
     {"joint", "actuatorfrcrange", RuleAction::kDrop, kActuation},
     {"joint", "actuatorfrclimited", RuleAction::kDrop, kActuation},
     {"position", "timeconst", RuleAction::kDrop, kActuation},
+    {"fixed", "actuatorfrcrange", RuleAction::kDrop, kActuation},
+    {"fixed", "actuatorfrclimited", RuleAction::kDrop, kActuation},
+    {"spatial", "actuatorfrcrange", RuleAction::kDrop, kActuation},
+    {"spatial", "actuatorfrclimited", RuleAction::kDrop, kActuation},
+    // 3.3's actuator and sensor histories (delays): xstiff records its own signals
+    {"*", "nsample", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
+    {"*", "interp", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
+    {"*", "delay", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
     // collision detail that does not change a model's inertia or joints
     {"mesh", "maxhullvert", RuleAction::kDrop, "collision-hull detail (2.2.2 uses the full convex hull)"},
     {"flag", "nativeccd", RuleAction::kDrop, "collision algorithm choice"},
     {"flag", "multiccd", RuleAction::kDrop, "collision algorithm choice"},
     {"flag", "island", RuleAction::kDrop, "solver performance option"},
     {"flag", "midphase", RuleAction::kDrop, "collision performance option"},
+    {"flag", "eulerdamp", RuleAction::kDrop, "Euler integrator detail (an xstiff scenario sets its own integrator, RK4 by default)"},
+    {"size", "memory", RuleAction::kDrop, "arena size of MuJoCo 3.x; 2.2.2 sizes its own stack (nstack)"},
     {"option", "ls_iterations", RuleAction::kDrop, "solver tuning"},
     {"option", "ls_tolerance", RuleAction::kDrop, "solver tuning"},
     {"option", "ccd_iterations", RuleAction::kDrop, "collision tuning"},
@@ -56,9 +69,12 @@ const AttributeRule kRules[] = {
     {"option", "sdf_initpoints", RuleAction::kDrop, "collision tuning"},
     {"compiler", "usethread", RuleAction::kDrop, "compiler performance option"},
     {"compiler", "saveinertial", RuleAction::kDrop, "compiler output option"},
+    // gravity compensation: 3.x's stand-in for the robot controller's (a passive force -m·g on
+    // the body); with it dropped gravity acts fully, as xstiff's gravity-on runs and
+    // gravity_aware assume; with gravity off (the byo scenarios) it changes nothing
+    {"body", "gravcomp", RuleAction::kDrop, kGravcomp},
+    {"joint", "actuatorgravcomp", RuleAction::kDrop, kGravcomp},
     // dynamics 2.2.2 has no equivalent for: refused, never silently changed
-    {"body", "gravcomp", RuleAction::kRefuse, "gravity compensation changes the dynamics; MuJoCo 2.2.2 has no equivalent"},
-    {"joint", "actuatorgravcomp", RuleAction::kRefuse, "gravity compensation changes the dynamics; MuJoCo 2.2.2 has no equivalent"},
     {"mesh", "inertia", RuleAction::kRefuse, "mesh inertia modes change body inertias; MuJoCo 2.2.2 has only the solid-volume mode"},
     {"compiler", "alignfree", RuleAction::kRefuse, "changes free-body frames; MuJoCo 2.2.2 has no equivalent"},
     {"frame", "", RuleAction::kRefuse, "<frame> is not in MuJoCo 2.2.2: move its pose into its children"},

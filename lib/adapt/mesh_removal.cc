@@ -1,9 +1,11 @@
 // `xstiff adapt --no-meshes`: a model whose mesh files are absent still simulates and renders.
 // Mesh geoms and assets go; each body that is left without a geom gets display-only capsules
 // from its origin to its child bodies (a stick figure that collides with nothing). The
-// dynamics stay exact only where every body states its <inertial>: a body whose inertia MuJoCo
-// would compute from its meshes is refused.
+// dynamics stay exact only where every moving body states its <inertial>: a moving body whose
+// inertia MuJoCo would compute from its meshes is refused (massless mesh geoms, and bodies welded
+// to the world, like a robot's base, lose nothing).
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <set>
 #include <sstream>
@@ -27,6 +29,22 @@ bool IsMeshGeom(const MjcfTree& tree, const XMLElement* geom) {
 
 bool Named(const XMLElement* e, const char* tag) { return std::strcmp(e->Name(), tag) == 0; }
 
+// A geom adds nothing to its body's inertia when its mass, or (without a mass) its density, is 0.
+bool Massless(const MjcfTree& tree, const XMLElement* geom) {
+  if (const char* mass = tree.Effective(geom, "mass")) return std::strtod(mass, nullptr) == 0;
+  const char* density = tree.Effective(geom, "density");
+  return density && std::strtod(density, nullptr) == 0;
+}
+
+// A body moves when it or a body above it has a joint; one welded to the world (a robot's
+// base) never does, and its inertia enters no equation of motion.
+bool Moves(const XMLElement* body) {
+  for (const XMLElement* b = body; b && Named(b, "body"); b = b->Parent() ? b->Parent()->ToElement() : nullptr) {
+    if (b->FirstChildElement("joint") || b->FirstChildElement("freejoint")) return true;
+  }
+  return false;
+}
+
 // "x y z" of a child body's pos (its origin in the parent frame); 0 0 0 when not given
 bool ChildOffset(const XMLElement* body, double p[3]) {
   p[0] = p[1] = p[2] = 0;
@@ -37,7 +55,7 @@ bool ChildOffset(const XMLElement* body, double p[3]) {
   return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) > 1e-6;
 }
 
-void AddDisplayGeoms(MjcfTree& tree, XMLElement* body) {
+void AddDisplayGeoms(MjcfTree& tree, XMLElement* body, bool massless) {
   int added = 0;
   for (XMLElement* child = body->FirstChildElement("body"); child; child = child->NextSiblingElement("body")) {
     double p[3];
@@ -65,6 +83,7 @@ void AddDisplayGeoms(MjcfTree& tree, XMLElement* body) {
     g->SetAttribute("conaffinity", 0);
     g->SetAttribute("group", 1);
     g->SetAttribute("rgba", "0.7 0.7 0.7 1");
+    if (massless) g->SetAttribute("mass", 0);  // a body without <inertial> would take the geom's
   }
   tree.Record(body, "add", "display geoms in place of its meshes (no contacts, no mass)");
 }
@@ -83,11 +102,13 @@ void RemoveMeshes(MjcfTree& tree) {
   std::set<std::string> removed_geoms;
   for (XMLElement* body : bodies) {
     int before = 0, removed = 0;
+    const bool mesh_inertia = Named(body, "body") && (geoms_give_inertia || !body->FirstChildElement("inertial"));
+    const bool moves = Named(body, "body") && Moves(body);
     for (XMLElement* g = body->FirstChildElement("geom"); g;) {
       XMLElement* next = g->NextSiblingElement("geom");
       ++before;
       if (IsMeshGeom(tree, g)) {
-        if (Named(body, "body") && (geoms_give_inertia || !body->FirstChildElement("inertial"))) {
+        if (mesh_inertia && moves && !Massless(tree, g)) {
           tree.Refuse(g, "without its mesh file the inertia of " + Describe(body) +
                              " is unknown (it has no <inertial>, or the compiler sets inertiafromgeom=\"true\"); "
                              "give the mesh files, or add an <inertial> to the body");
@@ -99,8 +120,12 @@ void RemoveMeshes(MjcfTree& tree) {
       g = next;
     }
     if (removed == 0) continue;
-    tree.Record(body, "remove", std::to_string(removed) + " mesh geom(s)");
-    if (removed == before && Named(body, "body")) AddDisplayGeoms(tree, body);
+    tree.Record(body, "remove",
+                std::to_string(removed) + " mesh geom(s)" +
+                    (mesh_inertia && !moves ? " (the body is welded to the world: its inertia enters no equation of motion)"
+                     : mesh_inertia         ? " (massless: its inertia is unchanged)"
+                                            : ""));
+    if (removed == before && Named(body, "body")) AddDisplayGeoms(tree, body, mesh_inertia);
   }
 
   // assets read from files: meshes always; textures (their materials keep their colour); hfields

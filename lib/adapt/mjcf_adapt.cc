@@ -67,7 +67,19 @@ void InlineIncludes(MjcfTree& tree, XMLElement* parent, const std::string& dir, 
 
 // MuJoCo 2.2.2 compiles the text as if it were a file in `dir` (where it will be written: its
 // asset folders are relative to that)
-void CheckCompiles(const std::string& xml, const std::string& in_path, const std::string& dir, bool no_meshes) {
+// "in.xml:12" for the first element named `tag` (with `attribute`, unless empty) in the input:
+// MuJoCo's own line numbers count the adapted text, not the file the user has
+std::string InputLine(MjcfTree& tree, const std::string& tag, const std::string& attribute) {
+  for (const XMLElement* e : AllElements(tree.root())) {
+    if (tag == e->Name() && (attribute.empty() || e->Attribute(attribute.c_str())) && e->GetLineNum() > 0) {
+      return tree.path() + ":" + std::to_string(e->GetLineNum());
+    }
+  }
+  return tree.path();
+}
+
+void CheckCompiles(const std::string& xml, MjcfTree& tree, const std::string& dir, bool no_meshes) {
+  const std::string& in_path = tree.path();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const std::string name = (fs::path(dir) / "xstiff_adapt_candidate.xml").string();
@@ -85,7 +97,9 @@ void CheckCompiles(const std::string& xml, const std::string& in_path, const std
   std::string message = error;
   std::smatch match;
   if (std::regex_search(message, match, std::regex(R"(unrecognized (attribute|element): '([^']+)'[\s\S]*Element '([^']+)')"))) {
-    throw InputError(in_path + ": <" + match[3].str() + "> " + match[1].str() + " '" + match[2].str() +
+    const bool attribute = match[1].str() == "attribute";
+    const std::string where = attribute ? InputLine(tree, match[3].str(), match[2].str()) : InputLine(tree, match[2].str(), "");
+    throw InputError(where + ": <" + match[3].str() + "> " + match[1].str() + " '" + match[2].str() +
                      "': MuJoCo 2.2.2 does not know it and xstiff adapt has no rule to map it (MuJoCo: " + message + ")");
   }
   if (!no_meshes && std::regex_search(message, std::regex("(STL|OBJ|MSH|mesh|PNG|texture)[^\\n]*(file|open|parse)",
@@ -127,8 +141,8 @@ AdaptedModel AdaptMjcf(const std::string& in_path, const AdaptOptions& options) 
   MapIntegrator(tree);
   MapAssetDir(tree);
   MakeAutolimitsExplicit(tree);
+  ApplyAttributeRules(tree);  // first: its messages name the elements as the input spells them
   MapPositionServos(tree);
-  ApplyAttributeRules(tree);
   if (options.no_meshes) {
     RemoveMeshes(tree);
   } else if (!options.out_path.empty()) {
@@ -139,16 +153,20 @@ AdaptedModel AdaptMjcf(const std::string& in_path, const AdaptOptions& options) 
   out.changes = tree.changes();
   std::stable_sort(out.changes.begin(), out.changes.end(),
                    [](const AdaptChange& a, const AdaptChange& b) { return a.line < b.line; });
-  tinyxml2::XMLPrinter compiled;
-  doc.Print(&compiled);
-  const std::string out_dir =
-      options.out_path.empty() ? in_dir : fs::absolute(options.out_path).parent_path().string();
-  CheckCompiles(compiled.CStr(), in_path, out_dir, options.no_meshes);
-
-  doc.InsertFirstChild(doc.NewComment(HeaderComment(in_path, out.changes, options.no_meshes).c_str()));
+  // the header goes after an <?xml ...?> declaration, which must stay the document's first node
+  tinyxml2::XMLComment* header = doc.NewComment(HeaderComment(in_path, out.changes, options.no_meshes).c_str());
+  if (doc.FirstChild() && doc.FirstChild()->ToDeclaration()) {
+    doc.InsertAfterChild(doc.FirstChild(), header);
+  } else {
+    doc.InsertFirstChild(header);
+  }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   out.xml = printer.CStr();
+  // what is compiled is exactly what is returned (and written)
+  const std::string out_dir =
+      options.out_path.empty() ? in_dir : fs::absolute(options.out_path).parent_path().string();
+  CheckCompiles(out.xml, tree, out_dir, options.no_meshes);
   return out;
 }
 

@@ -2,12 +2,14 @@
 // MuJoCo Menagerie's arms) into one that MuJoCo 2.2.2 loads. Each rewrite is one of:
 //   map    — the construct has a 2.2.2 equivalent (implicitfast → implicit, a position servo's kv
 //            → a general actuator with the same force law, 3.x's autolimits default made explicit);
-//   drop   — it only affects display or actuation (camera resolution, light intensity, …);
+//   drop   — it only affects display or actuation (camera resolution, light intensity, …), or is
+//            gravity compensation (gravcomp: the controller's job; gravity then acts fully);
 //   refuse — anything else 2.2.2 cannot read: InputError naming the element, line and attribute.
 // With no_meshes, mesh geoms and mesh assets are removed and simple display geoms (capsules
 // between joints) added, so a model whose mesh files are absent still simulates and renders;
-// that needs explicit <inertial>s, and is refused where a body's inertia comes from its meshes.
-// The result is compiled by MuJoCo 2.2.2 before it is returned: what comes back loads.
+// that needs explicit <inertial>s, and is refused where a moving body's inertia comes from its
+// meshes (a base welded to the world, or a massless mesh geom, loses nothing).
+// The result is compiled by MuJoCo 2.2.2 exactly as it is returned: what comes back loads.
 #pragma once
 
 #include <string>
