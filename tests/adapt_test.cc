@@ -180,6 +180,7 @@ TEST(Adapt, GravityCompensationIsDroppedAndSaidSo) {
 // Without the mesh files, a mesh geom is lost only where it gives a moving body its inertia. A
 // robot's base welded to the world (FR3, Rizon 4, Doosan M1013, SO-100, ARX L5) and massless
 // mesh geoms (mass or density 0 from a default class) lose nothing: removed, not refused.
+// A material keeps no reference to a removed texture, named or not.
 TEST(Adapt, MeshesThatCarryNoMovingInertiaAreRemoved) {
   const fs::path dir = test::TempDir("adapt_static_base");
   test::WriteText(dir / "in.xml", R"(<mujoco>
@@ -187,7 +188,10 @@ TEST(Adapt, MeshesThatCarryNoMovingInertiaAreRemoved) {
     <default class="collision"><geom type="mesh" mass="0"/></default>
     <default class="visual"><geom type="mesh" density="0"/></default>
   </default>
-  <asset><mesh name="base" file="base.stl"/><mesh name="link" file="link.stl"/></asset>
+  <asset>
+    <mesh name="base" file="base.stl"/><mesh name="link" file="link.stl"/>
+    <texture type="2d" file="textures/black.png"/><material name="black" texture="black"/>
+  </asset>
   <worldbody>
     <body name="base">
       <geom mesh="base"/>
@@ -195,7 +199,7 @@ TEST(Adapt, MeshesThatCarryNoMovingInertiaAreRemoved) {
         <joint name="j" axis="0 1 0"/>
         <geom class="collision" mesh="link"/>
         <geom class="visual" mesh="link"/>
-        <geom type="box" size="0.1 0.1 0.1" mass="3"/>
+        <geom type="box" size="0.1 0.1 0.1" mass="3" material="black"/>
       </body>
     </body>
   </worldbody>
@@ -207,6 +211,8 @@ TEST(Adapt, MeshesThatCarryNoMovingInertiaAreRemoved) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("<body name=\"link\">: remove: 2 mesh geom(s) (massless"), std::string::npos) << r.output;
+  // an unnamed texture is named by its file's stem (WidowX 250 s): its material lets go of it too
+  EXPECT_NE(r.output.find("<material name=\"black\">: remove: texture=\"black\""), std::string::npos) << r.output;
   const ModelPtr m = LoadModel((dir / "out.xml").string());
   EXPECT_EQ(m->nmesh, 0);
   EXPECT_EQ(m->body_mass[1], 0);  // the base's display geom is massless too

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <string>
@@ -137,7 +138,11 @@ void RemoveMeshes(MjcfTree& tree) {
       const bool from_file = e->Attribute("file") || e->Attribute("fileright") || e->Attribute("fileup");
       if (Named(e, "hfield") && from_file) tree.Refuse(e, "a height field read from a file is terrain, not display");
       if (Named(e, "mesh") || (from_file && (Named(e, "texture") || Named(e, "skin")))) {
+        // a texture read from one file without a name is named by the file's stem (MuJoCo's rule)
         if (Named(e, "texture") && e->Attribute("name")) removed_textures.insert(e->Attribute("name"));
+        if (Named(e, "texture") && !e->Attribute("name") && e->Attribute("file")) {
+          removed_textures.insert(std::filesystem::path(e->Attribute("file")).stem().string());
+        }
         tree.Record(e, "remove", "asset read from a file");
         asset->DeleteChild(e);
       }
