@@ -11,6 +11,7 @@ constexpr const char* kActuation =
 constexpr const char* kGravcomp =
     "gravity compensation is the controller's job (MuJoCo 2.2.2 has no equivalent): without it gravity acts "
     "fully on this body when a scenario turns gravity on; with gravity: false nothing changes";
+constexpr const char* kHistory = "actuator or sensor history (xstiff turns actuators off and records its own signals)";
 
 const AttributeRule kRules[] = {
     // cameras and lights: what a picture looks like, not the physics
@@ -50,9 +51,9 @@ const AttributeRule kRules[] = {
     {"spatial", "actuatorfrcrange", RuleAction::kDrop, kActuation},
     {"spatial", "actuatorfrclimited", RuleAction::kDrop, kActuation},
     // 3.3's actuator and sensor histories (delays): xstiff records its own signals
-    {"*", "nsample", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
-    {"*", "interp", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
-    {"*", "delay", RuleAction::kDrop, "actuator or sensor history (xstiff turns actuators off and records its own signals)"},
+    {"*", "nsample", RuleAction::kDrop, kHistory},
+    {"*", "interp", RuleAction::kDrop, kHistory},
+    {"*", "delay", RuleAction::kDrop, kHistory},
     // collision detail that does not change a model's inertia or joints
     {"mesh", "maxhullvert", RuleAction::kDrop, "collision-hull detail (2.2.2 uses the full convex hull)"},
     {"flag", "nativeccd", RuleAction::kDrop, "collision algorithm choice"},

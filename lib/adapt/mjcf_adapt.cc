@@ -65,8 +65,6 @@ void InlineIncludes(MjcfTree& tree, XMLElement* parent, const std::string& dir, 
   }
 }
 
-// MuJoCo 2.2.2 compiles the text as if it were a file in `dir` (where it will be written: its
-// asset folders are relative to that)
 // "in.xml:12" for the first element named `tag` (with `attribute`, unless empty) in the input:
 // MuJoCo's own line numbers count the adapted text, not the file the user has
 std::string InputLine(MjcfTree& tree, const std::string& tag, const std::string& attribute) {
@@ -78,6 +76,8 @@ std::string InputLine(MjcfTree& tree, const std::string& tag, const std::string&
   return tree.path();
 }
 
+// MuJoCo 2.2.2 compiles the text as if it were a file in `dir` (where it will be written: its
+// asset folders are relative to that)
 void CheckCompiles(const std::string& xml, MjcfTree& tree, const std::string& dir, bool no_meshes) {
   const std::string& in_path = tree.path();
   auto vfs = std::make_unique<mjVFS>();
@@ -98,7 +98,8 @@ void CheckCompiles(const std::string& xml, MjcfTree& tree, const std::string& di
   std::smatch match;
   if (std::regex_search(message, match, std::regex(R"(unrecognized (attribute|element): '([^']+)'[\s\S]*Element '([^']+)')"))) {
     const bool attribute = match[1].str() == "attribute";
-    const std::string where = attribute ? InputLine(tree, match[3].str(), match[2].str()) : InputLine(tree, match[2].str(), "");
+    const std::string where =
+        attribute ? InputLine(tree, match[3].str(), match[2].str()) : InputLine(tree, match[2].str(), "");
     throw InputError(where + ": <" + match[3].str() + "> " + match[1].str() + " '" + match[2].str() +
                      "': MuJoCo 2.2.2 does not know it and xstiff adapt has no rule to map it (MuJoCo: " + message + ")");
   }
