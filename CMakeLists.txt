@@ -53,20 +53,22 @@ function(xstiff_layer folder)
   set(root ${CMAKE_BINARY_DIR}/layers/${folder})
   file(MAKE_DIRECTORY ${root})
   file(CREATE_LINK ${CMAKE_SOURCE_DIR}/lib/${folder} ${root}/${folder} SYMBOLIC)
-  target_include_directories(xstiff_${folder} PUBLIC ${root})
+  target_include_directories(xstiff_${folder} PUBLIC $<BUILD_INTERFACE:${root}>)
   target_link_libraries(xstiff_${folder} PUBLIC ${ARGN})
 endfunction()
 
 # layer 0
 xstiff_layer(common mujoco::mujoco Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(xstiff_common PUBLIC XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                           XSTIFF_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(xstiff_common PUBLIC $<BUILD_INTERFACE:XSTIFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}">
+                           $<BUILD_INTERFACE:XSTIFF_VERSION="${PROJECT_VERSION}">)
 # layer 1
 xstiff_layer(model xstiff_common)
 xstiff_layer(dynamics xstiff_common)
 xstiff_layer(record xstiff_common)
 # layer 2
 xstiff_layer(stiffness xstiff_model xstiff_dynamics)
+# the plugin's public headers, <xstiff/stiffness.h> and <xstiff/stiffness_c.h> (include/)
+target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 xstiff_layer(metrics xstiff_record)
 xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG)
 xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
@@ -92,6 +94,9 @@ xstiff_layer(batch xstiff_report)
 # the whole library, for the CLI, the tests, the benchmarks and the fuzzer
 add_library(xstiff INTERFACE)
 target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt)
+
+# the installed stiffness plugin (cmake/install_plugin.cmake): layers 0-2 below it
+include(${CMAKE_SOURCE_DIR}/cmake/install_plugin.cmake)
 
 # app/: the thin xstiff CLI.
 file(GLOB XSTIFF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cc)

@@ -1,6 +1,7 @@
 #include "stiffness/model_custom_stiffness.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,16 @@ std::optional<StiffnessSpec> StiffnessFromModel(const mjModel* m) {
   if (!entry) throw InputError("<custom> text xstiff_law: unknown stiffness law '" + *law + "', expected " + LawNames());
   StiffnessSpec spec;
   spec.law = *law;
+  // the keys every law shares (stiffness_spec.h); their checks against the model are BuildStiffness's
+  if (const auto joints = Text(m, "xstiff_joints")) {
+    std::istringstream names(*joints);
+    for (std::string name; names >> name;) spec.joints.push_back(name);
+  }
+  if (const auto q_ref = Numeric(m, "xstiff_q_ref")) spec.q_ref = *q_ref;
+  if (const auto allow = Numeric(m, "xstiff_allow_indefinite")) {
+    if (allow->size() != 1) throw InputError("<custom> numeric xstiff_allow_indefinite: expected one value");
+    spec.allow_indefinite = (*allow)[0] != 0;
+  }
   spec.params = entry->defaults;
   CustomFieldReader reader(m, *law);
   spec.params.VisitFields(reader);

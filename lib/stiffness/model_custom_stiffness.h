@@ -8,6 +8,9 @@
 //     <numeric name="xstiff_gravity_aware" data="1"/>         <!-- a flag: 0 | 1 -->
 //     <numeric name="xstiff_k" size="2" data="50 50"/>        <!-- joint values: one or one per joint -->
 //     <numeric name="xstiff_K" size="4" data="60 5 5 20"/>    <!-- a matrix: n² values, row by row -->
+//     <text    name="xstiff_joints" data="joint1 joint2"/>    <!-- optional: the law's joints; default all -->
+//     <numeric name="xstiff_q_ref" size="2" data="0 0"/>      <!-- optional: one per joint, rad; default initial q -->
+//     <numeric name="xstiff_allow_indefinite" data="0"/>      <!-- optional flag (stiffness_spec.h) -->
 //   </custom>
 // Fields of other laws are ignored.
 #pragma once

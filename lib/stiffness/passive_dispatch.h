@@ -5,6 +5,10 @@
 // several threads at once. A set only acts on the (model, data) it was built for; for any
 // other model or data the callback adds nothing (STYLE.md: do nothing for a model that lacks
 // its parameters).
+// A host program that calls mj_step itself (the installed plugin, <xstiff/stiffness.h>) cannot
+// bind: it attaches a set instead (AttachPassiveForces), which acts in whichever thread steps
+// that data. The callback looks attached sets up only when some are attached, under a shared
+// lock (no allocation), after the thread's binding.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -28,6 +32,8 @@ class PassiveForceSet {
   PassiveForceSet(const mjModel* m, const mjData* d) : m_(m), d_(d) {}
   void Push(std::unique_ptr<PassiveForce> force) { forces_.push_back(std::move(force)); }
   bool Owns(const mjModel* m, const mjData* d) const { return m == m_ && d == d_; }
+  const mjModel* model() const { return m_; }
+  const mjData* data() const { return d_; }
   void Apply(const mjModel* m, mjData* d) const {
     for (const auto& force : forces_) force->Add(m, d);
   }
@@ -39,9 +45,18 @@ class PassiveForceSet {
   std::vector<std::unique_ptr<PassiveForce>> forces_;
 };
 
-// Installs the dispatching mjcb_passive once per process (idempotent, thread-safe). A callback
-// installed before is kept and called first.
+// Installs the dispatching mjcb_passive (idempotent, thread-safe). A callback installed before
+// is kept and called first. If the host replaced xstiff's callback since, the next call installs
+// it again and chains to the host's; a host callback that itself chains back to xstiff's is not
+// run twice (the callback ignores re-entry on its own thread).
 void InstallPassiveCallback();
+
+// Attaches the set to its (model, data) for every thread, until detached; replaces a set
+// attached before to the same pair. Installs the callback. Not while that data is stepping.
+void AttachPassiveForces(std::unique_ptr<PassiveForceSet> set);
+
+// Removes the set attached to (m, d); false if there was none.
+bool DetachPassiveForces(const mjModel* m, const mjData* d);
 
 // Binds a force set to the current thread for the guard's lifetime; nests.
 class ScopedPassiveBinding {

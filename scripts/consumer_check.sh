@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The installed stiffness plugin from a program outside xstiff's build (issue 17,
+# docs/stiffness.md "Use the plugin in your own program"): installs the already-built build/
+# into a temporary prefix, builds examples/consumer against that prefix alone, once with CMake
+# (find_package(xstiff CONFIG)) and once with pkg-config, runs both, and checks that neither
+# the consumer nor the installed libraries link YAML, GL/OSMesa, Ipopt, JSON, PNG or tinyxml2.
+# Usage: scripts/consumer_check.sh [BUILD_DIR]   (default build/; < 1 min)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+model=examples/consumer/double_pendulum_stiff.xml
+forbidden='yaml|libGL|OSMesa|ipopt|json|png|tinyxml'
+
+echo "consumer_check: cmake --install $build --prefix $prefix"
+cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
+(cd "$prefix" && find . -type f | sort | sed 's/^/  /')
+
+echo "consumer_check: CMake consumer (find_package(xstiff CONFIG), CMAKE_PREFIX_PATH=$prefix only)"
+cmake -S examples/consumer -B "$tmp/cmake" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" > "$tmp/configure.log"
+cmake --build "$tmp/cmake" -j2 > "$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
+"$tmp/cmake/consumer" "$model"
+
+echo "consumer_check: pkg-config consumer (xstiff-stiffness.pc)"
+export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
+echo "  xstiff-stiffness $(pkg-config --modversion xstiff-stiffness), built against MuJoCo $(pkg-config --variable=mujoco_version xstiff-stiffness)"
+cc -c examples/consumer/c_api.c $(pkg-config --cflags xstiff-stiffness) -o "$tmp/c_api.o"
+c++ -std=c++17 -O2 examples/consumer/main.cc "$tmp/c_api.o" -o "$tmp/consumer_pc" \
+  $(pkg-config --cflags --libs xstiff-stiffness)
+"$tmp/consumer_pc" "$model"
+
+status=0
+for exe in "$tmp/cmake/consumer" "$tmp/consumer_pc"; do
+  echo "consumer_check: ldd ${exe#$tmp/}"
+  ldd "$exe" | sed 's/^/ /'
+  if ldd "$exe" | grep -Eiq "$forbidden"; then
+    echo "consumer_check: FAIL: ${exe#$tmp/} links one of: $forbidden"
+    status=1
+  fi
+done
+# the installed libraries are static: what they would pull in shows as undefined symbols
+echo "consumer_check: undefined symbols of the installed libraries from other packages"
+if nm -C --undefined-only "$prefix"/lib/libxstiff_*.a | grep -E 'YAML::|nlohmann|Ipopt|OSMesa|glX|png_|tinyxml2'; then
+  echo "consumer_check: FAIL: the installed libraries need YAML, JSON, Ipopt, GL, PNG or tinyxml2"
+  status=1
+else
+  echo "  none (only MuJoCo, the C++ runtime and libc)"
+fi
+[ "$status" -eq 0 ] && echo "consumer_check: ok"
+exit "$status"
