@@ -3,7 +3,8 @@
 # docs/stiffness.md "Use the plugin in your own program"): installs the already-built build/
 # into a temporary prefix, builds examples/consumer against that prefix alone, once with CMake
 # (find_package(xstiff CONFIG)) and once with pkg-config, runs both, and checks that neither
-# the consumer nor the installed libraries link YAML, GL/OSMesa, Ipopt, JSON, PNG or tinyxml2.
+# the consumer nor the installed libraries link YAML, GL/OSMesa/EGL, Ipopt or JSON (nor, beyond
+# what libmujoco.so itself needs, PNG or tinyxml2).
 # Usage: scripts/consumer_check.sh [BUILD_DIR]   (default build/; < 1 min)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,7 +13,6 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 model=examples/consumer/double_pendulum_stiff.xml
-forbidden='yaml|libGL|OSMesa|ipopt|json|png|tinyxml'
 
 echo "consumer_check: cmake --install $build --prefix $prefix"
 cmake --install "$build" --prefix "$prefix" > "$tmp/install.log"
@@ -31,12 +31,24 @@ c++ -std=c++17 -O2 examples/consumer/main.cc "$tmp/c_api.o" -o "$tmp/consumer_pc
   $(pkg-config --cflags --libs xstiff-stiffness)
 "$tmp/consumer_pc" "$model"
 
+# ldd lists everything loaded: none of these may appear. The consumer's own NEEDED entries may
+# name only MuJoCo and the C/C++ runtime; tinyxml2, lodepng, libccd and qhull appear in ldd
+# because libmujoco.so itself needs them.
+forbidden='yaml|libGL|OSMesa|EGL|ipopt|json'
+allowed_needed='^(libmujoco\.so\.[0-9.]+|libstdc\+\+\.so\.6|libm\.so\.6|libgcc_s\.so\.1|libc\.so\.6)$'
 status=0
 for exe in "$tmp/cmake/consumer" "$tmp/consumer_pc"; do
-  echo "consumer_check: ldd ${exe#$tmp/}"
+  name=${exe#"$tmp/"}
+  echo "consumer_check: ldd $name"
   ldd "$exe" | sed 's/^/ /'
   if ldd "$exe" | grep -Eiq "$forbidden"; then
-    echo "consumer_check: FAIL: ${exe#$tmp/} links one of: $forbidden"
+    echo "consumer_check: FAIL: $name loads one of: $forbidden"
+    status=1
+  fi
+  needed=$(readelf -d "$exe" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+  echo "  NEEDED: $(echo $needed)"
+  if echo "$needed" | grep -Evq "$allowed_needed"; then
+    echo "consumer_check: FAIL: $name needs more than MuJoCo and the C/C++ runtime"
     status=1
   fi
 done
