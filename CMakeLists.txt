@@ -95,7 +95,8 @@ xstiff_layer(batch xstiff_report)
 add_library(xstiff INTERFACE)
 target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt)
 
-# the installed stiffness plugin (cmake/install_plugin.cmake): layers 0-2 below it
+# `cmake --install`: the layers common, model, dynamics and stiffness as the stiffness plugin
+# for other MuJoCo programs (cmake/install_plugin.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/install_plugin.cmake)
 
 # app/: the thin xstiff CLI.

@@ -5,6 +5,8 @@
 #include <xstiff/stiffness.h>
 #include <xstiff/stiffness_c.h>
 
+#include <thread>
+
 #include "model/model.h"
 #include "scenario/scenario.h"
 #include "sim/simulation.h"
@@ -120,6 +122,30 @@ TEST(Plugin, KeepsTheHostsPassiveCallback) {
   EXPECT_TRUE(mjcb_passive != HostAfter);
   ExpectNear(PassiveAt(m.get(), d.get(), kQ), {spring[0], spring[1] + 2.5});
   xstiff_detach(m.get(), d.get());
+}
+
+// qpos after 2000 steps from qd = (v, −v), with the stiffness attached or not
+std::vector<double> StepAttached(const mjModel* m, double v, bool attach = true) {
+  DataPtr d = MakeData(m);
+  if (attach) {
+    EXPECT_EQ(xstiff_attach(m, d.get()), XSTIFF_OK);
+  }
+  d->qvel[0] = v, d->qvel[1] = -v;
+  for (int i = 0; i < 2000; ++i) mj_step(m, d.get());
+  xstiff_detach(m, d.get());
+  return std::vector<double>(d->qpos, d->qpos + m->nq);
+}
+
+TEST(Plugin, AttachedDataStepInTheirOwnThreadsAsAlone) {
+  ModelPtr m = LoadModel(test::SourcePath(kModel));
+  const std::vector<double> alone_a = StepAttached(m.get(), 0.5), alone_b = StepAttached(m.get(), -1.0);
+  ASSERT_NE(alone_a, StepAttached(m.get(), 0.5, /*attach=*/false));  // the spring acts
+  std::vector<double> a, b;
+  std::thread ta([&] { a = StepAttached(m.get(), 0.5); }), tb([&] { b = StepAttached(m.get(), -1.0); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, alone_a);  // bit for bit
+  EXPECT_EQ(b, alone_b);
 }
 
 TEST(Plugin, RefusesAnotherMujocoVersion) {
