@@ -31,7 +31,12 @@ built=$(date +%s)
 #   Cli.ShippedPaperScenariosPassCheck runs `xstiff check` on every paper scenario, Ipopt
 #   throws and the 12-cell lambda x T sweep included: over 7 min under ASan on two cores (it
 #   was stopped there), past this stage's budget. CI's Release stage runs the same check.
-exclude="${XSTIFF_SANITIZE_EXCLUDE:-^Cli\.ShippedPaperScenariosPassCheck$}"
+#   PluginStress.* (51 s here) repeats 200 runs on eight threads to catch races, which is
+#   ThreadSanitizer's job, not ASan's; Batch.OptimalControlRunsInWorkerProcesses... (25 s) and
+#   ByoScenarios.* (16 s) repeat Ipopt solves and 7-DoF runs the other tests already cover
+#   under ASan. All three run in the Release stage; without them the sanitizer stage keeps CI
+#   under its 30 minutes (1692 s with them, on a clean clone of this machine kind).
+exclude="${XSTIFF_SANITIZE_EXCLUDE:-^(Cli\.ShippedPaperScenariosPassCheck|PluginStress\..*|Batch\.OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess|ByoScenarios\..*)$}"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" -E "$exclude"
 tested=$(date +%s)
 

@@ -57,12 +57,15 @@ void FillPhaseFigure(const PhaseJoint& j, const StateTrajectory& traj, size_t up
   std::snprintf(title, sizeof(title), "%s: qdot [%s]", j.name.c_str(),
                 j.angular ? "rad/s" : "m/s");
   std::snprintf(xlabel, sizeof(xlabel), "q [%s]", j.angular ? "rad" : "m");
-  SetAxes(fig, j.q_axis, j.qdot_axis, title, xlabel);
+  // a frame's panel is a few hundred pixels wide: three ticks a side, or the labels of five
+  // ("-2.45 -2.4 -2.35 -2.3 -2.25") run into each other (issue 15)
+  const Axis q_axis = in_frame ? NiceAxis(j.q_axis.lo, j.q_axis.hi, 3) : j.q_axis;
+  const Axis qdot_axis = in_frame ? NiceAxis(j.qdot_axis.lo, j.qdot_axis.hi, 3) : j.qdot_axis;
+  SetAxes(fig, q_axis, qdot_axis, title, xlabel);
   const size_t n = std::min(upto + 1, traj.Size());
   SetLine(fig, 0, traj.qpos.data() + j.qposadr, traj.nq, traj.qvel.data() + j.dofadr, traj.nv, n,
           rgb, j.name.c_str());
-  SetMarker(fig, 1, traj.Qpos(n - 1)[j.qposadr], traj.Qvel(n - 1)[j.dofadr], j.q_axis,
-            j.qdot_axis, kMarkerRgb);
+  SetMarker(fig, 1, traj.Qpos(n - 1)[j.qposadr], traj.Qvel(n - 1)[j.dofadr], q_axis, qdot_axis, kMarkerRgb);
 }
 
 ViewLayout LayoutView(const mjrRect& viewport, int n_panels) {
