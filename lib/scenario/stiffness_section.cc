@@ -148,13 +148,7 @@ void ParseStiffness(const YamlReader& r, const YAML::Node& node, const std::stri
   if (node["joints"]) {
     // `joints: []` (all joints) only as a resolved scenario's default written out
     const bool written_default = resolved && node["joints"].IsSequence() && node["joints"].size() == 0;
-    if (!written_default) spec.joints = r.DistinctNames(node["joints"], path("joints"));
-    for (size_t i = 0; i < spec.joints.size(); ++i) {
-      if (std::find(names.begin(), names.end(), spec.joints[i]) == names.end()) {
-        r.Fail(node["joints"][i], path("joints"),
-               "unknown joint '" + spec.joints[i] + "'; expected one of: " + Join(names, ", "));
-      }
-    }
+    if (!written_default) spec.joints = r.DistinctJointNames(node["joints"], path("joints"), names);
     check_same(node["joints"], spec.joints);
     if (!spec.joints.empty()) law_joints = spec.joints;
   }

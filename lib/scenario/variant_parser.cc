@@ -96,12 +96,7 @@ class CoreKeys {
   // scenario's default written out (every joint)
   void ParseJoints(const YAML::Node& node, const std::vector<std::string>& names, bool resolved, Scenario& s) const {
     if (!node || (resolved && node.IsSequence() && node.size() == 0)) return;
-    s.joints = r_.DistinctNames(node, Path("joints"));
-    for (size_t i = 0; i < s.joints.size(); ++i) {
-      if (std::find(names.begin(), names.end(), s.joints[i]) == names.end()) {
-        r_.Fail(node[i], Path("joints"), "unknown joint '" + s.joints[i] + "'; expected one of: " + Join(names, ", "));
-      }
-    }
+    s.joints = r_.DistinctJointNames(node, Path("joints"), names);
   }
 
   void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) const {

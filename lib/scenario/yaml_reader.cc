@@ -139,6 +139,17 @@ std::vector<std::string> YamlReader::Strings(const YAML::Node& node, const std::
   return values;
 }
 
+std::vector<std::string> YamlReader::DistinctJointNames(const YAML::Node& node, const std::string& path,
+                                                        const std::vector<std::string>& joints) const {
+  std::vector<std::string> names = DistinctNames(node, path);
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (std::find(joints.begin(), joints.end(), names[i]) == joints.end()) {
+      Fail(node[i], path, "unknown joint '" + names[i] + "'; expected one of: " + Join(joints, ", "));
+    }
+  }
+  return names;
+}
+
 std::vector<std::string> YamlReader::DistinctNames(const YAML::Node& node, const std::string& path) const {
   if (!node.IsSequence()) Fail(node, path, "expected a list of names");
   if (node.size() == 0) Fail(node, path, "expected at least one name; leave the key out for the default");

@@ -66,6 +66,9 @@ class YamlReader {
   std::vector<std::string> Strings(const YAML::Node& node, const std::string& path) const;
   // At least one name, none empty, none twice (a list of joints or sites).
   std::vector<std::string> DistinctNames(const YAML::Node& node, const std::string& path) const;
+  // DistinctNames, each one of `joints` (the model's), else "unknown joint 'x'; expected one of: ..."
+  std::vector<std::string> DistinctJointNames(const YAML::Node& node, const std::string& path,
+                                              const std::vector<std::string>& joints) const;
   // Per-joint values: a sequence in the order of `joints`, or a map joint name → value
   // (joints not named keep `defaults`).
   std::vector<double> JointValues(const YAML::Node& node, const std::string& path,
