@@ -98,32 +98,51 @@ TEST_F(ElasticDynamicsTest, RolloutMatchesMujocoRk4Simulation) {
   EXPECT_LT((x.row(0).segment<2>(4).transpose() - Eigen::Map<Eigen::Vector2d>(d->qvel)).norm(), 1e-5);
 }
 
-TEST_F(ElasticDynamicsTest, FiniteDifferenceJacobianIsAccurate) {
-  // against complex-step derivatives of the closed form (exact to round-off)
-  const ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+// worst relative error of ∂a/∂x against complex-step derivatives of the closed form (exact
+// to round-off) over 50 seeded states
+double WorstJacobianError(const ElasticJointModel& model) {
   ElasticJointData data = MakeElasticJointData(model);
   std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(-3.0, 3.0);
   double worst = 0;
   for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::VectorXd x = RandomState(rng, 3.0);
+    Eigen::VectorXd x(6);
+    for (int i = 0; i < 6; ++i) x[i] = uni(rng);
     Eigen::VectorXd a;
     Eigen::MatrixXd A;
     AccelerationJacobian(model, data, x.data(), a, A);
-    const Eigen::Matrix<double, 2, 6> ref =
-        ClosedFormAccelerationJacobian(DoublePendulumParameters(), kCrossK, x);
+    const Eigen::Matrix<double, 2, 6> ref = ClosedFormAccelerationJacobian(DoublePendulumParameters(), kCrossK, x);
     worst = std::max(worst, (A - ref).cwiseAbs().maxCoeff() / (1 + ref.cwiseAbs().maxCoeff()));
   }
-  RecordProperty("worst_relative_error", Scientific(worst));
-  EXPECT_LT(worst, 1e-8);
+  return worst;
 }
 
-TEST_F(ElasticDynamicsTest, FiniteDifferenceHessianIsAccurate) {
+TEST_F(ElasticDynamicsTest, ExactJacobianEqualsTheClosedFormsToRoundOff) {
   const ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  ASSERT_TRUE(model.exact_derivatives) << model.derivatives_note;
+  const double worst = WorstJacobianError(model);
+  RecordProperty("worst_relative_error", Scientific(worst));
+  EXPECT_LT(worst, 1e-13);  // round-off of |a| ~ 1e2 in doubles; differences reach ~1e-9 at best
+}
+
+TEST_F(ElasticDynamicsTest, FiniteDifferenceJacobianIsAccurate) {
+  // against complex-step derivatives of the closed form (exact to round-off)
+  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  model.exact_derivatives = false;
+  RecordProperty("worst_relative_error", Scientific(WorstJacobianError(model)));
+  EXPECT_LT(WorstJacobianError(model), 1e-8);
+}
+
+// worst relative error of ∇²(μᵀa) against the closed form's (differences of its complex-step
+// Jacobian) over 20 seeded states
+double WorstHessianError(const ElasticJointModel& model) {
   ElasticJointData data = MakeElasticJointData(model);
   std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> uni(-3.0, 3.0);
   double worst = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::VectorXd x = RandomState(rng, 3.0);
+    Eigen::VectorXd x(6);
+    for (int i = 0; i < 6; ++i) x[i] = uni(rng);
     const Eigen::Vector2d mu(0.3, -0.7);
     Eigen::MatrixXd H;
     AccelerationHessian(model, data, x.data(), mu.data(), H);
@@ -134,8 +153,25 @@ TEST_F(ElasticDynamicsTest, FiniteDifferenceHessianIsAccurate) {
     EXPECT_LT((ref.block<2, 2>(0, 4).cwiseAbs().maxCoeff()), 1e-6);
     worst = std::max(worst, (H - ref).cwiseAbs().maxCoeff() / (1 + ref.cwiseAbs().maxCoeff()));
   }
+  return worst;
+}
+
+TEST_F(ElasticDynamicsTest, FiniteDifferenceHessianIsAccurate) {
+  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  ASSERT_FALSE(model.exact_hessian) << "the default Hessian is the differences";
+  const double worst = WorstHessianError(model);
   RecordProperty("worst_relative_error", Scientific(worst));
   EXPECT_LT(worst, 1e-5);
+}
+
+TEST_F(ElasticDynamicsTest, ExactHessianIsAtLeastAsAccurateAsTheReference) {
+  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  model.exact_hessian = true;
+  const double worst = WorstHessianError(model);
+  RecordProperty("worst_relative_error", Scientific(worst));
+  // the reference differences a complex-step Jacobian, error O(δ²) ≈ 1e-10 (ocp_support.h):
+  // 1e-8 leaves room for it and round-off, three orders below the second differences' 1e-5
+  EXPECT_LT(worst, 1e-8);
 }
 
 TEST_F(ElasticDynamicsTest, BalancedThetaHoldsTheArmAtRest) {

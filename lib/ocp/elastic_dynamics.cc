@@ -3,8 +3,38 @@
 
 #include "common/errors.h"
 #include "dynamics/rigid_body.h"
+#include "dynamics/tree_dynamics.h"
+#include "ocp/exact_derivatives.h"
 
 namespace xstiff {
+namespace {
+
+// the tree's M(q) and h(q, q̇) against MuJoCo's at the reference pose and two fixed others:
+// a model feature the tree does not know (one MuJoCo adds later, say) shows up here as a
+// mismatch, and the derivatives fall back to finite differences instead of being wrong
+std::string TreeMismatch(const mjModel* m, const KinematicTree& tree) {
+  DataPtr d = MakeData(m);
+  const int n = m->nv;
+  for (double shift : {0.0, 0.37, -0.81}) {
+    Eigen::VectorXd q(n), qd(n);
+    for (int i = 0; i < n; ++i) {
+      q[i] = m->qpos0[i] + shift * (1 + 0.3 * i);
+      qd[i] = shift * (0.5 - 0.2 * i);
+    }
+    const TreePose<double> pose = PoseTree<double>(tree, q.data());
+    const Eigen::MatrixXd M = MassMatrix(m, d.get(), q);
+    const Eigen::VectorXd h = BiasTorque(m, d.get(), q, qd);
+    // round-off of the two summation orders is ~1e-15 of the scale; 1e-9 leaves room, and
+    // a missing term (a body, an armature, gravity) is far larger
+    if ((TreeMassMatrix<double>(tree, pose) - M).norm() > 1e-9 * (1 + M.norm()) ||
+        (TreeBias<double>(tree, pose, qd.data()) - h).norm() > 1e-9 * (1 + h.norm())) {
+      return "the kinematic tree's M(q) or h(q, q̇) differs from MuJoCo's";
+    }
+  }
+  return "";
+}
+
+}  // namespace
 
 ElasticJointModel MakeElasticJointModel(const mjModel* m, const Eigen::MatrixXd& K,
                                         const std::string& site) {
@@ -27,6 +57,13 @@ ElasticJointModel MakeElasticJointModel(const mjModel* m, const Eigen::MatrixXd&
     throw InputError("elastic-joint model: no site named '" + site +
                                 "' in the MJCF; add <site name=\"" + site + "\"/> at the tip");
   }
+  model.tree = ReadKinematicTree(m, model.site, &model.derivatives_note);
+  if (model.derivatives_note.empty() && model.n > kMaxExactJoints) {
+    model.derivatives_note = std::to_string(model.n) + " joints, above the " +
+                             std::to_string(kMaxExactJoints) + " of the exact derivatives";
+  }
+  if (model.derivatives_note.empty()) model.derivatives_note = TreeMismatch(m, model.tree);
+  model.exact_derivatives = model.derivatives_note.empty();
   return model;
 }
 
@@ -82,6 +119,7 @@ void Dynamics(const ElasticJointModel& model, ElasticJointData& data, const doub
 
 void AccelerationJacobian(const ElasticJointModel& model, ElasticJointData& data,
                           const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A) {
+  if (model.exact_derivatives) return ExactAccelerationJacobian(model.tree, model.K, x, a, A);
   const int n = model.n;
   const double eps = model.fd_step;
   A.resize(n, 3 * n);
@@ -127,6 +165,7 @@ void AccelerationJacobian(const ElasticJointModel& model, ElasticJointData& data
 
 void AccelerationHessian(const ElasticJointModel& model, ElasticJointData& data,
                          const double* x, const double* mu, Eigen::MatrixXd& H) {
+  if (model.exact_derivatives && model.exact_hessian) return ExactAccelerationHessian(model.tree, model.K, x, mu, H);
   const int n = model.n;
   const double dq = model.fd2_step;
   const double dv = 1e-2;  // a is quadratic in q̇: its second differences are exact at any step

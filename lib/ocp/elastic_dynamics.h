@@ -12,7 +12,10 @@
 // (its own springs, damping) are NOT part of h: mj_passive is never called, so a stiffness
 // plugin installed in mjcb_passive does not leak in; the spring is the K of this struct.
 //
-// Derivatives are finite differences on MuJoCo, exploiting the structure of Eq. (12):
+// First derivatives are exact (exact_derivatives.h: automatic differentiation of the same
+// rigid-body terms, checked against MuJoCo when the model is made) wherever the tree allows it:
+// hinge and slide joints, at most kMaxExactJoints. The Hessian, and the first derivatives
+// otherwise or on request, are finite differences on MuJoCo, exploiting the structure of Eq. (12):
 //   ∂a/∂θ = M(q)⁻¹ K exactly (a is affine in θ),
 //   ∂a/∂q̇ central differences (a is quadratic in q̇, so they are exact up to round-off),
 //   ∂a/∂q central differences (the only truncation error; bounded by a test).
@@ -23,6 +26,7 @@
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
 
+#include "dynamics/kinematic_tree.h"
 #include "model/model.h"
 
 namespace xstiff {
@@ -35,6 +39,13 @@ struct ElasticJointModel {
   int site = -1;               // end-effector site id
   double fd_step = 1e-6;       // central-difference step for ∂a/∂q, ∂a/∂q̇ (rad, rad/s)
   double fd2_step = 2e-4;      // second-difference step for the Hessian (rad, rad/s)
+  KinematicTree tree;          // the same model for automatic differentiation
+  bool exact_derivatives = false;   // the tree stands for m (checked); false: finite differences
+  // the Hessian of μᵀa by nested automatic differentiation too. Off: it is exact but 7-10x
+  // slower than the second differences on MuJoCo (bench/ocp_bench.cc, PointDerivatives), and
+  // the Hessian's accuracy does not enter Ipopt's convergence test, the gradients' does
+  bool exact_hessian = false;
+  std::string derivatives_note;     // why finite differences, when they are used
 };
 
 // mutable: MuJoCo's scratch and ours; one per thread

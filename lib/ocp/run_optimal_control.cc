@@ -73,6 +73,10 @@ RunResult RunOptimalControl(const Scenario& s) {
   run.reason = replay.reason;
   run.stop_time = replay.stop_time;
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
+  if (!result.exact_derivatives) {
+    run.warnings.push_back("optimal control: finite-difference derivatives (" + result.derivatives_note +
+                           "); Ipopt may stop at 'acceptable' on their noise");
+  }
   if (!result.success()) {
     run.diverged = true;
     run.solver_failed = true;

@@ -95,10 +95,16 @@ SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcript
 ThrowResult SolveThrow(const ThrowProblem& problem) {
   const mjModel* m = problem.model;
   ValidateThrowProblem(problem, m);
-  const ElasticJointModel model = MakeElasticJointModel(m, problem.K, problem.site);
+  ElasticJointModel model = MakeElasticJointModel(m, problem.K, problem.site);
+  if (!problem.exact_derivatives && model.exact_derivatives) {
+    model.exact_derivatives = false;
+    model.derivatives_note = "finite differences requested";
+  }
   ThrowTranscription transcription(problem, model);
 
   ThrowResult result;
+  result.exact_derivatives = model.exact_derivatives;
+  result.derivatives_note = model.derivatives_note;
   Eigen::VectorXd best_z;
   for (int s = 0; s < problem.multistart; ++s) {
     const std::uint64_t seed = problem.seed + s;

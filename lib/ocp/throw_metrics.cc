@@ -42,6 +42,7 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   int successes = 0;
   for (const SolveStats& s : result.starts) successes += s.success ? 1 : 0;
   v["multistart_successes"] = successes;
+  v["exact_derivatives"] = result.exact_derivatives ? 1 : 0;
 
   // speed: collocation against the MuJoCo replay
   const double speed = result.stats.ee_speed;

@@ -3,7 +3,8 @@
 //
 //   solver      ipopt_status (Ipopt::ApplicationReturnStatus, 0 = Solve_Succeeded),
 //               ipopt_iterations, objective, constraint_violation (max |defect|),
-//               multistart_successes
+//               multistart_successes, exact_derivatives (1: automatic differentiation,
+//               0: finite differences, why in the console)
 //   speed       ee_speed_final (collocation, m/s), ee_speed_replay (MuJoCo), replay_speed_error
 //               |v_replay − v_ocp| / v_ocp, replay_state_error max |[q, q̇]_replay(T) − [q, q̇](T)|,
 //               replay_q_error_max max_t |q_replay − q_ocp|, ee_speed_rigid_bound

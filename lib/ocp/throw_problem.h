@@ -56,6 +56,9 @@ struct ThrowProblem {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // for kDirection (normalised)
 
   HessianKind hessian = HessianKind::kFiniteDifference;
+  // exact derivatives of the dynamics and objective where the model allows them
+  // (exact_derivatives.h), else finite differences on MuJoCo; false: finite differences always
+  bool exact_derivatives = true;
   InitialGuessKind initial_guess = InitialGuessKind::kRandom;
   std::uint64_t seed = 1;       // random guesses: start s uses seed + s
   Trajectory guess;             // for kGiven (same grid)
@@ -85,6 +88,8 @@ struct ThrowResult {
   Trajectory trajectory;
   std::vector<SolveStats> starts;   // every start, in order
   int best_start = -1;
+  bool exact_derivatives = false;   // the derivatives used (ThrowProblem::exact_derivatives)
+  std::string derivatives_note;     // why finite differences, when they were used
   bool success() const { return stats.success; }
 };
 

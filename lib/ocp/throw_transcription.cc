@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "ocp/exact_derivatives.h"
 
 namespace xstiff {
 
@@ -74,6 +75,38 @@ double ThrowTranscription::ObjectiveAt(const Eigen::VectorXd& qqd) {
   return 0;
 }
 
+bool ThrowTranscription::ExactObjectiveDerivatives(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad,
+                                                   Eigen::MatrixXd& hess) {
+  if (!model_.exact_derivatives) return false;
+  const int n = layout_.n;
+  const SiteVelocityDerivatives v = ExactSiteVelocity(model_.tree, qqd.data(), qqd.data() + n);
+  // s(v) with its gradient g and Hessian S over v
+  Eigen::Vector3d g;
+  Eigen::Matrix3d S;
+  switch (problem_.objective) {
+    case ObjectiveKind::kSpeed: {
+      const double speed = v.v.norm();
+      if (!(speed > 1e-12)) return false;  // at rest ‖v‖ has no gradient
+      g = v.v / speed;
+      S = (Eigen::Matrix3d::Identity() - g * g.transpose()) / speed;
+      break;
+    }
+    case ObjectiveKind::kSpeedSquared:
+      g = 2 * v.v;
+      S = 2 * Eigen::Matrix3d::Identity();
+      break;
+    case ObjectiveKind::kDirection:
+      g = problem_.direction;
+      S.setZero();
+      break;
+  }
+  // J = −s(v(y)): ∇J = −vᵧᵀ g,  ∇²J = −(vᵧᵀ S vᵧ + Σ_k g_k ∇²v_k)
+  grad = -v.jacobian.transpose() * g;
+  hess = -v.jacobian.transpose() * S * v.jacobian;
+  for (int k = 0; k < 3; ++k) hess -= g[k] * v.hessian[k];
+  return true;
+}
+
 double ThrowTranscription::Objective(const double* z) {
   const int n = layout_.n;
   return ObjectiveAt(Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(2 * problem_.N, n), 2 * n));
@@ -84,6 +117,12 @@ void ThrowTranscription::ObjectiveGradient(const double* z, double* grad) {
   const int last = layout_.Var(2 * problem_.N, n);  // [q, q̇] of the final point
   Eigen::Map<Eigen::VectorXd>(grad, layout_.NumVariables()).setZero();
   Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + last, 2 * n);
+  Eigen::VectorXd exact_grad;
+  Eigen::MatrixXd exact_hess;
+  if (ExactObjectiveDerivatives(y, exact_grad, exact_hess)) {
+    Eigen::Map<Eigen::VectorXd>(grad + last, 2 * n) = exact_grad;
+    return;
+  }
   for (int i = 0; i < 2 * n; ++i) {
     const double y0 = y[i];
     y[i] = y0 + kObjectiveStep;
@@ -132,35 +171,41 @@ void ThrowTranscription::HessianStructure(int* iRow, int* jCol) const {
 
 void ThrowTranscription::HessianValues(const double* z, double sigma, const double* lambda,
                                        double* values) {
-  const int n = layout_.n;
   const std::vector<Eigen::VectorXd> mu = AccelerationWeights(layout_, h_, lambda);
   for (int j = 0; j < layout_.NumPoints(); ++j) {
     AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
   }
-  // σ ∇²J on the [q, q̇] entries of the final point
-  if (sigma != 0) {
-    const int last = layout_.Var(2 * problem_.N, n);
-    Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + last, 2 * n);
-    const double d = kObjectiveStep2;
-    const double f0 = ObjectiveAt(y);
-    auto at = [&](int i, double si, int k, double sk) {
-      Eigen::VectorXd yy = y;
-      yy[i] += si;
-      yy[k] += sk;
-      return ObjectiveAt(yy);
-    };
-    Eigen::MatrixXd& H = hess_blocks_[2 * problem_.N];
-    for (int i = 0; i < 2 * n; ++i) {
-      H(n + i, n + i) += sigma * (at(i, d, i, 0) - 2 * f0 + at(i, -d, i, 0)) / (d * d);
-      for (int k = 0; k < i; ++k) {
-        const double hik =
-            (at(i, d, k, d) - at(i, d, k, -d) - at(i, -d, k, d) + at(i, -d, k, -d)) / (4 * d * d);
-        H(n + i, n + k) += sigma * hik;
-        H(n + k, n + i) += sigma * hik;
-      }
+  if (sigma != 0) AddObjectiveHessian(z, sigma, hess_blocks_[2 * problem_.N]);
+  HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);
+}
+
+void ThrowTranscription::AddObjectiveHessian(const double* z, double sigma, Eigen::MatrixXd& H) {
+  // σ ∇²J on the [q, q̇] entries of the final point's block
+  const int n = layout_.n;
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(2 * problem_.N, n), 2 * n);
+  Eigen::VectorXd exact_grad;
+  Eigen::MatrixXd exact_hess;
+  if (ExactObjectiveDerivatives(y, exact_grad, exact_hess)) {
+    H.bottomRightCorner(2 * n, 2 * n) += sigma * exact_hess;
+    return;
+  }
+  const double d = kObjectiveStep2;
+  const double f0 = ObjectiveAt(y);
+  auto at = [&](int i, double si, int k, double sk) {
+    Eigen::VectorXd yy = y;
+    yy[i] += si;
+    yy[k] += sk;
+    return ObjectiveAt(yy);
+  };
+  for (int i = 0; i < 2 * n; ++i) {
+    H(n + i, n + i) += sigma * (at(i, d, i, 0) - 2 * f0 + at(i, -d, i, 0)) / (d * d);
+    for (int k = 0; k < i; ++k) {
+      const double hik =
+          (at(i, d, k, d) - at(i, d, k, -d) - at(i, -d, k, d) + at(i, -d, k, -d)) / (4 * d * d);
+      H(n + i, n + k) += sigma * hik;
+      H(n + k, n + i) += sigma * hik;
     }
   }
-  HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);
 }
 
 double ThrowTranscription::EeSpeed(const double* z) {

@@ -1,0 +1,38 @@
+// Exact derivatives of Eq. (12) and of the end-effector velocity of Eq. (14), by forward-mode
+// automatic differentiation (Eigen's AutoDiffScalar; nested for second order) of the rigid-body
+// terms in dynamics/tree_dynamics.h. They replace the finite differences on MuJoCo of
+// elastic_dynamics.h, whose noise (about 1e-8 in ∂a/∂q) kept Ipopt's dual infeasibility above
+// its tolerance. The values themselves still come from MuJoCo; tests hold the two to round-off.
+//
+//   a(x) = M(q)⁻¹(−h(q, q̇) − K(q − θ)),  x = [θ, q, q̇]
+//   Jacobian  A = ∂a/∂x (n x 3n): one forward sweep with the 2n directions [q, q̇]; ∂a/∂θ = M⁻¹K
+//   Hessian   ∇²_x(μᵀa) (3n x 3n): forward over forward on [q, q̇]; the θq block is Kᵀ∂(M⁻¹μ)/∂q
+//   site      v = J(q)q̇ (3), ∂v/∂[q, q̇] (3 x 2n), ∇²v_k (2n x 2n)
+#pragma once
+
+#include <array>
+
+#include <Eigen/Dense>
+
+#include "dynamics/kinematic_tree.h"
+
+namespace xstiff {
+
+// one fixed-size instantiation per joint count (no allocation per operation)
+constexpr int kMaxExactJoints = 8;
+
+void ExactAccelerationJacobian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
+                               Eigen::VectorXd& a, Eigen::MatrixXd& A);
+
+void ExactAccelerationHessian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
+                              const double* mu, Eigen::MatrixXd& H);
+
+struct SiteVelocityDerivatives {
+  Eigen::Vector3d v;                    // m/s
+  Eigen::MatrixXd jacobian;             // (3 x 2n) ∂v/∂[q, q̇]
+  std::array<Eigen::MatrixXd, 3> hessian;  // ∇²v_k over [q, q̇] (2n x 2n)
+};
+
+SiteVelocityDerivatives ExactSiteVelocity(const KinematicTree& tree, const double* q, const double* qd);
+
+}  // namespace xstiff
