@@ -59,6 +59,8 @@ Command AddBatch(CLI::App& app) {
     if (!o->shard.empty()) {
       const auto [k, n] = ParseShard(o->shard);
       runs = Shard(runs, k, n);
+      options.shard = k;
+      options.shards = n;
       options.comparisons = false;  // a shard sees part of each comparison; `merge` writes them
     }
     InstallInterruptHandlers();

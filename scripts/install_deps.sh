@@ -8,6 +8,8 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   coinor-libipopt-dev libosmesa6-dev libpng-dev libtinyxml2-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # the cluster path's CI stage (scripts/slurm_check.sh): a one-node Slurm and GNU parallel
+  slurm-wlm munge parallel
 )
 
 missing=()

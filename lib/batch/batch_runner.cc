@@ -13,6 +13,7 @@
 #include "common/cancellation.h"
 #include "common/work_pool.h"
 #include "batch/progress.h"
+#include "batch/shard_marker.h"
 #include "output/comparison.h"
 #include "output/merge.h"
 #include "run/run_kinds.h"
@@ -50,6 +51,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
 
   const std::optional<OutputLayout> out =
       options.out_dir ? std::optional<OutputLayout>(OutputLayout(*options.out_dir)) : std::nullopt;
+  if (out && options.shards > 0) WriteShardMarker(*out, options.shard, options.shards);  // before any run
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   auto in_child = [&](const Scenario& s) {
     return KindOf(s).child_process && jobs > 1 && !options.worker_executable.empty();
@@ -133,13 +135,16 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
 BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
                        const std::string& out_dir) {
   MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
+  const std::vector<ShardMarker> markers = ReadShardMarkers(shard_dirs);
   BatchResult result;
   result.files.resize(files.size());
-  for (const RunRef& r : AllRuns(files)) {
+  const std::vector<RunRef> runs = AllRuns(files);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunRef& r = runs[i];
     const Scenario& s = files[r.file].variants[r.variant];
     std::optional<VariantOutcome>& recorded = merged.outcomes[r.file][r.variant];
     if (!recorded) {
-      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, "no shard has complete outputs"});
+      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, MissingRunDetail(markers, i)});
       continue;
     }
     result.rows.push_back({s.name, s.variant, StatusOf(*recorded), 0, ""});

@@ -25,6 +25,7 @@ struct BatchOptions {
   // (`xstiff worker`, lib/batch/child_run.h) so Ipopt solves run in parallel. Empty: all in
   // process (library users, tests of the in-process path). Outputs are the same either way.
   std::string worker_executable;
+  int shard = 0, shards = 0;           // --shard K/N: the marker DIR/shard.json (shard_marker.h); 0: none
 };
 
 struct BatchRow {

@@ -46,6 +46,7 @@ VariantFolder OutputLayout::VariantDir(const std::string& scenario, const std::s
 }
 
 std::string OutputLayout::SummaryJson() const { return (fs::path(root_) / "summary.json").string(); }
+std::string OutputLayout::ShardJson() const { return (fs::path(root_) / "shard.json").string(); }
 std::string OutputLayout::SummaryMd() const { return (fs::path(root_) / "summary.md").string(); }
 std::string OutputLayout::ReportMd() const { return (fs::path(root_) / "report.md").string(); }
 std::string OutputLayout::ReportHtml() const { return (fs::path(root_) / "report.html").string(); }

@@ -71,6 +71,7 @@ class OutputLayout {
   VariantFolder VariantDir(const Scenario& s) const { return VariantDir(s.name, s.variant); }
   std::string SummaryJson() const;
   std::string SummaryMd() const;
+  std::string ShardJson() const;  // shard.json: which K/N of the run list a --shard batch ran
   std::string ReportMd() const;
   std::string ReportHtml() const;
 
