@@ -36,11 +36,12 @@ chmod 600 "$work/munge.key"
 munged --force --key-file="$work/munge.key" --socket="$work/munge.socket" --pid-file="$work/munged.pid" \
   --log-file="$work/munged.log" --seed-file="$work/munged.seed"
 cpus=$(nproc)
+# the node by address, so that a host name missing from /etc/hosts does not matter
 mem=$(( $(awk '/MemTotal/ {print $2}' /proc/meminfo) / 1024 / 2 ))
 mkdir -p "$work/state" "$work/spool"
 cat > "$SLURM_CONF" <<EOF
 ClusterName=xstiff
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=$(id -un)
 SlurmdUser=root
 AuthType=auth/munge
@@ -62,11 +63,11 @@ JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 ReturnToService=2
 SchedulerType=sched/backfill
-NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=xstiff Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 slurmctld -i || fail "slurmctld did not start"
-slurmd || fail "slurmd did not start"
+slurmd -N "$host" || fail "slurmd did not start"
 for _ in $(seq 1 30); do
   sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed|allocated)' && break
   sleep 1
