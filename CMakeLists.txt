@@ -42,6 +42,8 @@ set(ENV{PKG_CONFIG_PATH} "/usr/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+# the paper-layout figures (render/paper_plot.cc): PLplot with its cairo drivers
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # lib/: one static library per folder, in layers (docs/architecture.md). A folder links the
 # folders it builds on, which all sit in lower layers, and sees only their headers: each library
@@ -70,7 +72,7 @@ xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 # the plugin's public headers, <xstiff/stiffness.h> and <xstiff/stiffness_c.h> (include/)
 target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 xstiff_layer(metrics xstiff_record)
-xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG)
+xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT)
 xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 # layer 3
 xstiff_layer(analysis xstiff_common)

@@ -8,6 +8,8 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   coinor-libipopt-dev libosmesa6-dev libpng-dev libtinyxml2-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # the paper-layout figures: PLplot and its cairo drivers (svgcairo, pdfcairo, pngcairo)
+  libplplot-dev plplot-driver-cairo
 )
 
 missing=()

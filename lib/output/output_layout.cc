@@ -32,6 +32,10 @@ std::string ScenarioFolder::SweepPlot(const std::string& metric) const {
   return (fs::path(dir_) / Component(dir_, "metric name", "sweep_" + metric + ".png")).string();
 }
 
+std::string ScenarioFolder::PaperFigure(const std::string& stem, const std::string& extension) const {
+  return (fs::path(dir_) / Component(dir_, "figure name", stem + "." + extension)).string();
+}
+
 ScenarioFolder OutputLayout::ScenarioDir(const std::string& scenario) const {
   return ScenarioFolder((fs::path(root_) / Component(root_, "scenario name", scenario)).string());
 }

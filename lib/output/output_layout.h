@@ -2,7 +2,8 @@
 //   DIR/summary.json, summary.md                  the batch summary (lib/batch)
 //   DIR/report.md, report.html                    the reproduction report (lib/report)
 //   DIR/<scenario>/                               ScenarioFolder: comparison.json, comparison.md,
-//                                                 phase_compare.png, sweep_<metric>.png, compare/
+//                                                 phase_compare.png, sweep_<metric>.png, compare/,
+//                                                 the paper-layout figure figNN_MM.svg/.pdf/.png
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
 //                                                 scenario.yaml, the figures, frames/, video.mp4
@@ -53,6 +54,8 @@ class ScenarioFolder {
   std::string ComparisonMd() const;    // comparison.md
   std::string PhaseCompare() const;    // phase_compare.png
   std::string SweepPlot(const std::string& metric) const;  // sweep_<metric>.png
+  // the paper-layout figure, e.g. fig03_04.svg (stem "fig03_04", extension "svg")
+  std::string PaperFigure(const std::string& stem, const std::string& extension) const;
   std::string CompareFrames() const;   // compare/frames/ (layout: compare, --render)
   std::string CompareVideo() const;    // compare/video.mp4
 

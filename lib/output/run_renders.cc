@@ -13,6 +13,7 @@
 #include "common/errors.h"
 #include "common/work_pool.h"
 #include "render/frame_renderer.h"
+#include "output/paper_figures.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
 #include "render/plot.h"
@@ -249,6 +250,8 @@ void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFil
     const ScenarioFolder folder = out.ScenarioDir(file.name);
     // a sweep's runs differ by their parameters, not as coupled vs uncoupled: sweep_*.png
     if (file.sweep.empty()) tasks.push_back([=, &file] { WritePhaseCompare(folder, file, keeps); });
+    // the paper-layout figure, from the CSVs on disk (the same bytes whoever ran the variants)
+    if (PaperFigureFor(file)) tasks.push_back([&out, &file] { WritePaperFigures(out, file); });
 
     if (!request.frames && !request.video) continue;
     for (const Scenario& s : file.variants) {

@@ -1,0 +1,70 @@
+#include "output/paper_figures.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "render/paper_plot.h"
+#include "render/recording_trajectory.h"
+
+namespace xstiff {
+
+namespace fs = std::filesystem;
+
+const std::vector<PaperFigureSpec>& PaperFigureSpecs() {
+  static const std::vector<PaperFigureSpec> specs = {
+      {"fig02_free_oscillation", "fig02", PaperKind::kPhasePlots, {"coupled", "uncoupled"}},
+      {"fig02_gravity", "fig02", PaperKind::kPhasePlots, {"coupled_fixed", "gravity_aware", "uncoupled"}},
+      {"fig03_04_push", "fig03_04", PaperKind::kJointPhases, {"coupled", "uncoupled"}},
+      {"fig05_06_ellipse", "fig05_06", PaperKind::kJointPhases, {"coupled", "uncoupled"}},
+      {"fig07_08_energy_transfer", "fig07_08", PaperKind::kEnergyTransfer, {"coupled", "uncoupled"}},
+      {"fig10_11_double_pendulum_throw", "fig10_11", PaperKind::kThrow, {"coupled", "uncoupled"}},
+      {"fig12_13_shoulder_throw", "fig12_13", PaperKind::kThrow, {"coupled", "uncoupled"}},
+      {"slingshot", "slingshot", PaperKind::kSlingshot, {"coupled", "uncoupled", "twin_diagonal"}},
+  };
+  return specs;
+}
+
+const PaperFigureSpec* PaperFigureFor(const ScenarioFile& file) {
+  for (const PaperFigureSpec& spec : PaperFigureSpecs()) {
+    if (spec.scenario == file.name) return &spec;
+  }
+  return nullptr;
+}
+
+std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file) {
+  std::vector<const Scenario*> runs;
+  for (const Scenario& s : file.variants) {
+    const std::string& base = file.sweep.empty() ? s.variant : s.base_variant;
+    if (std::find(spec.variants.begin(), spec.variants.end(), base) != spec.variants.end()) runs.push_back(&s);
+  }
+  return runs;
+}
+
+std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file) {
+  const PaperFigureSpec* spec = PaperFigureFor(file);
+  if (!spec) return {};
+  RecordingsByRun runs;
+  for (const Scenario* s : PaperFigureRuns(*spec, file)) {
+    const VariantFolder folder = out.VariantDir(*s);
+    bool found = false;
+    for (const bool diverged : {false, true}) {
+      const std::string csv = folder.Timeseries(diverged);
+      if (found || !fs::exists(csv)) continue;
+      runs.emplace(s->variant, ReadRecordingCsv(csv));
+      found = true;
+    }
+    if (!found) return {};  // another shard's run, or a failed one: no figure with a hole in it
+  }
+  if (runs.empty()) return {};
+  const PaperFigure figure = BuildPaperFigure(*spec, file, runs);
+  const ScenarioFolder folder = out.ScenarioDir(file.name);
+  std::vector<std::string> written;
+  for (const auto& [extension, format] : {std::pair{"svg", FigureFormat::kSvg}, std::pair{"pdf", FigureFormat::kPdf},
+                                          std::pair{"png", FigureFormat::kPng}}) {
+    written.push_back(folder.PaperFigure(spec->stem, extension));
+    WritePaperFigure(written.back(), figure, format);
+  }
+  return written;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,55 @@
+// The paper-layout figures (docs/figures.md): one per paper figure, in the paper's layout,
+// beside the scenario's outputs as DIR/<scenario>/<stem>.svg, .pdf and .png, e.g.
+// fig03_04_push/fig03_04.svg. Drawn after all runs from the variants' CSVs read back, so the
+// bytes are the same whatever the thread, process or shard split (render/paper_plot.h).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "output/output_layout.h"
+#include "record/recording.h"
+#include "render/paper_figure.h"
+#include "scenario/scenario.h"
+
+namespace xstiff {
+
+enum class PaperKind {
+  kPhasePlots,      // Fig. 2: q_i against q̇_i, one panel per variant
+  kJointPhases,     // Figs. 3|4, 5|6: the joints' phase plots and the end effector, per variant
+  kEnergyTransfer,  // Figs. 7-8: q2 and q4 phase plots and each joint's energy over time
+  kThrow,           // Figs. 10, 12: motor positions, link velocities, link energies, E_cross
+  kSlingshot,       // §3.1: the drawn path and the released motion, per draw direction and pose
+};
+
+struct PaperFigureSpec {
+  std::string scenario;               // the scenario file's name
+  std::string stem;                   // file name without extension
+  PaperKind kind;
+  std::vector<std::string> variants;  // side by side (a sweep: the base variants, each grid point)
+};
+
+// Every shipped scenario with a paper-layout figure, and how it is drawn.
+const std::vector<PaperFigureSpec>& PaperFigureSpecs();
+
+// The spec of `file`, or nullptr when it has no paper-layout figure.
+const PaperFigureSpec* PaperFigureFor(const ScenarioFile& file);
+
+// The runs (variant names as in file.variants) the figure reads.
+std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file);
+
+// Recordings by run (variant) name.
+using RecordingsByRun = std::map<std::string, Recording>;
+
+// The figure from the runs' recordings; a run or column that is missing leaves its panel empty.
+PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
+
+// The slingshot's figure (output/slingshot_figure.cc), which BuildPaperFigure calls.
+PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
+
+// Writes the file's figure in all three formats when it has one and all its runs' CSVs are in
+// `out`; returns the stems' paths written (empty: none).
+std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file);
+
+}  // namespace xstiff

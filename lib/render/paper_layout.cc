@@ -1,0 +1,245 @@
+#include "render/paper_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace xstiff {
+namespace {
+
+constexpr double kMmPerPt = 25.4 / 72;
+constexpr double kCharWidth = 0.85;   // of h, per character of a label
+constexpr double kHalfHeight = 0.7;   // of h, a line of text around its centre
+constexpr double kTitleScale = 1.15;  // panel and figure titles
+
+// Finite data range of one coordinate over a panel's series.
+void Range(const PaperPanel& p, bool x, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (const PaperSeries& s : p.series) {
+    for (double v : x ? s.x : s.y) {
+      if (!std::isfinite(v)) continue;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (lo > hi) lo = 0, hi = 1;
+  const double fixed_lo = x ? p.x_min : p.y_min, fixed_hi = x ? p.x_max : p.y_max;
+  if (std::isfinite(fixed_lo) && std::isfinite(fixed_hi) && fixed_lo <= fixed_hi) lo = fixed_lo, hi = fixed_hi;
+}
+
+double LongestLabel(const TickAxis& a) {
+  double n = 0;
+  for (const std::string& l : a.labels) n = std::max(n, VisibleLength(l));
+  return n;
+}
+
+struct Page {
+  double w_mm, h_mm, h;  // page size and character height, mm
+  double fx(double mm) const { return mm / w_mm; }
+  double fy(double mm) const { return mm / h_mm; }
+};
+
+PlacedText Text(const Page& page, double x, double y, double just, bool vertical, double scale, std::string text,
+                const std::string& kind) {
+  PlacedText t{x, y, just, vertical, scale, std::move(text), {}};
+  const double len = VisibleLength(t.text) * kCharWidth * page.h * scale;  // mm along the text
+  const double half = kHalfHeight * page.h * scale;                         // mm across it
+  if (!vertical) {
+    t.box = {x - just * page.fx(len), y - page.fy(half), x + (1 - just) * page.fx(len), y + page.fy(half), t.text, kind};
+  } else {
+    t.box = {x - page.fx(half), y - just * page.fy(len), x + page.fx(half), y + (1 - just) * page.fy(len), t.text, kind};
+  }
+  return t;
+}
+
+// x ticks thinned until neighbouring labels keep one character height apart.
+TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1) {
+  TickAxis a = NiceTicks(lo, hi);
+  for (int guard = 0; guard < 20; ++guard) {
+    bool clear = true;
+    for (size_t k = 1; k < a.values.size(); ++k) {
+      const double gap = (a.values[k] - a.values[k - 1]) / (a.hi - a.lo) * (x1 - x0);
+      const double need = page.fx(kCharWidth * page.h * 0.5 * (VisibleLength(a.labels[k]) + VisibleLength(a.labels[k - 1])) + page.h);
+      clear = clear && gap >= need;
+    }
+    if (clear) break;
+    a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
+  }
+  return a;
+}
+
+// y ticks thinned until neighbouring labels keep half a character height apart.
+TickAxis YTicks(const Page& page, double lo, double hi, double y0, double y1) {
+  TickAxis a = NiceTicks(lo, hi);
+  for (int guard = 0; guard < 20; ++guard) {
+    const double gap = a.step / (a.hi - a.lo) * (y1 - y0);
+    if (a.values.size() < 2 || gap >= page.fy((2 * kHalfHeight + 0.5) * page.h)) break;
+    a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
+  }
+  return a;
+}
+
+struct Entry {
+  std::string label;
+  int style;
+  bool marker;
+};
+
+std::vector<Entry> LegendEntries(const PaperFigure& fig) {
+  std::vector<Entry> entries;
+  for (const PaperPanel& p : fig.panels) {
+    for (const PaperSeries& s : p.series) {
+      if (s.label.empty()) continue;
+      const bool seen = std::any_of(entries.begin(), entries.end(),
+                                    [&](const Entry& e) { return e.label == s.label && e.style == s.style; });
+      if (!seen) entries.push_back({s.label, s.style, s.marker});
+    }
+  }
+  return entries;
+}
+
+}  // namespace
+
+double VisibleLength(const std::string& text) {
+  double n = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = text[i];
+    if (c == '#' && i + 1 < text.size() && (text[i + 1] == 'u' || text[i + 1] == 'd')) {
+      ++i;
+      continue;
+    }
+    if ((c & 0xC0) != 0x80) n += 1;  // not a UTF-8 continuation byte
+  }
+  return n;
+}
+
+FigurePlacement PlaceFigure(const PaperFigure& fig) {
+  FigurePlacement out;
+  out.width_pt = fig.width_pt;
+  out.height_pt = fig.height_pt > 0 ? fig.height_pt : 250.0 * fig.rows + (fig.title.empty() ? 0 : 30);
+  out.char_mm = kPaperCharMm;
+  const Page page{out.width_pt * kMmPerPt, out.height_pt * kMmPerPt, kPaperCharMm};
+  const double h = page.h;
+
+  // the figure title on top, the legend to the right or below, the panels in between
+  double top = 1, right = 1, bottom = 0;
+  if (!fig.title.empty()) {
+    top = 1 - page.fy(2.4 * h);
+    out.texts.push_back(Text(page, 0.5, 1 - page.fy(1.2 * h), 0.5, false, kTitleScale, fig.title, "title"));
+  }
+  const std::vector<Entry> entries = LegendEntries(fig);
+  const double sample_mm = 3.2 * h, row_mm = 1.9 * h;
+  if (!entries.empty() && fig.legend == LegendPlace::kRight) {
+    double longest = 0;
+    for (const Entry& e : entries) longest = std::max(longest, VisibleLength(e.label));
+    right = 1 - page.fx(0.8 * h + sample_mm + 0.6 * h + longest * kCharWidth * h + 0.8 * h);
+    double y = top - page.fy(2.0 * h);
+    for (const Entry& e : entries) {
+      const double x = right + page.fx(0.8 * h);
+      out.samples.push_back({x, x + page.fx(sample_mm), y, e.style, e.marker});
+      out.texts.push_back(Text(page, x + page.fx(sample_mm + 0.6 * h), y, 0, false, 1, e.label, "legend"));
+      y -= page.fy(row_mm);
+    }
+  } else if (!entries.empty()) {
+    // rows of entries, left to right, wrapped at the page width
+    std::vector<std::vector<const Entry*>> rows(1);
+    double used = 0.8 * h;
+    for (const Entry& e : entries) {
+      const double w = sample_mm + 0.6 * h + VisibleLength(e.label) * kCharWidth * h + 1.6 * h;
+      if (used + w > page.w_mm && !rows.back().empty()) rows.emplace_back(), used = 0.8 * h;
+      rows.back().push_back(&e);
+      used += w;
+    }
+    bottom = page.fy(rows.size() * row_mm + 0.6 * h);
+    double y = bottom - page.fy(row_mm * 0.5 + 0.3 * h);
+    for (const auto& row : rows) {
+      double x = page.fx(0.8 * h);
+      for (const Entry* e : row) {
+        out.samples.push_back({x, x + page.fx(sample_mm), y, e->style, e->marker});
+        out.texts.push_back(Text(page, x + page.fx(sample_mm + 0.6 * h), y, 0, false, 1, e->label, "legend"));
+        x += page.fx(sample_mm + 0.6 * h + VisibleLength(e->label) * kCharWidth * h + 1.6 * h);
+      }
+      y -= page.fy(row_mm);
+    }
+  }
+
+  const int rows = std::max(fig.rows, 1), columns = std::max(fig.columns, 1);
+  const double cell_w = right / columns, cell_h = (top - bottom) / rows;
+  for (size_t i = 0; i < fig.panels.size(); ++i) {
+    const PaperPanel& p = fig.panels[i];
+    const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
+    const double cx0 = c * cell_w, cx1 = cx0 + cell_w;
+    const double cy1 = top - r * cell_h, cy0 = cy1 - cell_h;
+    double xlo, xhi, ylo, yhi;
+    Range(p, true, xlo, xhi);
+    Range(p, false, ylo, yhi);
+
+    // margins from the labels the ticks need; twice, as the ticks depend on the viewport
+    PanelPlacement placed{};
+    double vx0 = cx0 + page.fx(8 * h), vx1 = cx1 - page.fx(2 * h);
+    const double vy0 = cy0 + page.fy(4.6 * h), vy1 = cy1 - page.fy(p.title.empty() ? 0.8 * h : 2.4 * h);
+    for (int pass = 0; pass < 2; ++pass) {
+      double axlo = xlo, axhi = xhi, aylo = ylo, ayhi = yhi;
+      if (p.equal_aspect) {
+        // the same mm per unit on both axes: widen the range that is too narrow for its side
+        const double w_mm = (vx1 - vx0) * page.w_mm, h_mm = (vy1 - vy0) * page.h_mm;
+        const double sx = std::max(axhi - axlo, 1e-9) / w_mm, sy = std::max(ayhi - aylo, 1e-9) / h_mm;
+        if (sx > sy) {
+          const double mid = 0.5 * (aylo + ayhi), half = 0.5 * sx * h_mm;
+          aylo = mid - half, ayhi = mid + half;
+        } else {
+          const double mid = 0.5 * (axlo + axhi), half = 0.5 * sy * w_mm;
+          axlo = mid - half, axhi = mid + half;
+        }
+      }
+      placed.y = YTicks(page, aylo, ayhi, vy0, vy1);
+      placed.x = XTicks(page, axlo, axhi, vx0, vx1);
+      // y label, gap, tick labels, gap; the last x label may reach half its width past the axis
+      vx0 = cx0 + page.fx(0.6 * h + 1.4 * h + 0.6 * h + LongestLabel(placed.y) * kCharWidth * h + 0.6 * h);
+      const double last = placed.x.labels.empty() ? 0 : VisibleLength(placed.x.labels.back());
+      vx1 = cx1 - page.fx(std::max(1.0 * h, 0.5 * last * kCharWidth * h + 0.6 * h));
+    }
+    placed.x0 = vx0, placed.x1 = vx1, placed.y0 = vy0, placed.y1 = vy1;
+
+    for (size_t k = 0; k < placed.x.values.size(); ++k) {
+      const double x = vx0 + (placed.x.values[k] - placed.x.lo) / (placed.x.hi - placed.x.lo) * (vx1 - vx0);
+      out.texts.push_back(Text(page, x, vy0 - page.fy(1.45 * h), 0.5, false, 1, placed.x.labels[k], "xtick"));
+    }
+    for (size_t k = 0; k < placed.y.values.size(); ++k) {
+      const double y = vy0 + (placed.y.values[k] - placed.y.lo) / (placed.y.hi - placed.y.lo) * (vy1 - vy0);
+      out.texts.push_back(Text(page, vx0 - page.fx(0.6 * h), y, 1, false, 1, placed.y.labels[k], "ytick"));
+    }
+    out.texts.push_back(Text(page, 0.5 * (vx0 + vx1), vy0 - page.fy(3.4 * h), 0.5, false, 1,
+                             p.x_label + ExponentSuffix(placed.x.exponent), "xlabel"));
+    out.texts.push_back(Text(page, cx0 + page.fx(1.3 * h), 0.5 * (vy0 + vy1), 0.5, true, 1,
+                             p.y_label + ExponentSuffix(placed.y.exponent), "ylabel"));
+    if (!p.title.empty()) {
+      out.texts.push_back(Text(page, 0.5 * (vx0 + vx1), vy1 + page.fy(1.2 * h), 0.5, false, 1, p.title, "title"));
+    }
+    out.panels.push_back(placed);
+  }
+  return out;
+}
+
+bool Overlap(const TextBox& a, const TextBox& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+std::vector<std::string> LayoutProblems(const PaperLayout& layout) {
+  std::vector<std::string> problems;
+  const auto& b = layout.boxes;
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (b[i].x0 < 0 || b[i].y0 < 0 || b[i].x1 > 1 || b[i].y1 > 1) {
+      problems.push_back(b[i].kind + " '" + b[i].text + "' leaves the page");
+    }
+    for (size_t j = i + 1; j < b.size(); ++j) {
+      if (Overlap(b[i], b[j])) {
+        problems.push_back(b[i].kind + " '" + b[i].text + "' overlaps " + b[j].kind + " '" + b[j].text + "'");
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace xstiff

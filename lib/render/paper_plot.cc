@@ -1,0 +1,262 @@
+#include "render/paper_plot.h"
+
+#include <plplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <cctype>
+#include <mutex>
+#include <sstream>
+
+#include "common/errors.h"
+#include "record/atomic_file.h"
+#include "render/paper_layout.h"
+
+namespace xstiff {
+namespace {
+
+// Okabe-Ito colours, each with its own grey level, dash pattern and width, so that two
+// series stay apart printed in black and white. The dashes are cut here, one plline per
+// dash: PLplot's own (pllsty) emit one SVG path per data segment, megabytes for a long run.
+struct LineStyle {
+  int r, g, b;
+  double width;         // pen width
+  double dashes[4];     // mm on, off, on, off; all zero: solid
+};
+constexpr LineStyle kStyles[kPaperStyles] = {
+    {0, 0, 0, 1.8, {0, 0, 0, 0}},          // black, solid
+    {213, 94, 0, 1.8, {3.0, 1.5, 3.0, 1.5}},  // vermillion, long dashes
+    {0, 114, 178, 1.6, {1.0, 1.0, 1.0, 1.0}}, // blue, dots
+    {230, 159, 0, 2.6, {4.0, 1.2, 1.0, 1.2}}, // orange, dash-dot, wide
+    {0, 158, 115, 1.4, {2.0, 1.0, 2.0, 1.0}}, // green, short dashes
+    {204, 121, 167, 1.8, {5.0, 1.5, 1.0, 1.5}},  // purple, long dash-dot
+    {110, 110, 110, 1.2, {0, 0, 0, 0}},    // grey, solid, thin
+    {86, 180, 233, 2.6, {1.5, 2.0, 1.5, 2.0}},  // sky blue, sparse dashes, wide
+};
+constexpr int kText = 1, kGrid = 2, kFirstStyle = 3;  // colour map 0 entries
+constexpr double kMmPerPt = 25.4 / 72;
+constexpr double kPngScale = 1.5;  // PNG pixels per point
+constexpr size_t kMaxPoints = 4000;  // per series, before thinning to kMinStepMm
+constexpr double kMinStepMm = 0.5;   // on the page, between the points of a line
+
+std::mutex& PlplotMutex() {
+  static std::mutex m;
+  return m;
+}
+
+const LineStyle& StyleOf(int style) { return kStyles[std::clamp(style, 0, kPaperStyles - 1)]; }
+
+void UseStyle(int style) {
+  plcol0(kFirstStyle + std::clamp(style, 0, kPaperStyles - 1));
+  pllsty(1);
+  plwidth(StyleOf(style).width);
+}
+
+// mm on the page per unit of data, for cutting dashes of a fixed length.
+struct MmPerUnit {
+  double x = 1, y = 1;
+};
+
+// A polyline (world coordinates) cut into the style's dashes, each dash one plline.
+void DashedLine(const std::vector<PLFLT>& xs, const std::vector<PLFLT>& ys, const LineStyle& style, MmPerUnit mm) {
+  if (xs.size() < 2) return;
+  if (style.dashes[0] <= 0) {
+    plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+    return;
+  }
+  int phase = 0;
+  double left = style.dashes[0];  // mm still to go in this phase
+  std::vector<PLFLT> dx = {xs[0]}, dy = {ys[0]};
+  for (size_t k = 1; k < xs.size(); ++k) {
+    double ax = xs[k - 1], ay = ys[k - 1];
+    double seg = std::hypot((xs[k] - ax) * mm.x, (ys[k] - ay) * mm.y);
+    while (seg > left) {
+      // the phase ends inside this segment
+      const double f = left / seg;
+      ax += f * (xs[k] - ax);
+      ay += f * (ys[k] - ay);
+      seg -= left;
+      if (phase % 2 == 0) {
+        dx.push_back(ax), dy.push_back(ay);
+        plline(static_cast<PLINT>(dx.size()), dx.data(), dy.data());
+      }
+      dx.assign(1, ax), dy.assign(1, ay);
+      phase = (phase + 1) % 4;
+      left = style.dashes[phase];
+    }
+    left -= seg;
+    if (phase % 2 == 0) dx.push_back(xs[k]), dy.push_back(ys[k]);
+  }
+  if (phase % 2 == 0 && dx.size() >= 2) plline(static_cast<PLINT>(dx.size()), dx.data(), dy.data());
+}
+
+// The finite runs of a series, evenly decimated to at most kMaxPoints, first and last kept.
+void DrawSeries(const PaperSeries& s, MmPerUnit mm) {
+  const size_t n = std::min(s.x.size(), s.y.size());
+  if (n == 0) return;
+  const size_t stride = std::max<size_t>(1, (n + kMaxPoints - 1) / kMaxPoints);
+  std::vector<PLFLT> xs, ys;
+  auto flush = [&] {
+    DashedLine(xs, ys, StyleOf(s.style), mm);
+    xs.clear();
+    ys.clear();
+  };
+  auto add = [&](size_t k) {
+    if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+      // points closer than kMinStepMm to the last one kept add nothing a reader can see
+      const bool last = k + stride >= n;
+      if (!xs.empty() && !last && std::hypot((s.x[k] - xs.back()) * mm.x, (s.y[k] - ys.back()) * mm.y) < kMinStepMm) return;
+      xs.push_back(s.x[k]);
+      ys.push_back(s.y[k]);
+    } else {
+      flush();  // a gap where the run diverged
+    }
+  };
+  for (size_t k = 0; k < n; k += stride) add(k);
+  if ((n - 1) % stride != 0) add(n - 1);
+  flush();
+  if (s.marker && std::isfinite(s.x[n - 1]) && std::isfinite(s.y[n - 1])) {
+    PLFLT x = s.x[n - 1], y = s.y[n - 1];
+    plssym(0, 0.8);
+    plpoin(1, &x, &y, 4);
+  }
+}
+
+const char* Device(FigureFormat f) {
+  return f == FigureFormat::kSvg ? "svgcairo" : f == FigureFormat::kPdf ? "pdfcairo" : "pngcairo";
+}
+
+void Draw(const std::string& path, const FigurePlacement& place, const PaperFigure& fig, FigureFormat format) {
+  const double scale = format == FigureFormat::kPng ? kPngScale : 1.0;
+  plsdev(Device(format));
+  plsfnam(path.c_str());
+  plspage(0, 0, static_cast<PLINT>(std::lround(place.width_pt * scale)),
+          static_cast<PLINT>(std::lround(place.height_pt * scale)), 0, 0);
+  plscolbg(255, 255, 255);
+  plscol0(kText, 0, 0, 0);
+  plscol0(kGrid, 215, 215, 215);
+  for (int s = 0; s < kPaperStyles; ++s) plscol0(kFirstStyle + s, kStyles[s].r, kStyles[s].g, kStyles[s].b);
+  plinit();
+  pladv(0);
+  const double h = place.char_mm * scale;
+  plschr(h, 1.0);
+
+  for (size_t i = 0; i < place.panels.size(); ++i) {
+    const PanelPlacement& p = place.panels[i];
+    plvpor(p.x0, p.x1, p.y0, p.y1);
+    plwind(p.x.lo, p.x.hi, p.y.lo, p.y.hi);
+    // grid, data, then the frame and its ticks (multiples of the step, as p.x.values)
+    plcol0(kGrid);
+    pllsty(1);
+    plwidth(0.5);
+    plbox("g", p.x.step, 0, "g", p.y.step, 0);
+    const MmPerUnit mm{(p.x1 - p.x0) * place.width_pt * kMmPerPt / (p.x.hi - p.x.lo),
+                       (p.y1 - p.y0) * place.height_pt * kMmPerPt / (p.y.hi - p.y.lo)};
+    for (const PaperSeries& s : fig.panels[i].series) {
+      UseStyle(s.style);
+      DrawSeries(s, mm);
+    }
+    plcol0(kText);
+    pllsty(1);
+    plwidth(0.8);
+    plbox("bct", p.x.step, 0, "bct", p.y.step, 0);
+  }
+
+  // text and legend samples in page fractions, where PlaceFigure put their boxes
+  plvpor(0, 1, 0, 1);
+  plwind(0, 1, 0, 1);
+  for (const LegendSample& s : place.samples) {
+    UseStyle(s.style);
+    DashedLine({s.x0, s.x1}, {s.y, s.y}, StyleOf(s.style), {place.width_pt * kMmPerPt, place.height_pt * kMmPerPt});
+    if (s.marker) {
+      PLFLT mx = 0.5 * (s.x0 + s.x1), my = s.y;
+      plssym(0, 0.8);
+      plpoin(1, &mx, &my, 4);
+    }
+  }
+  plcol0(kText);
+  for (const PlacedText& t : place.texts) {
+    plschr(h * t.scale, 1.0);
+    plptex(t.x, t.y, t.vertical ? 0 : 1, t.vertical ? 1 : 0, t.just, t.text.c_str());
+  }
+  plend();
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+PaperLayout LayOutPaperFigure(const PaperFigure& fig) {
+  PaperLayout layout;
+  for (const PlacedText& t : PlaceFigure(fig).texts) layout.boxes.push_back(t.box);
+  return layout;
+}
+
+std::string FixPdfDates(std::string pdf) {
+  for (const char* key : {"/CreationDate (D:", "/ModDate (D:"}) {
+    for (size_t at = pdf.find(key); at != std::string::npos; at = pdf.find(key, at + 1)) {
+      const size_t first = at + std::char_traits<char>::length(key);
+      const size_t close = pdf.find(')', first);
+      if (close == std::string::npos) break;
+      // D:YYYYMMDDHHmmSS then an optional zone: digits become the fixed date, the rest stays
+      const char fixed[] = "20000101000000";
+      for (size_t k = first, f = 0; k < close && f < sizeof(fixed) - 1; ++k, ++f) {
+        if (pdf[k] >= '0' && pdf[k] <= '9') pdf[k] = fixed[f];
+      }
+      // the zone (e.g. +01'00' or Z) becomes Z-like zeros
+      for (size_t k = first + sizeof(fixed) - 1; k < close; ++k) {
+        if (pdf[k] >= '0' && pdf[k] <= '9') pdf[k] = '0';
+      }
+    }
+  }
+  return pdf;
+}
+
+std::string FixSvgSurfaceIds(const std::string& svg) {
+  // cairo numbers its surfaces process-wide: "surface201" for the 201st of the process
+  std::string out;
+  std::map<std::string, int> ids;
+  size_t at = 0;
+  for (size_t hit = svg.find("surface", at); hit != std::string::npos; hit = svg.find("surface", at)) {
+    size_t end = hit + 7;
+    while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
+    out.append(svg, at, hit - at);
+    if (end == hit + 7) {
+      out += "surface";
+    } else {
+      const auto [it, added] = ids.emplace(svg.substr(hit + 7, end - hit - 7), static_cast<int>(ids.size()) + 1);
+      out += "surface" + std::to_string(it->second);
+    }
+    at = end;
+  }
+  out.append(svg, at, std::string::npos);
+  return out;
+}
+
+PaperLayout WritePaperFigure(const std::string& path, const PaperFigure& fig, FigureFormat format) {
+  const FigurePlacement place = PlaceFigure(fig);
+  // PLplot writes the file itself: into a temporary beside it, then in place atomically
+  const std::string scratch = path + ".plplot";
+  {
+    std::lock_guard<std::mutex> lock(PlplotMutex());
+    Draw(scratch, place, fig, format);
+  }
+  std::string bytes = ReadAll(scratch);
+  std::remove(scratch.c_str());
+  if (bytes.empty()) throw RunError(path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
+  if (format == FigureFormat::kPdf) bytes = FixPdfDates(std::move(bytes));
+  if (format == FigureFormat::kSvg) bytes = FixSvgSurfaceIds(bytes);
+  WriteFileAtomic(path, bytes);
+  PaperLayout layout;
+  for (const PlacedText& t : place.texts) layout.boxes.push_back(t.box);
+  return layout;
+}
+
+}  // namespace xstiff

@@ -1,0 +1,84 @@
+#include "render/paper_ticks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace xstiff {
+namespace {
+
+// The 1-2-5 number at or above x > 0.
+double NiceAtOrAbove(double x) {
+  const double magnitude = std::pow(10.0, std::floor(std::log10(x)));
+  for (double s : {1.0, 2.0, 5.0, 10.0}) {
+    if (s * magnitude >= x * (1 - 1e-9)) return s * magnitude;
+  }
+  return 10 * magnitude;
+}
+
+std::string Fixed(double v, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
+  std::string s = buffer;
+  if (s == "-0" || (s.rfind("-0.", 0) == 0 && s.find_first_not_of("-0.") == std::string::npos)) s.erase(0, 1);
+  return s;
+}
+
+}  // namespace
+
+double NextNiceStep(double step) { return NiceAtOrAbove(step * 1.5); }
+
+TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
+  max_ticks = std::max(max_ticks, 2);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -1, hi = 1;
+  if (lo > hi) std::swap(lo, hi);
+  if (!(hi - lo > 1e-12 * std::max(1.0, std::fabs(hi)))) {
+    const double half = std::max(0.1 * std::fabs(0.5 * (lo + hi)), 0.05);
+    lo -= half;
+    hi += half;
+  }
+  TickAxis axis;
+  const double pad = 0.04 * (hi - lo);
+  axis.lo = lo - pad;
+  axis.hi = hi + pad;
+  // the smallest 1-2-5 step leaving at most max_ticks multiples inside [lo, hi]
+  double step = NiceAtOrAbove(std::max((axis.hi - axis.lo) / max_ticks, min_step));
+  auto count = [&](double s) { return std::floor(axis.hi / s + 1e-9) - std::ceil(axis.lo / s - 1e-9) + 1; };
+  while (count(step) > max_ticks) step = NextNiceStep(step);
+  axis.step = step;
+  for (double k = std::ceil(axis.lo / step - 1e-9); k <= std::floor(axis.hi / step + 1e-9); k += 1) {
+    axis.values.push_back(std::fabs(k) < 0.5 ? 0.0 : k * step);
+  }
+
+  // labels in units of 10^exponent when the numbers are tiny or huge
+  double largest = 0;
+  for (double v : axis.values) largest = std::max(largest, std::fabs(v));
+  if (largest > 0 && (largest < 1e-3 || largest >= 1e5)) {
+    axis.exponent = static_cast<int>(std::floor(std::log10(largest)));
+  }
+  const double unit = std::pow(10.0, axis.exponent);
+  // fewest decimals that make every label distinct and within step/100 of its value
+  for (int decimals = 0; decimals <= 12; ++decimals) {
+    std::vector<std::string> labels;
+    bool exact = true;
+    for (double v : axis.values) {
+      labels.push_back(Fixed(v / unit, decimals));
+      exact = exact && std::fabs(std::stod(labels.back()) * unit - v) <= 0.01 * step;
+    }
+    std::vector<std::string> sorted = labels;
+    std::sort(sorted.begin(), sorted.end());
+    const bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+    if ((exact && distinct) || decimals == 12) {
+      axis.labels = labels;
+      break;
+    }
+  }
+  return axis;
+}
+
+std::string ExponentSuffix(int exponent) {
+  if (exponent == 0) return "";
+  return " (×10#u" + std::to_string(exponent) + "#d)";
+}
+
+}  // namespace xstiff
