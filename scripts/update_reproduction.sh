@@ -12,11 +12,14 @@ build/bin/xstiff batch scenarios/ scenarios/sensing/ --out "$out" || true   # fa
 build/bin/xstiff report "$out" --scenarios scenarios/ scenarios/sensing/
 rm -rf docs/reproduction
 mkdir -p docs/reproduction
-# only the images the report shows (a sweep shows its plots, not every run's figures)
-(cd "$out" && grep -oE '\]\([^)#]+\.png\)' report.md | sed -E 's/^\]\((.*)\)$/\1/' | sort -u |
+# only the images the report shows inline (the paper-layout figures, phase_compare.png, the
+# sweep plots); each run's own figures are links in the batch's report, not copied (size:
+# docs/reproduction/ stays under 3 MB), and in docs/ they become plain file names
+(cd "$out" && grep -oE '!\[[^]]*\]\([^)#]+\.png\)' report.md | sed -E 's/^.*\]\((.*)\)$/\1/' | sort -u |
   while read -r png; do cp --parents "$png" "$OLDPWD/docs/reproduction/"; done)
 # image links are relative to the batch folder; in docs/ they live under reproduction/
-sed -E 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' "$out/report.md" > docs/reproduction.md
+sed -E -e 's#(^|[^!])\[([^]]*)\]\(([^)#]+\.png)\)#\1`\2`#g' -e 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' \
+  "$out/report.md" > docs/reproduction.md
 # the fair-comparison tables span two scenario files: kept by hand in docs/fair_comparisons.md
 printf '\n' >> docs/reproduction.md
 cat docs/fair_comparisons.md >> docs/reproduction.md

@@ -87,7 +87,8 @@ PaperFigure Grid(const std::string& title, int rows, int columns) {
   fig.title = title;
   fig.rows = rows;
   fig.columns = columns;
-  fig.height_pt = RowHeight(rows) * rows + 30;
+  fig.height_pt = RowHeight(rows) * rows + 30 + 30;  // the legend's row below
+  fig.legend = LegendPlace::kBelow;                   // the panels get the page's width
   return fig;
 }
 
@@ -168,7 +169,7 @@ PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const R
       const std::string name(row);
       PaperPanel p = TimePanel(v + (name == "theta"  ? ", motor positions θ"
                                     : name == "qd"   ? ", link velocities q̇"
-                                    : name == "link" ? ", link energies"
+                                    : name == "link" ? ", link kinetic and spring energies"
                                                      : ", E_cross,i (Eq. 16-17)"),
                                name == "theta" ? "θ (rad)" : name == "qd" ? "q̇ (rad/s)" : "energy (J)");
       for (size_t j = 0; j < joints.size(); ++j) {

@@ -37,7 +37,7 @@ void AddPaths(PaperPanel& p, const Recording& r, const GuideSpec& g, const std::
   const double release = g.start + g.draw + g.hold;
   const double p0[3] = {r.at(0, x), r.at(0, y), r.at(0, z)};
   PaperSeries before{{}, {}, drawn ? "drawn by the hand (coupled)" : "", 6, false};
-  PaperSeries after{{}, {}, label + ", released", style, true};
+  PaperSeries after{{}, {}, label + ", released", style, false};
   for (size_t k = 0; k < r.rows(); ++k) {
     const double d[3] = {r.at(k, x) - p0[0], r.at(k, y) - p0[1], r.at(k, z) - p0[2]};
     const double along = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
