@@ -1,5 +1,6 @@
 // The paper-layout figures, one builder per kind (output/paper_figures.h). Variants sit side
 // by side in columns on shared axes; rows are what the paper's figure shows.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -95,7 +96,12 @@ PaperFigure Grid(const std::string& title, int rows, int columns) {
 // Fig. 2: one panel per variant, each joint's q against q̇ (the paper's two phase plots).
 PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
   const std::vector<std::string> joints = Joints(file, runs);
-  PaperFigure fig = Grid("Fig. 2 — phase plots of the elastic double pendulum", 1, spec.variants.size());
+  // at most three a row (fig02_gravity: the large swing above, the small one below)
+  const int columns = std::min<int>(3, spec.variants.size());
+  const int rows = (static_cast<int>(spec.variants.size()) + columns - 1) / columns;
+  PaperFigure fig = Grid(rows == 1 ? "Fig. 2 — phase plots of the elastic double pendulum"
+                                   : "Fig. 2 under gravity — phase plots: large swing (top), small swing (bottom)",
+                         rows, columns);
   for (const std::string& v : spec.variants) {
     PaperPanel p{v, "q (rad)", "q̇ (rad/s)", {}, false};
     for (size_t j = 0; j < joints.size(); ++j) {
@@ -181,6 +187,12 @@ PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const R
         if (name == "cross") AddOverTime(p, r, "E_cross:" + joints[j], label, style);
       }
       if (name == "link") AddOverTime(p, r, "E:spring", "spring energy, all joints", 6);
+      if (name == "cross") {
+        // a diagonal K has no coupling terms: say so, or the flat line reads as a missing one
+        bool zero = true;
+        for (const PaperSeries& s : p.series) for (double e : s.y) zero = zero && std::fabs(e) < 1e-12;
+        if (zero && !p.series.empty()) p.title = v + ", E_cross,i = 0 (K diagonal)";
+      }
       fig.panels.push_back(std::move(p));
     }
   }

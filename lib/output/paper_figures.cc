@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 const std::vector<PaperFigureSpec>& PaperFigureSpecs() {
   static const std::vector<PaperFigureSpec> specs = {
       {"fig02_free_oscillation", "fig02", PaperKind::kPhasePlots, {"coupled", "uncoupled"}},
-      {"fig02_gravity", "fig02", PaperKind::kPhasePlots, {"coupled_fixed", "gravity_aware", "uncoupled"}},
+      {"fig02_gravity", "fig02", PaperKind::kPhasePlots, {"coupled_fixed", "gravity_aware", "uncoupled", "coupled_fixed_small", "gravity_aware_small", "uncoupled_small"}},
       {"fig03_04_push", "fig03_04", PaperKind::kJointPhases, {"coupled", "uncoupled"}},
       {"fig05_06_ellipse", "fig05_06", PaperKind::kJointPhases, {"coupled", "uncoupled"}},
       {"fig07_08_energy_transfer", "fig07_08", PaperKind::kEnergyTransfer, {"coupled", "uncoupled"}},
