@@ -115,17 +115,27 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
 }
 
 // Figs. 3|4 and 5|6: per variant a column; a row per joint (q against q̇), then the end
-// effector's displacement from its start over time.
+// effector's path in the x-z plane and its displacement from its start over time.
 PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
   const std::vector<std::string> joints = Joints(file, runs);
   const bool push = spec.stem == "fig03_04";
   PaperFigure fig = Grid(push ? "Figs. 3 | 4 — after a push in x: phase plots and end-effector position"
                               : "Figs. 5 | 6 — guided on an ellipse: phase plots and end-effector position",
-                         joints.size() + 1, spec.variants.size());
+                         joints.size() + 2, spec.variants.size());
   for (const std::string& j : joints) {
     for (size_t v = 0; v < spec.variants.size(); ++v) {
       fig.panels.push_back(PhasePanel(spec.variants[v] + ", " + j, Find(runs, spec.variants[v]), j, v, spec.variants[v]));
     }
+  }
+  // the path in the x-z plane (the push's line, the guided ellipse), equal scales
+  for (size_t v = 0; v < spec.variants.size(); ++v) {
+    const Recording* r = Find(runs, spec.variants[v]);
+    Series x = Column(r, "ee:x"), z = Column(r, "ee:z");
+    const double x0 = x.empty() ? 0 : x.front(), z0 = z.empty() ? 0 : z.front();
+    PaperPanel p{spec.variants[v] + ", end-effector path", "x − x(0) (mm)", "z − z(0) (mm)", {}, true};
+    p.series.push_back({Scaled(std::move(x), 1000, x0), Scaled(std::move(z), 1000, z0), spec.variants[v],
+                        static_cast<int>(v), false});
+    fig.panels.push_back(std::move(p));
   }
   for (const std::string& v : spec.variants) {
     PaperPanel p = TimePanel(v + ", end effector", "displacement (mm)");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 
 #include "render/paper_plot.h"
 #include "render/recording_trajectory.h"
@@ -59,6 +60,11 @@ std::vector<std::string> WritePaperFigures(const OutputLayout& out, const Scenar
   const PaperFigure figure = BuildPaperFigure(*spec, file, runs);
   const ScenarioFolder folder = out.ScenarioDir(file.name);
   std::vector<std::string> written;
+  // the layout is checked on synthetic recordings by tests/paper_figures_test.cc; a real one
+  // that still crowds its labels is reported, not hidden
+  for (const std::string& problem : LayoutProblems(LayOutPaperFigure(figure))) {
+    std::cerr << "note: " << folder.PaperFigure(spec->stem, "svg") << ": " << problem << "\n";
+  }
   for (const auto& [extension, format] : {std::pair{"svg", FigureFormat::kSvg}, std::pair{"pdf", FigureFormat::kPdf},
                                           std::pair{"png", FigureFormat::kPng}}) {
     written.push_back(folder.PaperFigure(spec->stem, extension));

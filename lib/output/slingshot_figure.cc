@@ -70,6 +70,7 @@ PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& fil
   for (const std::string& pose : poses) {
     for (const std::string& draw : draws) {
       PaperPanel p{"draw " + draw + ", pose " + pose, "along −u (mm)", "off the line (mm)", {}, true};
+      p.y_magnitude = true;
       for (size_t v = 0; v < spec.variants.size(); ++v) {
         for (const Scenario* s : PaperFigureRuns(spec, file)) {
           if (s->base_variant != spec.variants[v] || Coordinate(*s, "draw") != draw || Coordinate(*s, "pose") != pose) continue;

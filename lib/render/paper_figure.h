@@ -25,6 +25,7 @@ struct PaperPanel {
   std::string x_label, y_label;  // with units, e.g. "q#d2#u (rad)"
   std::vector<PaperSeries> series;
   bool equal_aspect = false;     // an end-effector path: the same scale on both axes
+  bool y_magnitude = false;      // y is a distance (≥ 0): equal_aspect widens it upwards only
   // the data range to show, NaN: the series' own (panels side by side share theirs)
   double x_min = kNoRange, x_max = kNoRange, y_min = kNoRange, y_max = kNoRange;
 };

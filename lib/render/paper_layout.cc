@@ -185,7 +185,10 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
         // the same mm per unit on both axes: widen the range that is too narrow for its side
         const double w_mm = (vx1 - vx0) * page.w_mm, h_mm = (vy1 - vy0) * page.h_mm;
         const double sx = std::max(axhi - axlo, 1e-9) / w_mm, sy = std::max(ayhi - aylo, 1e-9) / h_mm;
-        if (sx > sy) {
+        if (sx > sy && p.y_magnitude) {
+          ayhi = std::max(aylo, 0.0) + sx * h_mm;
+          aylo = std::max(aylo, 0.0);
+        } else if (sx > sy) {
           const double mid = 0.5 * (aylo + ayhi), half = 0.5 * sx * h_mm;
           aylo = mid - half, ayhi = mid + half;
         } else {
