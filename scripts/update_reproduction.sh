@@ -19,6 +19,7 @@ mkdir -p docs/reproduction
   while read -r png; do cp --parents "$png" "$OLDPWD/docs/reproduction/"; done)
 # image links are relative to the batch folder; in docs/ they live under reproduction/
 sed -E -e 's#(^|[^!])\[([^]]*)\]\(([^)#]+\.png)\)#\1`\2`#g' -e 's#\]\(([^)#]+\.png)\)#](reproduction/\1)#g' \
+  -e "s#^Each run's own figures:#Each run's own figures (in the batch folder, not copied here):#" \
   "$out/report.md" > docs/reproduction.md
 # the fair-comparison tables span two scenario files: kept by hand in docs/fair_comparisons.md
 printf '\n' >> docs/reproduction.md

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -130,8 +131,25 @@ const char* Device(FigureFormat f) {
   return f == FigureFormat::kSvg ? "svgcairo" : f == FigureFormat::kPdf ? "pdfcairo" : "pngcairo";
 }
 
+// Whether PLplot has the driver: without it plinit would ask on stdin for another device.
+bool HasDevice(const char* name) {
+  std::vector<const char*> menus(128), names(128);
+  const char** m = menus.data();
+  const char** n = names.data();
+  int count = static_cast<int>(names.size());
+  plgDevs(&m, &n, &count);
+  for (int i = 0; i < count; ++i) {
+    if (std::strcmp(n[i], name) == 0) return true;
+  }
+  return false;
+}
+
 void Draw(const std::string& path, const FigurePlacement& place, const PaperFigure& fig, FigureFormat format) {
   const double scale = format == FigureFormat::kPng ? kPngScale : 1.0;
+  if (!HasDevice(Device(format))) {
+    throw RunError(path + ": PLplot has no " + Device(format) +
+                   " driver; install plplot-driver-cairo (scripts/install_deps.sh)");
+  }
   plsdev(Device(format));
   plsfnam(path.c_str());
   plspage(0, 0, static_cast<PLINT>(std::lround(place.width_pt * scale)),
@@ -250,7 +268,7 @@ PaperLayout WritePaperFigure(const std::string& path, const PaperFigure& fig, Fi
   }
   std::string bytes = ReadAll(scratch);
   std::remove(scratch.c_str());
-  if (bytes.empty()) throw RunError(path + ": PLplot wrote nothing (is plplot-driver-cairo installed?)");
+  if (bytes.empty()) throw RunError(path + ": PLplot wrote nothing");
   if (format == FigureFormat::kPdf) bytes = FixPdfDates(std::move(bytes));
   if (format == FigureFormat::kSvg) bytes = FixSvgSurfaceIds(bytes);
   WriteFileAtomic(path, bytes);
