@@ -8,8 +8,12 @@ packages=(
   libmujoco-dev libqhull-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   coinor-libipopt-dev libosmesa6-dev libpng-dev libtinyxml2-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # the paper-layout figures: PLplot and its cairo drivers (svgcairo, pdfcairo, pngcairo)
+  libplplot-dev plplot-driver-cairo
   # the cluster path's CI stage (scripts/slurm_check.sh): a one-node Slurm and GNU parallel
   slurm-wlm munge parallel
+  # xstiff view: GLFW; its test under a virtual X server (Xvfb) with Mesa's software GL
+  libglfw3-dev xvfb xauth libgl1-mesa-dri
 )
 
 missing=()
