@@ -9,6 +9,7 @@ namespace xstiff {
 std::unique_ptr<Interaction> MakePush(const mjModel* m, const PushSpec& spec);
 std::unique_ptr<Interaction> MakeGuide(const mjModel* m, const GuideSpec& spec);
 std::unique_ptr<Interaction> MakeHold(const mjModel* m, const HoldSpec& spec);
+std::unique_ptr<Interaction> MakeReplay(const mjModel* m, const ReplaySpec& spec);
 
 namespace {
 
@@ -17,6 +18,7 @@ struct Factory {
   std::unique_ptr<Interaction> operator()(const PushSpec& s) const { return MakePush(m, s); }
   std::unique_ptr<Interaction> operator()(const GuideSpec& s) const { return MakeGuide(m, s); }
   std::unique_ptr<Interaction> operator()(const HoldSpec& s) const { return MakeHold(m, s); }
+  std::unique_ptr<Interaction> operator()(const ReplaySpec& s) const { return MakeReplay(m, s); }
 };
 
 }  // namespace
@@ -37,6 +39,29 @@ void AddPointForce(const mjModel* m, const mjData* d, int body, const Eigen::Vec
   jacp.resize(3 * m->nv);
   mj_jac(m, d, jacp.data(), nullptr, point.data(), body);
   for (int i = 0; i < m->nv; ++i) tau[i] += jacp[i] * force[0] + jacp[m->nv + i] * force[1] + jacp[2 * m->nv + i] * force[2];
+}
+
+Eigen::Vector3d BodyPointInWorld(const mjData* d, int body, const double* point) {
+  mjtNum x[3];
+  mju_rotVecMat(x, point, d->xmat + 9 * body);  // as MuJoCo places a site: R·p, then + x_body
+  mju_addTo3(x, d->xpos + 3 * body);
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+bool HandForceActs(const Eigen::Vector3d& force) { return force[0] != 0 || force[1] != 0 || force[2] != 0; }
+
+void HandInteraction::NoteHold(InteractionOutput& out, double t) {
+  if (holding_) return;
+  holding_ = true;
+  if (std::isnan(began_)) began_ = t;
+  Log(out, t, "takes hold");
+}
+
+void HandInteraction::NoteLetGo(InteractionOutput& out, double t) {
+  if (!holding_) return;
+  holding_ = false;
+  ended_ = t;
+  Log(out, t, "lets go");
 }
 
 Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& point,

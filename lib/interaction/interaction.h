@@ -1,7 +1,8 @@
 // The virtual human of paper §3: each interaction adds joint torques to the robot at every
 // control tick (a Cartesian force F at a point enters as Jᵀ·F, exactly what MuJoCo would do with
 // xfrc_applied) and logs what it did and when. The same torques are what the robot "measures"
-// as τ_ext. Kinds: push (push.cc), guide (guide.cc), hold (hold.cc); MakeInteraction picks one.
+// as τ_ext. Kinds: push (push.cc), guide (guide.cc), hold (hold.cc), replay (replay.cc);
+// MakeInteraction picks one.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -55,6 +56,19 @@ class Interaction {
   double ended_ = std::numeric_limits<double>::quiet_NaN();
 };
 
+// A person's hand, live (xstiff view) or replayed (replay.cc): a force at a body point that
+// comes and goes. Both log "hand takes hold" / "hand lets go" at the ticks where it changes;
+// began() is the first hold, ended() the last let-go.
+inline constexpr const char* kHandName = "hand";
+class HandInteraction : public Interaction {
+ protected:
+  void NoteHold(InteractionOutput& out, double t);
+  void NoteLetGo(InteractionOutput& out, double t);
+
+ private:
+  bool holding_ = false;
+};
+
 // One interaction for a spec; site, body and joint names are resolved (InputError if unknown).
 std::unique_ptr<Interaction> MakeInteraction(const mjModel* m, const InteractionSpec& spec);
 
@@ -64,6 +78,12 @@ double Envelope(double t, double t0, double t1, double ramp);
 // τ += Jᵀ·F for a force F (N, world) at a world point attached to body; jacp: scratch (3 x nv).
 void AddPointForce(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& point,
                    const Eigen::Vector3d& force, std::vector<mjtNum>& jacp, Eigen::VectorXd& tau);
+
+// x_body + R_body·p: a point p (body frame, m) in the world, computed the way MuJoCo places sites.
+Eigen::Vector3d BodyPointInWorld(const mjData* d, int body, const double* point);
+
+// false for a zero force: a hand that is not holding adds nothing (not even a +0)
+bool HandForceActs(const Eigen::Vector3d& force);
 
 // Velocity (m/s, world) of a world point attached to body, J_p·q̇.
 Eigen::Vector3d PointVelocity(const mjModel* m, const mjData* d, int body, const Eigen::Vector3d& point,

@@ -27,9 +27,15 @@ bool VariantOutcome::passed() const {
 
 VariantOutcome RunVariant(const Scenario& s) {
   const auto start = std::chrono::steady_clock::now();
+  VariantOutcome o = OutcomeOfRun(s, RunScenario(s));
+  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return o;
+}
+
+VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   VariantOutcome o;
   o.scenario = s;
-  o.run = RunScenario(s);
+  o.run = std::move(run);
   o.model_settings = ModelSettingsLeftOn(s, PrepareModel(s).get());
   MetricInputs in;
   in.joints = s.joints;  // the joints that take part, else every recorded joint
@@ -43,7 +49,6 @@ VariantOutcome RunVariant(const Scenario& s) {
   if (!o.run.diverged) o.metrics = ComputeMetrics(o.run.recording, in);
   for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
   o.checks = EvaluateExpectations(s.expect, o.metrics);
-  o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
 }
 

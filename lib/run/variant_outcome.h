@@ -27,6 +27,10 @@ struct VariantOutcome {
 
 VariantOutcome RunVariant(const Scenario& s);
 
+// The outcome of a run already made (RunVariant's second half): metrics, model settings,
+// expectations. `xstiff view --record` writes a hand-guided trial through it.
+VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run);
+
 // The model settings left on in each run of the files, once per distinct list, as lines for the
 // console ("" when every model starts clean); `run` and `check` print it on stderr.
 std::string ModelSettingsNotice(const std::vector<ScenarioFile>& files);

@@ -76,6 +76,22 @@ struct HoldSpec {
   double ramp = 0.05;                   // s, grip tightening / loosening
 };
 
-using InteractionSpec = std::variant<PushSpec, GuideSpec, HoldSpec>;
+// One row of a replay file: from `time` on (until the next row) the force `force` (N, world)
+// acts at `point` (m, in the frame of `body`). A zero force is a hand that let go.
+struct ReplayRow {
+  double time = 0;                      // s
+  std::string body;
+  Vec3 point = {0, 0, 0};               // m, body frame
+  Vec3 force = {0, 0, 0};               // N, world frame
+};
+
+// A recorded hand replayed tick by tick (a trial of `xstiff view --record`, or a file written by
+// hand): the rows of `file`, a CSV with the header time,body,point:x|y|z,f_ext:x|y|z.
+struct ReplaySpec {
+  std::string file;                     // as resolved: relative to the scenario's folder
+  std::vector<ReplayRow> rows;          // read and checked by the loader, times increasing
+};
+
+using InteractionSpec = std::variant<PushSpec, GuideSpec, HoldSpec, ReplaySpec>;
 
 }  // namespace xstiff

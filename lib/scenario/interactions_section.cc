@@ -3,6 +3,7 @@
 //   - guide: {site, path: ellipse | line, start, stiffness, damping, ramp,
 //             ellipse: centre, semi_axes, plane, period, cycles;  line: offset, draw, hold}
 //   - hold:  {joint, trigger: time | {event, joint, after}, duration, stiffness, damping, ramp}
+//   - replay: {file}   a recorded hand, row by row (replay_section.h)
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "common/errors.h"
 #include "model/model.h"
 #include "scenario/interaction_spec.h"
+#include "scenario/replay_section.h"
 #include "scenario/yaml_reader.h"
 
 namespace xstiff {
@@ -124,19 +126,25 @@ HoldSpec ParseHold(const YamlReader& r, const YAML::Node& n, const std::string& 
 
 void ParseInteractions(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
                        const std::vector<std::string>& names, const std::vector<std::string>& active,
-                       double duration, std::vector<InteractionSpec>& out) {
+                       double duration, const std::string& dir, std::vector<InteractionSpec>& out) {
   const std::string base = "interactions" + label;
-  if (!node.IsSequence()) r.Fail(node, base, "expected a list of {push | guide | hold: {...}}");
+  if (!node.IsSequence()) r.Fail(node, base, "expected a list of {push | guide | hold | replay: {...}}");
   for (size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
     const std::string path = "interactions[" + std::to_string(i) + "]" + label;
-    if (!item.IsMap() || item.size() != 1) r.Fail(item, path, "expected one key: push, guide or hold");
-    const std::string kind = r.Choice(item.begin()->first, path, {"push", "guide", "hold"});
+    if (!item.IsMap() || item.size() != 1) r.Fail(item, path, "expected one key: push, guide, hold or replay");
+    const std::string kind = r.Choice(item.begin()->first, path, {"push", "guide", "hold", "replay"});
     const YAML::Node body = item.begin()->second;
     r.RequireMap(body, path + "." + kind);
     if (kind == "push") out.push_back(ParsePush(r, body, path + ".push", m));
     if (kind == "guide") out.push_back(ParseGuide(r, body, path + ".guide", m));
     if (kind == "hold") out.push_back(ParseHold(r, body, path + ".hold", names, active));
+    if (kind == "replay") {
+      // a replay acts from its first row on; one that never acts within the run is still a
+      // valid record (a trial in which the hand never touched the robot)
+      out.push_back(ParseReplay(r, body, path + ".replay", m, dir));
+      continue;
+    }
     // an interaction that would begin at or after the run's end never acts
     const YAML::Node start = kind == "hold" ? (body["trigger"].IsMap() ? body["trigger"]["after"] : body["trigger"])
                                             : body["start"];
@@ -191,6 +199,9 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
       out << YAML::Key << "after" << YAML::Value << h->trigger.after << YAML::EndMap;
       out << YAML::Key << "duration" << YAML::Value << h->duration << YAML::Key << "stiffness" << YAML::Value << h->stiffness;
       out << YAML::Key << "damping" << YAML::Value << h->damping << YAML::Key << "ramp" << YAML::Value << h->ramp;
+    } else if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) {
+      out << YAML::Key << "replay" << YAML::Value << YAML::BeginMap;
+      out << YAML::Key << "file" << YAML::Value << p->file;
     }
     out << YAML::EndMap << YAML::EndMap;
   }

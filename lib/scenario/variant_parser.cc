@@ -172,7 +172,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
            "put them in separate scenario files");
   }
   if (doc["optimal_control"]) ParseOptimalControl(r, doc["optimal_control"], label, m.get(), names, s);
-  ParseVirtualCoupling(r, doc, label, m.get(), names, s);  // robot:, virtual:, interactions:
+  ParseVirtualCoupling(r, doc, label, m.get(), names, c.dir, s);  // robot:, virtual:, interactions:
   if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known

@@ -13,7 +13,7 @@ namespace xstiff {
 
 void ParseInteractions(const YamlReader& r, const YAML::Node& node, const std::string& label, const mjModel* m,
                        const std::vector<std::string>& names, const std::vector<std::string>& active,
-                       double duration, std::vector<InteractionSpec>& out);
+                       double duration, const std::string& dir, std::vector<InteractionSpec>& out);
 void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& interactions);
 
 namespace {
@@ -88,7 +88,7 @@ void ParseVirtual(const YamlReader& r, const YAML::Node& node, const std::string
 }  // namespace
 
 void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
-                          const std::vector<std::string>& names, Scenario& s) {
+                          const std::vector<std::string>& names, const std::string& dir, Scenario& s) {
   if (!doc["virtual"]) {
     for (const char* key : {"robot", "interactions"}) {
       if (doc[key]) r.Fail(doc[key], key + label, "only for a virtual-coupling run: add a `virtual:` section");
@@ -129,7 +129,7 @@ void ParseVirtualCoupling(const YamlReader& r, const YAML::Node& doc, const std:
   VirtualCouplingSpec vc;
   ParseRobot(r, doc["robot"], doc["robot"] ? r.KeyOf(doc, "robot") : r.KeyOf(doc, "virtual"), label, m, s, vc.robot);
   ParseVirtual(r, node, label, s, vc.virtual_system);
-  if (doc["interactions"]) ParseInteractions(r, doc["interactions"], label, m, names, s.stiffness.joints, s.duration, vc.interactions);
+  if (doc["interactions"]) ParseInteractions(r, doc["interactions"], label, m, names, s.stiffness.joints, s.duration, dir, vc.interactions);
   s.kind = vc;
 }
 

@@ -12,10 +12,44 @@
 // what a 1 kHz discrete controller sees anyway.
 #pragma once
 
-#include "scenario/scenario.h"
+#include <memory>
+
+#include "interaction/interaction.h"
+#include "model/model.h"
 #include "record/run_result.h"
+#include "scenario/scenario.h"
 
 namespace xstiff {
+
+// The run above, one step at a time: `run` loops Step() to the end; `xstiff view` steps it to
+// the wall clock and adds the live hand. Same code, same bytes.
+class VirtualCouplingLoop {
+ public:
+  // open_ended: no end at s.duration (the viewer); Finish() ends it at the current step, as a
+  // run of duration step_index()·timestep ends.
+  explicit VirtualCouplingLoop(const Scenario& s, bool open_ended = false);
+  ~VirtualCouplingLoop();
+  // an interaction besides the scenario's (after them in the tick), before the first Step
+  void AddInteraction(std::unique_ptr<Interaction> interaction);
+  // One timestep; false once the run has ended (its duration, an abort, a divergence).
+  bool Step();
+  // The run's result: recording, warnings, metrics. Call once.
+  RunResult Finish();
+
+  const mjModel* model() const;
+  const mjData* data() const;  // after a Step: the state after mj_step2
+  const Scenario& scenario() const;
+  long step_index() const;  // k: the pass the next Step runs
+  bool ended() const;
+  const Recording& recording() const;
+  const std::vector<ScalarJoint>& active_joints() const;
+  const Eigen::VectorXd& q_hat0() const;  // (n) rad
+
+ private:
+  struct State;
+  bool Pass(bool last);
+  std::unique_ptr<State> st_;
+};
 
 // Columns: the core ones (RecordingColumns) then qhat:<a>, qhatd:<a> (active joints),
 // qd_des:<j>, tau_ext:<j> (all joints), f_ext:x|y|z. Events are logged as warnings
