@@ -42,6 +42,8 @@ set(ENV{PKG_CONFIG_PATH} "/usr/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+# the window of `xstiff view` (Debian libglfw3-dev)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 # lib/: one static library per folder, in layers (docs/architecture.md). A folder links the
 # folders it builds on, which all sit in lower layers, and sees only their headers: each library
@@ -88,12 +90,13 @@ xstiff_layer(run xstiff_sim xstiff_virtual xstiff_ocp)
 xstiff_layer(output xstiff_run xstiff_render nlohmann_json::nlohmann_json)
 # layer 8
 xstiff_layer(report xstiff_output)
+xstiff_layer(viewer xstiff_output PkgConfig::GLFW)
 # layer 9
 xstiff_layer(batch xstiff_report)
 
 # the whole library, for the CLI, the tests, the benchmarks and the fuzzer
 add_library(xstiff INTERFACE)
-target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt)
+target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt xstiff_viewer)
 
 # `cmake --install`: the layers common, model, dynamics and stiffness as the stiffness plugin
 # for other MuJoCo programs (cmake/install_plugin.cmake)

@@ -52,6 +52,7 @@ int RunCommandLine(int argc, char** argv) {
   add(AddBench);
   add(AddWorker);
   add(AddAdapt);
+  add(AddView);
 
   // a verb CLI11 does not know: say so by name (CLI11 would only say "A subcommand is
   // required" or that the argument was not expected)

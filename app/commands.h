@@ -27,6 +27,7 @@ Command AddModes(CLI::App& app);
 Command AddBench(CLI::App& app);
 Command AddWorker(CLI::App& app);
 Command AddAdapt(CLI::App& app);
+Command AddView(CLI::App& app);
 
 // Every file (folders expanded) loaded before anything runs: a bad file fails with nothing
 // written. With only_variant, the other variants are dropped (InputError if a file lacks it).

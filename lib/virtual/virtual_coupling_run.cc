@@ -155,6 +155,7 @@ const mjData* VirtualCouplingLoop::data() const { return st_->d; }
 const Scenario& VirtualCouplingLoop::scenario() const { return st_->s; }
 long VirtualCouplingLoop::step_index() const { return st_->k; }
 bool VirtualCouplingLoop::ended() const { return st_->ended; }
+const std::string& VirtualCouplingLoop::end_reason() const { return st_->result.reason; }
 const Recording& VirtualCouplingLoop::recording() const { return st_->result.recording; }
 const std::vector<ScalarJoint>& VirtualCouplingLoop::active_joints() const { return st_->active; }
 const Eigen::VectorXd& VirtualCouplingLoop::q_hat0() const { return st_->facts.q_hat0; }

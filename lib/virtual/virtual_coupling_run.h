@@ -41,6 +41,7 @@ class VirtualCouplingLoop {
   const Scenario& scenario() const;
   long step_index() const;  // k: the pass the next Step runs
   bool ended() const;
+  const std::string& end_reason() const;  // why it ended early (abort, divergence); "" otherwise
   const Recording& recording() const;
   const std::vector<ScalarJoint>& active_joints() const;
   const Eigen::VectorXd& q_hat0() const;  // (n) rad

@@ -1,0 +1,153 @@
+#include "viewer/viewer_session.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "common/errors.h"
+#include "output/output_layout.h"
+#include "output/variant_outputs.h"
+#include "record/atomic_file.h"
+#include "run/variant_outcome.h"
+#include "scenario/replay_section.h"
+
+namespace xstiff {
+namespace fs = std::filesystem;
+
+ViewerSession::ViewerSession(std::vector<Scenario> variants, size_t start, std::string record_dir)
+    : variants_(std::move(variants)), current_(start), record_dir_(std::move(record_dir)) {
+  XSTIFF_CHECK(start < variants_.size());
+  for (const Scenario& s : variants_) {
+    if (!s.virtual_coupling()) {
+      throw InputError(s.source_file + ": variant " + s.variant +
+                       ": xstiff view runs virtual-coupling scenarios (a `virtual:` section, the Panda); "
+                       "for the other run kinds use `xstiff run FILE --render`");
+    }
+  }
+  Start(variants_[current_]);
+}
+
+void ViewerSession::Start(const Scenario& s) {
+  loop_ = std::make_unique<VirtualCouplingLoop>(s, /*open_ended=*/true);
+  auto hand = std::make_unique<LiveHand>();
+  hand_ = hand.get();
+  loop_->AddInteraction(std::move(hand));
+}
+
+void ViewerSession::StepOnce() {
+  if (loop_->ended()) return;
+  loop_->Step();
+  session_time_ += loop_->scenario().timestep;
+}
+
+void ViewerSession::Advance(double wall_seconds, const std::function<void(double)>& before_step) {
+  using Clock = std::chrono::steady_clock;
+  const auto begin = Clock::now();
+  double simulated = 0;
+  if (!paused_ && loop_->ended()) {
+    session_time_ += wall_seconds * speed_;  // nothing steps, the script's clock runs on
+  } else if (!paused_) {
+    // whole steps of the wall time times the speed; the fraction carries over to the next call
+    owed_ += wall_seconds * speed_;
+    while (!paused_ && !loop_->ended()) {
+      const double timestep = loop_->scenario().timestep;  // a switch may change it
+      if (owed_ < timestep) break;
+      if (std::chrono::duration<double>(Clock::now() - begin).count() > kStepBudget) break;
+      if (before_step) before_step(session_time_);
+      if (paused_ || loop_->ended()) break;  // the input just paused it, or the run is over
+      StepOnce();
+      owed_ -= timestep;
+      simulated += timestep;
+    }
+    // what could not be stepped in the budget is dropped, not caught up later: behind says so
+    behind_ = owed_ >= loop_->scenario().timestep;
+    if (behind_ || paused_ || loop_->ended()) owed_ = 0;
+  }
+  window_.emplace_back(wall_seconds, simulated);
+  double wall = 0;
+  for (const auto& w : window_) wall += w.first;
+  while (window_.size() > 1 && wall - window_.front().first >= 1.0) {
+    wall -= window_.front().first;
+    window_.pop_front();
+  }
+}
+
+double ViewerSession::real_time_factor() const {
+  double wall = 0, simulated = 0;
+  for (const auto& [w, s] : window_) {
+    wall += w;
+    simulated += s;
+  }
+  return wall > 0 ? simulated / wall : std::numeric_limits<double>::quiet_NaN();
+}
+
+void ViewerSession::Reset() {
+  EndTrial();
+  Start(variants_[current_]);
+}
+
+void ViewerSession::SwitchVariant(size_t index) {
+  XSTIFF_CHECK(index < variants_.size());
+  Scenario next = variants_[index];
+  const mjModel* m = loop_->model();
+  if (next.initial.q.size() != static_cast<size_t>(m->nq)) return;  // another model: no pose to keep
+  // the pose now, at rest, as the new run's start and equilibrium (q̂0 = q(0)): a spring let go
+  // far from its rest would start the robot with a jump the interface aborts on
+  const mjData* d = loop_->data();
+  next.initial.q.assign(d->qpos, d->qpos + m->nq);
+  std::fill(next.initial.qd.begin(), next.initial.qd.end(), 0.0);  // a virtual-coupling run starts at rest
+  next.stiffness.q_ref.clear();
+  std::get<VirtualCouplingSpec>(next.kind).interactions.clear();   // the hand is the person's now
+  EndTrial();
+  variants_[index] = next;  // a reset of it starts here again
+  current_ = index;
+  Start(next);
+}
+
+void ViewerSession::Finish() {
+  if (finished_) return;
+  EndTrial();
+  finished_ = true;
+}
+
+// The trial as a run of `run`: its scenario (the variant cut to the trial's length, the hand
+// as a replay), its outcome through the code `run` uses, written in the layout `run` uses.
+void ViewerSession::EndTrial() {
+  const long k = loop_->step_index();
+  const std::vector<ReplayRow> rows = hand_->rows();
+  if (record_dir_.empty() || k < 1) {
+    loop_.reset();
+    return;
+  }
+  Scenario trial = loop_->scenario();
+  RunResult run = loop_->Finish();
+  loop_.reset();
+  trial.duration = k * trial.timestep;  // the run of this duration ends where the trial did
+  if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
+  const std::string base = trial.variant;
+  const OutputLayout layout(record_dir_);
+  VariantFolder folder("");
+  do {
+    trial.variant = base + "-trial" + std::to_string(++trial_);
+    folder = layout.VariantDir(trial);
+  } while (fs::exists(folder.dir()));
+  fs::create_directories(folder.dir());
+  const std::string hand_file = fs::absolute(fs::path(folder.dir()) / "hand.csv").lexically_normal().string();
+  WriteFileAtomic(hand_file, ReplayFileText(rows));
+  std::get<VirtualCouplingSpec>(trial.kind).interactions.push_back(ReplaySpec{hand_file, rows});
+  // the trial as `run` will see it: its scenario.yaml loaded back (its expectations are then
+  // defined there, file:line, as in the replay's metrics.json)
+  const std::string scenario_file = (fs::path(folder.dir()) / "scenario.yaml").string();
+  WriteFileAtomic(scenario_file, ResolvedScenarioYaml(trial));
+  try {
+    const Scenario loaded = LoadScenarioFile(scenario_file).variants.at(0);
+    WriteVariantOutputs(folder, OutcomeOfRun(loaded, std::move(run)));
+    written_.push_back(folder.dir());
+  } catch (const InputError& e) {
+    // e.g. a trial that ended before a scripted push began: no run of its length has it
+    not_written_.push_back(folder.dir() + ": " + e.what());
+  }
+}
+
+}  // namespace xstiff
