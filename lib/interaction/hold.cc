@@ -4,6 +4,7 @@
 // crossing of the watched joint's displacement from equilibrium after `after`; the first peak
 // of its speed |q̇| after `after` (a drop of 0.1 % below the maximum since the last trough,
 // ≈ 14 ms late at √10 rad/s). §3.4 "holding the joint at the right time".
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -17,7 +18,7 @@ namespace {
 constexpr double kPeakDrop = 1e-3;    // relative drop below the maximum that marks a speed peak
 constexpr double kMinRise = 0.01;     // rad/s a speed must rise from its trough to count as a peak
 
-class Hold : public Interaction {
+class Hold : public LiveHold {
  public:
   Hold(const mjModel* m, const HoldSpec& spec) : spec_(spec) {
     held_ = SelectJoints(m, {spec.joint})[0];
@@ -25,6 +26,16 @@ class Hold : public Interaction {
   }
 
   std::string Name() const override { return "hold " + spec_.joint; }
+
+  // t1 = began + duration ≥ now + ramp: before now the grip is as it was (the envelope's
+  // loosening term (t1 − t)/ramp ≥ 1), and a hold of this duration acts the same
+  void LetGo(double now) override {
+    if (std::isnan(began_) || let_go_) return;
+    let_go_ = true;
+    spec_.duration = std::max(now + spec_.ramp - began_, 2 * spec_.ramp);
+  }
+  bool gripping() const override { return !std::isnan(began_) && !let_go_; }
+  HoldSpec spec() const override { return spec_; }
 
   void Apply(const InteractionContext& c, InteractionOutput& out) override {
     const double t = c.d->time;
@@ -75,6 +86,7 @@ class Hold : public Interaction {
   }
 
   HoldSpec spec_;
+  bool let_go_ = false;
   ScalarJoint held_, watched_;
   double q_grab_ = 0;  // rad
   bool armed_ = false;
@@ -84,5 +96,7 @@ class Hold : public Interaction {
 }  // namespace
 
 std::unique_ptr<Interaction> MakeHold(const mjModel* m, const HoldSpec& spec) { return std::make_unique<Hold>(m, spec); }
+
+std::unique_ptr<LiveHold> MakeLiveHold(const mjModel* m, const HoldSpec& spec) { return std::make_unique<Hold>(m, spec); }
 
 }  // namespace xstiff

@@ -69,6 +69,17 @@ class HandInteraction : public Interaction {
   bool holding_ = false;
 };
 
+// A hold that a person ends (xstiff view): made with a long duration, LetGo(now) ends it so
+// that the grip loosens over `ramp` from now. spec() is then a scripted hold (trigger time and
+// duration) that acts the same at every tick, for the trial's replay.
+class LiveHold : public Interaction {
+ public:
+  virtual void LetGo(double now) = 0;
+  virtual bool gripping() const = 0;  // it has grabbed and not been let go
+  virtual HoldSpec spec() const = 0;
+};
+std::unique_ptr<LiveHold> MakeLiveHold(const mjModel* m, const HoldSpec& spec);
+
 // One interaction for a spec; site, body and joint names are resolved (InputError if unknown).
 std::unique_ptr<Interaction> MakeInteraction(const mjModel* m, const InteractionSpec& spec);
 

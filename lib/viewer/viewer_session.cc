@@ -33,6 +33,38 @@ void ViewerSession::Start(const Scenario& s) {
   auto hand = std::make_unique<LiveHand>();
   hand_ = hand.get();
   loop_->AddInteraction(std::move(hand));
+  holds_.clear();
+}
+
+void ViewerSession::ToggleHold(int body) {
+  for (LiveHold* hold : holds_) {
+    if (hold->gripping()) {
+      hold->LetGo(loop_->data()->time);
+      return;
+    }
+    if (std::isnan(hold->began())) return;  // paused before it grabbed: it grabs at the next tick
+  }
+  const mjModel* m = loop_->model();
+  if (body <= 0 || body >= m->nbody || m->body_jntnum[body] < 1) return;
+  const int joint = m->body_jntadr[body];
+  const char* name = mj_id2name(m, mjOBJ_JOINT, joint);
+  if (!name || (m->jnt_type[joint] != mjJNT_HINGE && m->jnt_type[joint] != mjJNT_SLIDE)) return;
+  // a hold of the fig. 7-8 experiment (its default grip), triggered at the next tick
+  HoldSpec spec;
+  spec.joint = name;
+  spec.trigger.event = TriggerEvent::kTime;
+  spec.trigger.after = loop_->data()->time;
+  spec.duration = kOpenHold;
+  auto hold = MakeLiveHold(m, spec);
+  holds_.push_back(hold.get());
+  loop_->AddInteraction(std::move(hold));
+}
+
+std::string ViewerSession::held_joint() const {
+  for (const LiveHold* hold : holds_) {
+    if (hold->gripping()) return hold->spec().joint;
+  }
+  return "";
 }
 
 void ViewerSession::StepOnce() {
@@ -121,8 +153,6 @@ void ViewerSession::EndTrial() {
     return;
   }
   Scenario trial = loop_->scenario();
-  RunResult run = loop_->Finish();
-  loop_.reset();
   trial.duration = k * trial.timestep;  // the run of this duration ends where the trial did
   if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
   const std::string base = trial.variant;
@@ -135,7 +165,13 @@ void ViewerSession::EndTrial() {
   fs::create_directories(folder.dir());
   const std::string hand_file = fs::absolute(fs::path(folder.dir()) / "hand.csv").lexically_normal().string();
   WriteFileAtomic(hand_file, ReplayFileText(rows));
-  std::get<VirtualCouplingSpec>(trial.kind).interactions.push_back(ReplaySpec{hand_file, rows});
+  // the person's interactions as a scripted run lists them: the hand's replay, then the holds
+  std::vector<InteractionSpec> added = {ReplaySpec{hand_file, rows}};
+  for (const LiveHold* hold : holds_) added.push_back(hold->spec());
+  RunResult run = loop_->Finish(added);
+  loop_.reset();
+  auto& interactions = std::get<VirtualCouplingSpec>(trial.kind).interactions;
+  interactions.insert(interactions.end(), added.begin(), added.end());
   // the trial as `run` will see it: its scenario.yaml loaded back (its expectations are then
   // defined there, file:line, as in the replay's metrics.json)
   const std::string scenario_file = (fs::path(folder.dir()) / "scenario.yaml").string();

@@ -30,6 +30,7 @@ namespace xstiff {
 
 inline constexpr double kSlowMotion = 0.1;   // speed of slow motion
 inline constexpr double kStepBudget = 0.05;  // s of wall time one Advance may spend stepping
+inline constexpr double kOpenHold = 1e9;     // s: a hold's duration until the person lets go
 
 class ViewerSession {
  public:
@@ -50,6 +51,11 @@ class ViewerSession {
   // there (q̂0 = the pose), without the scenario's scripted interactions: push it again.
   void SwitchVariant(size_t index);
   void NextVariant() { SwitchVariant((current_ + 1) % variants_.size()); }
+  // Grabs the joint that moves `body` (its first hinge or slide) where it is, as the hold of
+  // Figs. 7-8 does (interaction/hold.cc, its default grip), from the next tick; or, while one
+  // is held, lets go of it (the grip loosens over its ramp).
+  void ToggleHold(int body);
+  std::string held_joint() const;  // "" when none is held
   // Ends the trial (written when recording); the session is over.
   void Finish();
 
@@ -79,6 +85,7 @@ class ViewerSession {
   std::string record_dir_;
   std::unique_ptr<VirtualCouplingLoop> loop_;
   LiveHand* hand_ = nullptr;  // owned by loop_
+  std::vector<LiveHold*> holds_;  // owned by loop_, in the order they were added
   bool paused_ = false, behind_ = false, finished_ = false;
   double speed_ = 1;
   double session_time_ = 0;

@@ -22,7 +22,7 @@ void KeepGlfwError(int, const char* description) { glfw_error = description ? de
 
 constexpr const char* kHelpLine =
     "drag: push   right-drag: turn   scroll: zoom   space: pause   s: slow   r: reset   "
-    "v, 1-9: variant   p: panels   n: step   q: quit";
+    "v, 1-9: variant   h: hold joint   p: panels   n: step   q: quit";
 constexpr int kHelpHeight = 40;     // pixels kept free for the help line at the bottom
 constexpr int kPanelPoints = 1000;  // points per phase panel (mjMAXLINEPNT)
 constexpr int kPanelSpan = 4000;    // samples the panel looks back over: 4 s at 1 kHz
@@ -116,14 +116,8 @@ class Window {
       pert_.select = 0;
       return;
     }
-    // the body under the cursor and the point hit on it, at the state now
-    UpdateScene();
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
     mjtNum point[3];
-    int geom = -1, skin = -1;
-    const int body = mjv_select(model_, vis_, &opt_, static_cast<mjtNum>(width) / height, cx_ / width,
-                                (height - cy_) / height, &scn_, point, &geom, &skin);
+    const int body = BodyUnderCursor(point);
     if (body <= 0) return;
     mjtNum offset[3], local[3];
     mju_sub3(offset, point, vis_->xpos + 3 * body);
@@ -165,6 +159,7 @@ class Window {
       case GLFW_KEY_R: session_.Reset(); break;
       case GLFW_KEY_V: session_.NextVariant(); break;
       case GLFW_KEY_P: panels_ = !panels_; break;
+      case GLFW_KEY_H: session_.ToggleHold(BodyUnderCursor(nullptr)); break;
       case GLFW_KEY_N:
         if (session_.paused()) session_.StepOnce();
         break;
@@ -184,6 +179,19 @@ class Window {
 
  private:
   static Window& Self(GLFWwindow* w) { return *static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+
+  // the body under the cursor at the state now (−1 for none) and the point hit on it (world)
+  int BodyUnderCursor(mjtNum* point) {
+    UpdateScene();
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window_, &width, &height);
+    mjtNum hit[3];
+    int geom = -1, skin = -1;
+    const int body = mjv_select(model_, vis_, &opt_, static_cast<mjtNum>(width) / height, cx_ / width,
+                                (height - cy_) / height, &scn_, hit, &geom, &skin);
+    if (point) mju_copy3(point, hit);
+    return body;
+  }
 
   void Quit() {
     quit_ = true;
@@ -288,7 +296,7 @@ class Window {
   void DrawText(const mjrRect& viewport) {
     const double rtf = session_.real_time_factor();
     char labels[256], values[512];
-    std::snprintf(labels, sizeof labels, "variant\ntime\nreal time\nhand");
+    std::snprintf(labels, sizeof labels, "variant\ntime\nreal time\nhand\nhold");
     char clock[160];
     if (session_.loop().ended()) {
       std::snprintf(clock, sizeof clock, "run ended: %.100s  (r: reset)", session_.loop().end_reason().c_str());
@@ -300,9 +308,11 @@ class Window {
       std::snprintf(clock, sizeof clock, "x%.2f%s", rtf, session_.speed() != 1 ? "  (slow motion)" : "");
     }
     const Eigen::Vector3d& f = session_.hand().last_force();
-    std::snprintf(values, sizeof values, "%s (%zu/%zu)\n%.3f s\n%s\n%s", session_.variant().variant.c_str(),
+    const std::string held = session_.held_joint();
+    std::snprintf(values, sizeof values, "%s (%zu/%zu)\n%.3f s\n%s\n%s\n%s", session_.variant().variant.c_str(),
                   session_.variant_index() + 1, session_.variants().size(), session_.loop().data()->time, clock,
-                  session_.hand().grabbed() ? (std::to_string(static_cast<int>(std::round(f.norm()))) + " N").c_str() : "-");
+                  session_.hand().grabbed() ? (std::to_string(static_cast<int>(std::round(f.norm()))) + " N").c_str() : "-",
+                  held.empty() ? "-" : held.c_str());
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, kHelpLine, nullptr, &con_);
   }

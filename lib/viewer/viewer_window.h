@@ -4,7 +4,7 @@
 //   left-drag   push: grab the body under the cursor, pull it toward the cursor (live_hand.h)
 //   right-drag  turn the camera; scroll: zoom
 //   space pause · s slow motion · r reset · v next variant (1 … 9: that one) · p panels ·
-//   n one step (paused) · q / escape quit
+//   h hold the joint under the cursor (again: let go) · n one step (paused) · q / escape quit
 // A script (input_script.h) drives the same handlers the GLFW callbacks call.
 #pragma once
 

@@ -146,7 +146,6 @@ VirtualCouplingLoop::VirtualCouplingLoop(const Scenario& scenario, bool open_end
 VirtualCouplingLoop::~VirtualCouplingLoop() = default;
 
 void VirtualCouplingLoop::AddInteraction(std::unique_ptr<Interaction> interaction) {
-  XSTIFF_CHECK(st_->k == 0);
   st_->interactions.push_back(std::move(interaction));
 }
 
@@ -258,10 +257,12 @@ bool VirtualCouplingLoop::Pass(bool last) {
   return true;
 }
 
-RunResult VirtualCouplingLoop::Finish() {
+RunResult VirtualCouplingLoop::Finish(const std::vector<InteractionSpec>& added) {
   State& x = *st_;
   if (!x.ended) Pass(true);  // an open-ended run ends at its current step, as a run of that duration does
-  const VirtualCouplingSpec& vc = *x.s.virtual_coupling();
+  VirtualCouplingSpec vc = *x.s.virtual_coupling();
+  vc.interactions.insert(vc.interactions.end(), added.begin(), added.end());
+  XSTIFF_CHECK(vc.interactions.size() == x.interactions.size());
   RunResult& result = x.result;
   VirtualRunFacts& facts = x.facts;
   const std::vector<std::unique_ptr<Interaction>>& interactions = x.interactions;

@@ -29,12 +29,15 @@ class VirtualCouplingLoop {
   // run of duration step_index()·timestep ends.
   explicit VirtualCouplingLoop(const Scenario& s, bool open_ended = false);
   ~VirtualCouplingLoop();
-  // an interaction besides the scenario's (after them in the tick), before the first Step
+  // an interaction besides the scenario's, after those added before it in the tick; one added
+  // later than the start must do nothing before it is added (a hold triggered at that time)
   void AddInteraction(std::unique_ptr<Interaction> interaction);
   // One timestep; false once the run has ended (its duration, an abort, a divergence).
   bool Step();
-  // The run's result: recording, warnings, metrics. Call once.
-  RunResult Finish();
+  // The run's result: recording, warnings, metrics. Call once. added: the specs of the added
+  // interactions, in order, as a scripted run of the same would list them (its metrics read
+  // holds and guides from them).
+  RunResult Finish(const std::vector<InteractionSpec>& added = {});
 
   const mjModel* model() const;
   const mjData* data() const;  // after a Step: the state after mj_step2
