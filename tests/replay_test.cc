@@ -1,10 +1,10 @@
-// The replay interaction (interaction/replay.cc, scenario/replay_section.h): a hand recorded row
+// The replay interaction (interaction/replay.cc, scenario/replay_file.h): a hand recorded row
 // by row acts as the scripted one did, bit for bit; a bad replay file fails located.
 #include <gtest/gtest.h>
 
 #include "common/errors.h"
 #include "record/csv_writer.h"
-#include "scenario/replay_section.h"
+#include "scenario/replay_file.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
 #include "virtual/virtual_coupling_run.h"

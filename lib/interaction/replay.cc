@@ -1,4 +1,4 @@
-// replay: a recorded hand, row by row (scenario/replay_section.h). At a tick of time t the row
+// replay: a recorded hand, row by row (scenario/replay_file.h). At a tick of time t the row
 // in force is the last one with row.time ≤ t; its force F (world) acts at its point p (body
 // frame), x = x_body + R_body·p, as τ += Jᵀ(x)·F, the way a push does. A zero force is a hand
 // that let go: nothing is added. The live hand of `xstiff view` (lib/viewer/live_hand.h) logs

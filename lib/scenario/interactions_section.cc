@@ -3,7 +3,7 @@
 //   - guide: {site, path: ellipse | line, start, stiffness, damping, ramp,
 //             ellipse: centre, semi_axes, plane, period, cycles;  line: offset, draw, hold}
 //   - hold:  {joint, trigger: time | {event, joint, after}, duration, stiffness, damping, ramp}
-//   - replay: {file}   a recorded hand, row by row (replay_section.h)
+//   - replay: {file}   a recorded hand, row by row (replay_file.h)
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -11,10 +11,14 @@
 #include "common/errors.h"
 #include "model/model.h"
 #include "scenario/interaction_spec.h"
-#include "scenario/replay_section.h"
+#include "scenario/replay_file.h"
 #include "scenario/yaml_reader.h"
 
 namespace xstiff {
+
+ReplaySpec ParseReplay(const YamlReader& r, const YAML::Node& n, const std::string& path, const mjModel* m,
+                       const std::string& dir);  // replay_file.cc
+
 namespace {
 
 Vec3 ReadVec3(const YamlReader& r, const YAML::Node& node, const std::string& path) {

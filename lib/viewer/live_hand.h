@@ -5,7 +5,7 @@
 // release, F* = 0: the force runs down to exactly zero). A step of force would be a jerk no
 // robot takes: the Panda's interface aborts on it (robot/command_limits.h), as libfranka does.
 // F enters the run as every scripted hand does (Jᵀ·F into τ_ext and the robot, the
-// f_ext:x|y|z columns). Each tick's force is also kept as a replay row (scenario/replay_section.h)
+// f_ext:x|y|z columns). Each tick's force is also kept as a replay row (scenario/replay_file.h)
 // when it changes, so the trial replays through `- replay: {file: …}` bit for bit.
 #pragma once
 

@@ -10,7 +10,7 @@
 #include "output/variant_outputs.h"
 #include "record/atomic_file.h"
 #include "run/variant_outcome.h"
-#include "scenario/replay_section.h"
+#include "scenario/replay_file.h"
 
 namespace xstiff {
 namespace fs = std::filesystem;

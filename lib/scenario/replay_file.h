@@ -1,4 +1,4 @@
-// `- replay: {file: F}`: a recorded hand (interaction_spec.h, ReplaySpec). The file is a CSV
+// The replay file of `- replay: {file: F}`, a recorded hand (interaction_spec.h, ReplaySpec): a CSV
 //   time,body,point:x,point:y,point:z,f_ext:x,f_ext:y,f_ext:z
 // one row per change of the hand, times strictly increasing (s), bodies of the model, point in
 // the body's frame (m), force in the world frame (N); `#` starts a comment line. It is read
@@ -8,17 +8,13 @@
 #include <mujoco/mujoco.h>
 
 #include <string>
+#include <vector>
 
 #include "scenario/interaction_spec.h"
-#include "scenario/yaml_reader.h"
 
 namespace xstiff {
 
 inline constexpr const char* kReplayHeader = "time,body,point:x,point:y,point:z,f_ext:x,f_ext:y,f_ext:z";
-
-// n: the replay's map; dir: the folder a relative file name resolves from ("" = working folder).
-ReplaySpec ParseReplay(const YamlReader& r, const YAML::Node& n, const std::string& path, const mjModel* m,
-                       const std::string& dir);
 
 // The rows as a replay file's text (full precision: the file replays bit for bit).
 std::string ReplayFileText(const std::vector<ReplayRow>& rows);

@@ -1,4 +1,4 @@
-#include "scenario/replay_section.h"
+#include "scenario/replay_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,6 +8,7 @@
 
 #include "common/errors.h"
 #include "common/input_file.h"
+#include "scenario/yaml_reader.h"
 
 namespace xstiff {
 namespace {
@@ -99,6 +100,8 @@ std::string ReplayFileText(const std::vector<ReplayRow>& rows) {
   return text;
 }
 
+// `- replay: {file}` (interactions_section.cc): n the replay's map; dir the folder a relative
+// file name resolves from ("" = the working folder)
 ReplaySpec ParseReplay(const YamlReader& r, const YAML::Node& n, const std::string& path, const mjModel* m,
                        const std::string& dir) {
   r.RejectUnknownKeys(n, path, {"file"});
