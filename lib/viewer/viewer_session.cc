@@ -153,8 +153,6 @@ void ViewerSession::EndTrial() {
     return;
   }
   Scenario trial = loop_->scenario();
-  trial.duration = k * trial.timestep;  // the run of this duration ends where the trial did
-  if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
   const std::string base = trial.variant;
   const OutputLayout layout(record_dir_);
   VariantFolder folder("");
@@ -170,6 +168,10 @@ void ViewerSession::EndTrial() {
   for (const LiveHold* hold : holds_) added.push_back(hold->spec());
   RunResult run = loop_->Finish(added);
   loop_.reset();
+  // the run of this duration ends where the trial did: at pass k, or, for a divergence (found
+  // after the pass's mj_step2, which a run's last pass skips), one pass later
+  trial.duration = (k + (run.diverged ? 1 : 0)) * trial.timestep;
+  if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
   auto& interactions = std::get<VirtualCouplingSpec>(trial.kind).interactions;
   interactions.insert(interactions.end(), added.begin(), added.end());
   // the trial as `run` will see it: its scenario.yaml loaded back (its expectations are then
