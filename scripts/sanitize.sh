@@ -36,7 +36,11 @@ built=$(date +%s)
 #   ByoScenarios.* (16 s) repeat Ipopt solves and 7-DoF runs the other tests already cover
 #   under ASan. All three run in the Release stage; without them the sanitizer stage keeps CI
 #   under its 30 minutes (1692 s with them, on a clean clone of this machine kind).
-exclude="${XSTIFF_SANITIZE_EXCLUDE:-^(Cli\.ShippedPaperScenariosPassCheck|PluginStress\..*|Batch\.OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess|ByoScenarios\..*)$}"
+#   Viewer.UnderXvfb... starts an X server and draws through GLX and Mesa's llvmpipe for
+#   seconds: uninstrumented system code, software GL under ASan is slow, and its leaks are
+#   Mesa's and X's; the session and window code it drives run under ASan in the other
+#   Viewer.* tests, and the Release stage runs this one.
+exclude="${XSTIFF_SANITIZE_EXCLUDE:-^(Cli\.ShippedPaperScenariosPassCheck|PluginStress\..*|Batch\.OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess|ByoScenarios\..*|Viewer\.UnderXvfbAScriptedPersonDragsHoldsSwitchesAndTheTrialReplays)$}"
 ctest --test-dir "$build" --output-on-failure -j"$jobs" -E "$exclude"
 tested=$(date +%s)
 
