@@ -61,7 +61,6 @@ void PointDerivatives(benchmark::State& state, const char* model_path, bool exac
   const int n = m->nv;
   ElasticJointModel model = MakeElasticJointModel(m.get(), 50 * Eigen::MatrixXd::Identity(n, n), "ee");
   model.exact_derivatives = model.exact_derivatives && exact;
-  model.exact_hessian = exact;
   ElasticJointData data = MakeElasticJointData(model);
   const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(3 * n, -0.7, 0.8);
   const Eigen::VectorXd mu = Eigen::VectorXd::LinSpaced(n, -1, 1);
@@ -79,12 +78,10 @@ void PointDerivatives(benchmark::State& state, const char* model_path, bool exac
 
 BENCHMARK_CAPTURE(PointDerivatives, pendulum_jacobian_exact, "models/double_pendulum.xml", true, false);
 BENCHMARK_CAPTURE(PointDerivatives, pendulum_jacobian_fd, "models/double_pendulum.xml", false, false);
-BENCHMARK_CAPTURE(PointDerivatives, pendulum_hessian_exact, "models/double_pendulum.xml", true, true);
-BENCHMARK_CAPTURE(PointDerivatives, pendulum_hessian_fd, "models/double_pendulum.xml", false, true);
+BENCHMARK_CAPTURE(PointDerivatives, pendulum_hessian, "models/double_pendulum.xml", false, true);
 BENCHMARK_CAPTURE(PointDerivatives, panda_jacobian_exact, "models/panda.xml", true, false);
 BENCHMARK_CAPTURE(PointDerivatives, panda_jacobian_fd, "models/panda.xml", false, false);
-BENCHMARK_CAPTURE(PointDerivatives, panda_hessian_exact, "models/panda.xml", true, true);
-BENCHMARK_CAPTURE(PointDerivatives, panda_hessian_fd, "models/panda.xml", false, true);
+BENCHMARK_CAPTURE(PointDerivatives, panda_hessian, "models/panda.xml", false, true);
 
 }  // namespace
 }  // namespace xstiff

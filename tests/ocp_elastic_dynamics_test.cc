@@ -157,21 +157,10 @@ double WorstHessianError(const ElasticJointModel& model) {
 }
 
 TEST_F(ElasticDynamicsTest, FiniteDifferenceHessianIsAccurate) {
-  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
-  ASSERT_FALSE(model.exact_hessian) << "the default Hessian is the differences";
+  const ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
   const double worst = WorstHessianError(model);
   RecordProperty("worst_relative_error", Scientific(worst));
   EXPECT_LT(worst, 1e-5);
-}
-
-TEST_F(ElasticDynamicsTest, ExactHessianIsAtLeastAsAccurateAsTheReference) {
-  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
-  model.exact_hessian = true;
-  const double worst = WorstHessianError(model);
-  RecordProperty("worst_relative_error", Scientific(worst));
-  // the reference differences a complex-step Jacobian, error O(δ²) ≈ 1e-10 (ocp_support.h):
-  // 1e-8 leaves room for it and round-off, three orders below the second differences' 1e-5
-  EXPECT_LT(worst, 1e-8);
 }
 
 TEST_F(ElasticDynamicsTest, BalancedThetaHoldsTheArmAtRest) {

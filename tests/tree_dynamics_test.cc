@@ -128,7 +128,7 @@ Eigen::MatrixXd CentralDifferences(F f, const Eigen::VectorXd& x, double step) {
   return D;
 }
 
-TEST(ExactDerivatives, AccelerationJacobianAndHessianEqualDifferencesOfMujocosAcceleration) {
+TEST(ExactDerivatives, AccelerationJacobianEqualsDifferencesOfMujocosAcceleration) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   for (const Case& c : Models()) {
@@ -150,21 +150,12 @@ TEST(ExactDerivatives, AccelerationJacobianAndHessianEqualDifferencesOfMujocosAc
       Dynamics(model, data, y.data(), u.data(), xdot.data());
       return Eigen::VectorXd(xdot.tail(n));
     };
-    auto gradient = [&](const Eigen::VectorXd& y) {
-      Eigen::VectorXd a;
-      Eigen::MatrixXd A;
-      ExactAccelerationJacobian(tree, K, y.data(), a, A);
-      return Eigen::VectorXd(A.transpose() * mu);
-    };
     Eigen::VectorXd a;
-    Eigen::MatrixXd A, H;
+    Eigen::MatrixXd A;
     ExactAccelerationJacobian(tree, K, x.data(), a, A);
     EXPECT_LT((a - a_mujoco(x)).norm(), 1e-10 * (1 + a.norm())) << c.name;
     const Eigen::MatrixXd A_fd = CentralDifferences(a_mujoco, x, 1e-5);
     EXPECT_LT((A - A_fd).norm(), 1e-6 * (1 + A.norm())) << c.name;
-    ExactAccelerationHessian(tree, K, x.data(), mu.data(), H);
-    EXPECT_LT((H - CentralDifferences(gradient, x, 1e-5)).norm(), 1e-6 * (1 + H.norm())) << c.name;
-    EXPECT_EQ(H.block(0, 0, n, n).norm(), 0.0) << c.name << ": a is affine in θ";
   }
 }
 
@@ -179,12 +170,6 @@ TEST(ExactDerivatives, SiteVelocityDerivativesEqualDifferences) {
   };
   const SiteVelocityDerivatives d = ExactSiteVelocity(tree, y.data(), y.data() + n);
   EXPECT_LT((d.jacobian - CentralDifferences(v_of, y, 1e-5)).norm(), 1e-8);
-  for (int k = 0; k < 3; ++k) {
-    auto row = [&](const Eigen::VectorXd& z) {
-      return Eigen::VectorXd(ExactSiteVelocity(tree, z.data(), z.data() + n).jacobian.row(k).transpose());
-    };
-    EXPECT_LT((d.hessian[k] - CentralDifferences(row, y, 1e-5)).norm(), 1e-8);
-  }
 }
 
 }  // namespace

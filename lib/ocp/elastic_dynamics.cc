@@ -165,7 +165,6 @@ void AccelerationJacobian(const ElasticJointModel& model, ElasticJointData& data
 
 void AccelerationHessian(const ElasticJointModel& model, ElasticJointData& data,
                          const double* x, const double* mu, Eigen::MatrixXd& H) {
-  if (model.exact_derivatives && model.exact_hessian) return ExactAccelerationHessian(model.tree, model.K, x, mu, H);
   const int n = model.n;
   const double dq = model.fd2_step;
   const double dv = 1e-2;  // a is quadratic in q̇: its second differences are exact at any step

@@ -41,10 +41,6 @@ struct ElasticJointModel {
   double fd2_step = 2e-4;      // second-difference step for the Hessian (rad, rad/s)
   KinematicTree tree;          // the same model for automatic differentiation
   bool exact_derivatives = false;   // the tree stands for m (checked); false: finite differences
-  // the Hessian of μᵀa by nested automatic differentiation too. Off: it is exact but 7-10x
-  // slower than the second differences on MuJoCo (bench/ocp_bench.cc, PointDerivatives), and
-  // the Hessian's accuracy does not enter Ipopt's convergence test, the gradients' does
-  bool exact_hessian = false;
   std::string derivatives_note;     // why finite differences, when they are used
 };
 

@@ -3,6 +3,9 @@
 // instantiation per joint count up to kMaxExactJoints): a dynamic or over-sized direction
 // vector made the Jacobian five times slower than MuJoCo's finite differences (measured,
 // bench/ocp_bench.cc). a is affine in θ, so ∂a/∂θ = M⁻¹K needs no directions of its own.
+// First order only: nested duals for the Hessian were exact but 7-9x slower per point than
+// second differences on MuJoCo, and their eight instantiations took over ten minutes to
+// compile under the sanitizers, past the CI budget; they were removed.
 #include "ocp/exact_derivatives.h"
 
 #include <unsupported/Eigen/AutoDiff>
@@ -16,23 +19,9 @@ namespace {
 template <int D>
 struct Duals {
   using Directions = Eigen::Matrix<double, D, 1>;
-  using Dual = Eigen::AutoDiffScalar<Directions>;               // value + gradient
-  using Directions2 = Eigen::Matrix<Dual, D, 1>;
-  using Dual2 = Eigen::AutoDiffScalar<Directions2>;             // + Hessian
+  using Dual = Eigen::AutoDiffScalar<Directions>;  // value + gradient
 
   static Dual Seed(double value, int i) { return Dual(value, D, i); }
-  static Dual2 Seed2(double value, int i) {
-    Dual2 x;
-    x.value() = Seed(value, i);
-    for (int k = 0; k < D; ++k) x.derivatives()[k] = Dual(k == i ? 1.0 : 0.0, Directions::Zero());
-    return x;
-  }
-  static Dual2 Constant2(double value) {
-    Dual2 x;
-    x.value() = Dual(value, Directions::Zero());
-    for (int k = 0; k < D; ++k) x.derivatives()[k] = Dual(0.0, Directions::Zero());
-    return x;
-  }
 };
 
 // r = −h − K(q − θ) and M at q, q̇ for any scalar type
@@ -51,7 +40,6 @@ template <int n>
 struct Kernels {
   static constexpr int D = 2 * n;
   using Dual = typename Duals<D>::Dual;
-  using Dual2 = typename Duals<D>::Dual2;
 
   static void Jacobian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x, Eigen::VectorXd& a,
                        Eigen::MatrixXd& A) {
@@ -77,50 +65,19 @@ struct Kernels {
     }
   }
 
-  static void Hessian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x, const double* mu,
-                      Eigen::MatrixXd& H) {
-    VectorX<Dual2> q(n), qd(n);
-    for (int i = 0; i < n; ++i) {
-      q[i] = Duals<D>::Seed2(x[n + i], i);
-      qd[i] = Duals<D>::Seed2(x[2 * n + i], n + i);
-    }
-    MatrixX<Dual2> M;
-    VectorX<Dual2> r;
-    Terms<Dual2>(tree, K, x, q, qd, M, r);
-    const VectorX<Dual2> acc = SolveSymmetric<Dual2>(M, r);
-    Dual2 phi = acc[0] * mu[0];
-    for (int i = 1; i < n; ++i) phi += acc[i] * mu[i];
-    H.setZero(3 * n, 3 * n);
-    for (int i = 0; i < D; ++i) H.block(n + i, n, 1, D) = phi.derivatives()[i].derivatives().transpose();
-    // θ-rows: ∂(μᵀa)/∂θ = Kᵀw with w = M⁻¹μ (M symmetric), so ∂²/∂θ∂q = Kᵀ ∂w/∂q; w from the
-    // first-order part of the same duals
-    VectorX<Dual2> mu_dual(n);
-    for (int i = 0; i < n; ++i) mu_dual[i] = Duals<D>::Constant2(mu[i]);
-    const VectorX<Dual2> w = SolveSymmetric<Dual2>(M, mu_dual);
-    Eigen::MatrixXd dw_dq(n, n);
-    for (int k = 0; k < n; ++k) dw_dq.row(k) = w[k].value().derivatives().head(n).transpose();
-    H.block(0, n, n, n) = K.transpose() * dw_dq;
-    H.block(n, 0, n, n) = H.block(0, n, n, n).transpose();
-    H = (0.5 * (H + H.transpose())).eval();  // equal up to round-off; exactly symmetric for Ipopt
-  }
-
   static SiteVelocityDerivatives Site(const KinematicTree& tree, const double* q_in, const double* qd_in) {
-    VectorX<Dual2> q(n), qd(n);
+    VectorX<Dual> q(n), qd(n);
     for (int i = 0; i < n; ++i) {
-      q[i] = Duals<D>::Seed2(q_in[i], i);
-      qd[i] = Duals<D>::Seed2(qd_in[i], n + i);
+      q[i] = Duals<D>::Seed(q_in[i], i);
+      qd[i] = Duals<D>::Seed(qd_in[i], n + i);
     }
-    const TreePose<Dual2> pose = PoseTree<Dual2>(tree, q.data());
-    const Vector3<Dual2> v = TreeSiteVelocity<Dual2>(tree, pose, qd.data());
+    const TreePose<Dual> pose = PoseTree<Dual>(tree, q.data());
+    const Vector3<Dual> v = TreeSiteVelocity<Dual>(tree, pose, qd.data());
     SiteVelocityDerivatives out;
     out.jacobian.resize(3, D);
     for (int k = 0; k < 3; ++k) {
-      out.v[k] = v[k].value().value();
-      out.hessian[k].resize(D, D);
-      for (int i = 0; i < D; ++i) {
-        out.jacobian(k, i) = v[k].derivatives()[i].value();
-        out.hessian[k].row(i) = v[k].derivatives()[i].derivatives().transpose();
-      }
+      out.v[k] = v[k].value();
+      out.jacobian.row(k) = v[k].derivatives().transpose();
     }
     return out;
   }
@@ -148,11 +105,6 @@ struct RunJacobian {
   static void Run(Args&&... args) { Kernels<n>::Jacobian(args...); }
 };
 template <int n>
-struct RunHessian {
-  template <typename... Args>
-  static void Run(Args&&... args) { Kernels<n>::Hessian(args...); }
-};
-template <int n>
 struct RunSite {
   template <typename... Args>
   static SiteVelocityDerivatives Run(Args&&... args) { return Kernels<n>::Site(args...); }
@@ -165,11 +117,6 @@ static_assert(kMaxExactJoints == 8, "ForJoints instantiates 1..8");
 void ExactAccelerationJacobian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
                                Eigen::VectorXd& a, Eigen::MatrixXd& A) {
   ForJoints<RunJacobian>(tree.n, tree, K, x, a, A);
-}
-
-void ExactAccelerationHessian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
-                              const double* mu, Eigen::MatrixXd& H) {
-  ForJoints<RunHessian>(tree.n, tree, K, x, mu, H);
 }
 
 SiteVelocityDerivatives ExactSiteVelocity(const KinematicTree& tree, const double* q, const double* qd) {

@@ -6,11 +6,9 @@
 //
 //   a(x) = M(q)⁻¹(−h(q, q̇) − K(q − θ)),  x = [θ, q, q̇]
 //   Jacobian  A = ∂a/∂x (n x 3n): one forward sweep with the 2n directions [q, q̇]; ∂a/∂θ = M⁻¹K
-//   Hessian   ∇²_x(μᵀa) (3n x 3n): forward over forward on [q, q̇]; the θq block is Kᵀ∂(M⁻¹μ)/∂q
-//   site      v = J(q)q̇ (3), ∂v/∂[q, q̇] (3 x 2n), ∇²v_k (2n x 2n)
+//   site      v = J(q)q̇ (3), ∂v/∂[q, q̇] (3 x 2n)
+// The Hessian of the Lagrangian stays second differences on MuJoCo (elastic_dynamics.h).
 #pragma once
-
-#include <array>
 
 #include <Eigen/Dense>
 
@@ -24,13 +22,9 @@ constexpr int kMaxExactJoints = 8;
 void ExactAccelerationJacobian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
                                Eigen::VectorXd& a, Eigen::MatrixXd& A);
 
-void ExactAccelerationHessian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
-                              const double* mu, Eigen::MatrixXd& H);
-
 struct SiteVelocityDerivatives {
-  Eigen::Vector3d v;                    // m/s
-  Eigen::MatrixXd jacobian;             // (3 x 2n) ∂v/∂[q, q̇]
-  std::array<Eigen::MatrixXd, 3> hessian;  // ∇²v_k over [q, q̇] (2n x 2n)
+  Eigen::Vector3d v;         // m/s
+  Eigen::MatrixXd jacobian;  // (3 x 2n) ∂v/∂[q, q̇]
 };
 
 SiteVelocityDerivatives ExactSiteVelocity(const KinematicTree& tree, const double* q, const double* qd);

@@ -13,6 +13,7 @@ namespace {
 constexpr double kInf = 1e20;            // Ipopt treats |bound| ≥ 1e19 as none
 constexpr double kObjectiveStep = 1e-6;  // central differences of J (rad, rad/s)
 constexpr double kObjectiveStep2 = 1e-4; // second differences of J
+constexpr double kObjectiveGradientStep = 1e-5;  // differences of the exact gradient of J
 
 }  // namespace
 
@@ -75,35 +76,22 @@ double ThrowTranscription::ObjectiveAt(const Eigen::VectorXd& qqd) {
   return 0;
 }
 
-bool ThrowTranscription::ExactObjectiveDerivatives(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad,
-                                                   Eigen::MatrixXd& hess) {
+bool ThrowTranscription::ExactObjectiveGradient(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad) {
   if (!model_.exact_derivatives) return false;
   const int n = layout_.n;
   const SiteVelocityDerivatives v = ExactSiteVelocity(model_.tree, qqd.data(), qqd.data() + n);
-  // s(v) with its gradient g and Hessian S over v
-  Eigen::Vector3d g;
-  Eigen::Matrix3d S;
+  Eigen::Vector3d g;  // ∇s over v
   switch (problem_.objective) {
     case ObjectiveKind::kSpeed: {
       const double speed = v.v.norm();
       if (!(speed > 1e-12)) return false;  // at rest ‖v‖ has no gradient
       g = v.v / speed;
-      S = (Eigen::Matrix3d::Identity() - g * g.transpose()) / speed;
       break;
     }
-    case ObjectiveKind::kSpeedSquared:
-      g = 2 * v.v;
-      S = 2 * Eigen::Matrix3d::Identity();
-      break;
-    case ObjectiveKind::kDirection:
-      g = problem_.direction;
-      S.setZero();
-      break;
+    case ObjectiveKind::kSpeedSquared: g = 2 * v.v; break;
+    case ObjectiveKind::kDirection: g = problem_.direction; break;
   }
-  // J = −s(v(y)): ∇J = −vᵧᵀ g,  ∇²J = −(vᵧᵀ S vᵧ + Σ_k g_k ∇²v_k)
-  grad = -v.jacobian.transpose() * g;
-  hess = -v.jacobian.transpose() * S * v.jacobian;
-  for (int k = 0; k < 3; ++k) hess -= g[k] * v.hessian[k];
+  grad = -v.jacobian.transpose() * g;  // J = −s(v(y)): ∇J = −vᵧᵀ ∇s
   return true;
 }
 
@@ -118,8 +106,7 @@ void ThrowTranscription::ObjectiveGradient(const double* z, double* grad) {
   Eigen::Map<Eigen::VectorXd>(grad, layout_.NumVariables()).setZero();
   Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + last, 2 * n);
   Eigen::VectorXd exact_grad;
-  Eigen::MatrixXd exact_hess;
-  if (ExactObjectiveDerivatives(y, exact_grad, exact_hess)) {
+  if (ExactObjectiveGradient(y, exact_grad)) {
     Eigen::Map<Eigen::VectorXd>(grad + last, 2 * n) = exact_grad;
     return;
   }
@@ -183,11 +170,22 @@ void ThrowTranscription::AddObjectiveHessian(const double* z, double sigma, Eige
   // σ ∇²J on the [q, q̇] entries of the final point's block
   const int n = layout_.n;
   const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(2 * problem_.N, n), 2 * n);
-  Eigen::VectorXd exact_grad;
-  Eigen::MatrixXd exact_hess;
-  if (ExactObjectiveDerivatives(y, exact_grad, exact_hess)) {
-    H.bottomRightCorner(2 * n, 2 * n) += sigma * exact_hess;
-    return;
+  // central differences of the exact gradient: truncation ~step² ≈ 1e-10, round-off ~1e-16/step
+  Eigen::VectorXd g_plus, g_minus;
+  if (ExactObjectiveGradient(y, g_plus)) {
+    Eigen::MatrixXd hess(2 * n, 2 * n);
+    bool exact = true;
+    for (int i = 0; i < 2 * n && exact; ++i) {
+      Eigen::VectorXd yp = y, ym = y;
+      yp[i] += kObjectiveGradientStep;
+      ym[i] -= kObjectiveGradientStep;
+      exact = ExactObjectiveGradient(yp, g_plus) && ExactObjectiveGradient(ym, g_minus);
+      if (exact) hess.col(i) = (g_plus - g_minus) / (2 * kObjectiveGradientStep);
+    }
+    if (exact) {
+      H.bottomRightCorner(2 * n, 2 * n) += sigma * 0.5 * (hess + hess.transpose());
+      return;
+    }
   }
   const double d = kObjectiveStep2;
   const double f0 = ObjectiveAt(y);

@@ -50,10 +50,10 @@ class ThrowTranscription {
 
  private:
   double ObjectiveAt(const Eigen::VectorXd& qqd);  // J at [q, q̇] of the final point
-  // ∇J and ∇²J over [q, q̇] of the final point, exact (J = −s(v), v from exact_derivatives.h);
-  // false where the model has no exact derivatives or s is not differentiable (‖v‖ = 0)
   void AddObjectiveHessian(const double* z, double sigma, Eigen::MatrixXd& H);  // H += σ ∇²J
-  bool ExactObjectiveDerivatives(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad, Eigen::MatrixXd& hess);
+  // ∇J over [q, q̇] of the final point, exact (J = −s(v), v from exact_derivatives.h); false
+  // where the model has no exact derivatives or s is not differentiable (‖v‖ = 0)
+  bool ExactObjectiveGradient(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad);
   void EvaluatePoints(const double* z, bool with_jacobian);
 
   ThrowProblem problem_;
