@@ -114,6 +114,16 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
   return fig;
 }
 
+// a row per joint, a column per variant: q against q̇ (Figs. 3|4, 5|6, 7-8)
+void AddPhaseRows(PaperFigure& fig, const PaperFigureSpec& spec, const RecordingsByRun& runs,
+                  const std::vector<std::string>& joints) {
+  for (const std::string& j : joints) {
+    for (size_t v = 0; v < spec.variants.size(); ++v) {
+      fig.panels.push_back(PhasePanel(spec.variants[v] + ", " + j, Find(runs, spec.variants[v]), j, v, spec.variants[v]));
+    }
+  }
+}
+
 // Figs. 3|4 and 5|6: per variant a column; a row per joint (q against q̇), then the end
 // effector's path in the x-z plane and its displacement from its start over time.
 PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
@@ -122,11 +132,7 @@ PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, c
   PaperFigure fig = Grid(push ? "Figs. 3 | 4 — after a push in x: phase plots and end-effector position"
                               : "Figs. 5 | 6 — guided on an ellipse: phase plots and end-effector position",
                          joints.size() + 2, spec.variants.size());
-  for (const std::string& j : joints) {
-    for (size_t v = 0; v < spec.variants.size(); ++v) {
-      fig.panels.push_back(PhasePanel(spec.variants[v] + ", " + j, Find(runs, spec.variants[v]), j, v, spec.variants[v]));
-    }
-  }
+  AddPhaseRows(fig, spec, runs, joints);
   // the path in the x-z plane (the push's line, the guided ellipse), equal scales
   for (size_t v = 0; v < spec.variants.size(); ++v) {
     const Recording* r = Find(runs, spec.variants[v]);
@@ -154,11 +160,7 @@ PaperFigure EnergyTransfer(const PaperFigureSpec& spec, const ScenarioFile& file
   const std::vector<std::string> joints = Joints(file, runs);
   PaperFigure fig = Grid("Figs. 7-8 — energy transfer from q2 to q4: phase plots and joint energies",
                          joints.size() + 1, spec.variants.size());
-  for (const std::string& j : joints) {
-    for (size_t v = 0; v < spec.variants.size(); ++v) {
-      fig.panels.push_back(PhasePanel(spec.variants[v] + ", " + j, Find(runs, spec.variants[v]), j, v, spec.variants[v]));
-    }
-  }
+  AddPhaseRows(fig, spec, runs, joints);
   for (const std::string& v : spec.variants) {
     PaperPanel p = TimePanel(v + ", joint energies E_i", "energy (J)");
     for (size_t j = 0; j < joints.size(); ++j) {
