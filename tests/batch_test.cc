@@ -81,7 +81,10 @@ sweep:
   const test::CliResult two = test::RunCli("batch " + file + " --jobs 2 --out " + (dir / "j2").string());
   ASSERT_EQ(two.exit_code, 0) << two.output;
   ExpectSameFiles(dir / "j1", dir / "j2");
-  EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "timeseries.png"));  // the worker drew it
+  EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "timeseries.png"));
+  // the starts were tasks of their own with two jobs: each kept, the same bytes as in process
+  EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "starts" / "start_1.json"));
+  EXPECT_FALSE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "starts" / "start_2.json"));
   EXPECT_TRUE(fs::is_empty(dir / "tmp"));  // no worker scratch folder left behind
 }
 
@@ -127,7 +130,8 @@ optimal_control: {T: 1.0, N: 100, theta_dot_max: 2, multistart: 40, guess: rando
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     workers = ChildrenRunning(batch, " worker ");
   }
-  ASSERT_EQ(workers.size(), 1u) << "no worker process appeared";
+  // the throw's 40 starts are tasks of their own: one or two of its workers run at a time
+  ASSERT_FALSE(workers.empty()) << "no worker process appeared";
   ::kill(workers.front(), SIGKILL);
   int status = 0;
   ASSERT_EQ(::waitpid(batch, &status, 0), batch);

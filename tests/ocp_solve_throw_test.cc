@@ -100,6 +100,57 @@ TEST_F(SolveThrowTest, MultistartReturnsTheBestAndKeepsEveryStart) {
   EXPECT_EQ(r.starts[r.best_start].objective, r.stats.objective);
 }
 
+// Starts as tasks (lib/batch): a start solved alone, in any order, is the start SolveThrow
+// solved, to the last bit, and the best of them is picked as SolveThrow picks it.
+TEST_F(SolveThrowTest, AStartSolvedAloneIsBitForBitTheSameStartAndPicksTheSameBest) {
+  ThrowProblem p = *problem_;
+  p.N = 30;
+  p.multistart = 3;
+  p.seed = 4;
+  std::vector<StartSolution> kept(3);
+  StartStore store;
+  store.save = [&](int s, const StartSolution& solution) { kept[s] = solution; };
+  const ThrowResult whole = SolveThrow(p, store);
+  std::vector<StartSolution> alone(3);
+  for (int s : {2, 0, 1}) alone[s] = SolveThrowStart(p, s);  // another order, fresh transcriptions
+  for (int s = 0; s < 3; ++s) {
+    ASSERT_EQ(alone[s].z.size(), kept[s].z.size());
+    EXPECT_TRUE((alone[s].z.array() == kept[s].z.array()).all()) << "start " << s;
+    EXPECT_EQ(alone[s].stats.iterations, kept[s].stats.iterations);
+    EXPECT_EQ(alone[s].stats.objective, kept[s].stats.objective);
+  }
+  const ElasticJointModel model = MakeElasticJointModel(p.model, p.K, p.site);
+  const ThrowTranscription transcription(p, model);
+  const ThrowResult picked = PickBestStart(transcription, alone);
+  EXPECT_EQ(picked.best_start, whole.best_start);
+  EXPECT_TRUE((picked.trajectory.u.array() == whole.trajectory.u.array()).all());
+  EXPECT_THROW(SolveThrowStart(p, 3), InputError);
+}
+
+// Given starts are used as solved, not solved again; the rule is success first, then the
+// lower objective, then the lower start index.
+TEST_F(SolveThrowTest, GivenStartsAreUsedAndTiesGoToTheLowerIndex) {
+  ThrowProblem p = *problem_;
+  p.N = 30;
+  p.multistart = 3;
+  const StartSolution one = SolveThrowStart(p, 1);
+  StartStore store;
+  int loads = 0;
+  store.load = [&](int) -> std::optional<StartSolution> { ++loads; return one; };  // every start: start 1's
+  store.save = [](int, const StartSolution&) { ADD_FAILURE() << "a given start was solved again"; };
+  const ThrowResult r = SolveThrow(p, store);
+  EXPECT_EQ(loads, 3);
+  EXPECT_EQ(r.best_start, 0);  // three equal objectives: the first
+  StartSolution failed = one, worse = one;
+  failed.stats.success = false;
+  failed.stats.objective = one.stats.objective - 1;  // lower, but failed
+  worse.stats.objective = one.stats.objective + 1;
+  const ElasticJointModel model = MakeElasticJointModel(p.model, p.K, p.site);
+  const ThrowTranscription transcription(p, model);
+  EXPECT_EQ(PickBestStart(transcription, {failed, worse, one}).best_start, 2);
+  EXPECT_EQ(PickBestStart(transcription, {failed, failed}).best_start, 0);
+}
+
 TEST_F(SolveThrowTest, FailedSolveIsReportedNotDropped) {
   ThrowProblem p = *problem_;
   p.max_iter = 2;

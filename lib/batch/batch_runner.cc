@@ -1,6 +1,7 @@
 #include "batch/batch_runner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -14,6 +15,9 @@
 #include "common/work_pool.h"
 #include "batch/progress.h"
 #include "batch/shard_marker.h"
+#include "batch/temp_dir.h"
+#include "common/errors.h"
+#include "output/start_files.h"
 #include "output/comparison.h"
 #include "output/merge.h"
 #include "run/run_kinds.h"
@@ -36,6 +40,27 @@ int BatchResult::Failed() const {
   }));
 }
 
+namespace {
+
+// One task of the batch's pool: a whole run (start < 0), or one start of a run whose solver
+// starts are split into tasks (RunKind::starts); the run itself is then finished by the task
+// that solves its last start, with every start given from its file (output/start_files.h).
+struct BatchTask {
+  size_t run = 0;
+  int start = -1;
+  double cost = 0;  // for longest-first scheduling
+};
+
+// A split run's state, shared by its start tasks: each writes only its own start's slots.
+struct SplitRun {
+  std::atomic<int> remaining{0};
+  std::atomic<bool> failed{false};  // a start failed: the run fails, its other starts are not solved
+  std::vector<std::string> errors;  // per start: the error that task ended with, "" if none
+  std::vector<std::chrono::steady_clock::time_point> began;
+};
+
+}  // namespace
+
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
                      const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -44,10 +69,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   std::vector<std::optional<VariantOutcome>> outcomes(runs.size());
   std::vector<RenderKeep> kept(runs.size());  // what the pictures drawn after all runs need
   const RenderRequest render{options.render_frames || options.video, options.video};
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
-    result.rows[i] = {s.name, s.variant, RunStatus::kNotRun, 0, ""};
-  }
+  auto scenario = [&](size_t i) -> const Scenario& { return files[runs[i].file].variants[runs[i].variant]; };
+  for (size_t i = 0; i < runs.size(); ++i) result.rows[i] = {scenario(i).name, scenario(i).variant, RunStatus::kNotRun, 0, ""};
 
   const std::optional<OutputLayout> out =
       options.out_dir ? std::optional<OutputLayout>(OutputLayout(*options.out_dir)) : std::nullopt;
@@ -56,45 +79,122 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   auto in_child = [&](const Scenario& s) {
     return KindOf(s).child_process && jobs > 1 && !options.worker_executable.empty();
   };
-  // longest first (RunKind::cost), so no worker starts a long solve while the others run dry;
-  // rows stay in run-list order
-  std::vector<size_t> order(runs.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto cost = [&](size_t i) {
-    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
-    return KindOf(s).cost(s);
-  };
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+  // the starts of a multistart solve as tasks of their own, in worker processes: the last one
+  // to finish picks the best (ties by start index), whatever the split (solve_throw.h)
+  auto split = [&](const Scenario& s) { return in_child(s) && KindOf(s).starts(s) > 1; };
+  // where the starts are kept: the run's folder, or a scratch folder when nothing is written
+  std::optional<TempDir> scratch;
+  if (!out) scratch.emplace("xstiff_starts_");
+  const OutputLayout starts_layout = out ? *out : OutputLayout(scratch->path().string());
 
-  // task k runs order[k] and writes only its slots i: rows, outcomes and kept
   Progress progress(runs.size(), options.live_progress);
-  auto run_one = [&](size_t k) {
-    const size_t i = order[k];
-    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+  auto report = [&](size_t i) {
+    const Scenario& s = scenario(i);
+    const BatchRow& row = result.rows[i];
+    std::ostringstream line;
+    line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
+         << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
+    progress.Finished(line.str(), row.status == RunStatus::kPassed);
+  };
+  auto resumed = [&](size_t i) {
+    if (!options.resume || !out) return false;
+    const Scenario& s = scenario(i);
+    std::optional<VariantOutcome> recorded = LoadRecordedOutcome(out->VariantDir(s), s);
+    if (!recorded) return false;
+    BatchRow& row = result.rows[i];
+    row = RowFor(*recorded, 0);
+    row.status = RunStatus::kSkipped;
+    row.detail = "complete outputs exist";
+    outcomes[i] = std::move(recorded);
+    progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
+    return true;
+  };
+  // the run itself, given the starts kept in its folder (loaded when `reuse_starts`)
+  auto run_variant = [&](size_t i, bool reuse_starts) {
+    const Scenario& s = scenario(i);
+    const VariantFolder starts_folder = starts_layout.VariantDir(s);
+    VariantOutcome o = RunVariant(s, RunInputs{StartFileStore(starts_folder, s, reuse_starts)});
+    if (out) {
+      WriteVariantOutputs(out->VariantDir(s), o);
+      kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
+    }
+    o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+    return o;
+  };
+
+  // the task list; longest first (RunKind::cost, per start for a split run), so no worker starts
+  // a long solve while the others run dry; rows stay in run-list order
+  std::vector<BatchTask> tasks;
+  std::vector<SplitRun> splits(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Scenario& s = scenario(i);
+    const double cost = KindOf(s).cost(s);
+    if (!split(s)) {
+      tasks.push_back({i, -1, cost});
+      continue;
+    }
+    if (resumed(i)) continue;
+    if (!options.resume) RemoveStartFiles(starts_layout.VariantDir(s));  // every start solved again
+    const int starts = KindOf(s).starts(s);
+    splits[i].remaining = starts;
+    splits[i].errors.resize(starts);
+    splits[i].began.resize(starts);
+    for (int k = 0; k < starts; ++k) tasks.push_back({i, k, cost / starts});
+  }
+  std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) { return a.cost > b.cost; });
+
+  // a split run, once its last start is solved (by the task that solved it)
+  auto finish_split = [&](size_t i) {
+    SplitRun& sr = splits[i];
+    BatchRow& row = result.rows[i];
+    if (Interrupted()) return;  // not run, as a run the pool did not start
+    const auto t0 = *std::min_element(sr.began.begin(), sr.began.end());
+    try {
+      for (size_t k = 0; k < sr.errors.size(); ++k) {
+        if (!sr.errors[k].empty()) throw RunError("start " + std::to_string(k) + ": " + sr.errors[k]);
+      }
+      VariantOutcome o = run_variant(i, true);
+      o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      row = RowFor(o, o.wall_seconds);
+      outcomes[i] = std::move(o);
+    } catch (const std::exception& e) {
+      row.status = RunStatus::kError;
+      row.detail = e.what();
+    }
+    report(i);
+  };
+
+  auto run_task = [&](size_t k) {
+    const BatchTask& task = tasks[k];
+    const size_t i = task.run;
+    const Scenario& s = scenario(i);
+    if (task.start >= 0) {
+      SplitRun& sr = splits[i];
+      sr.began[task.start] = std::chrono::steady_clock::now();
+      const VariantFolder folder = starts_layout.VariantDir(s);
+      try {
+        if (!sr.failed && !Interrupted() && !(options.resume && ReadStartFile(folder, s, task.start))) {
+          SolveStartInChildProcess(options.worker_executable, s, folder.dir(), task.start);
+        }
+      } catch (const std::exception& e) {
+        sr.errors[task.start] = e.what();
+        sr.failed = true;
+      }
+      // the last start's task sees every other start's slots (acquire-release on the count)
+      if (sr.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) finish_split(i);
+      return;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     BatchRow& row = result.rows[i];
     try {
-      if (options.resume && out) {
-        if (auto recorded = LoadRecordedOutcome(out->VariantDir(s), s)) {
-          row = RowFor(*recorded, 0);
-          row.status = RunStatus::kSkipped;
-          row.detail = "complete outputs exist";
-          outcomes[i] = std::move(recorded);
-          progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
-          return;
-        }
-      }
+      if (resumed(i)) return;
       VariantOutcome o;
       if (in_child(s)) {
         // its figures are written by the child; the scenario's pictures read its CSV back
         o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render);
       } else {
-        o = RunVariant(s);
-        if (out) {
-          WriteVariantOutputs(out->VariantDir(s), o);
-          kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
-        }
-        o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
+        if (out && !options.resume) RemoveStartFiles(out->VariantDir(s));  // every start solved again
+        o = run_variant(i, options.resume);
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       // a child's outcome is read back from its files, which hold no wall time: the parent's
@@ -106,12 +206,9 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
       row.status = RunStatus::kError;
       row.detail = e.what();
     }
-    std::ostringstream line;
-    line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
-         << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
-    progress.Finished(line.str(), row.status == RunStatus::kPassed);
+    report(i);
   };
-  RunTasks(runs.size(), jobs, run_one);  // no task throws: an error is its run's row
+  RunTasks(tasks.size(), jobs, run_task);  // no task throws: an error is its run's row
   progress.Close();
   result.interrupted = Interrupted();
 

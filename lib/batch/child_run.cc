@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "batch/batch_runner.h"
+#include "batch/temp_dir.h"
 #include "common/cancellation.h"
 #include "common/errors.h"
+#include "output/start_files.h"
 
 namespace xstiff {
 namespace {
@@ -30,21 +32,6 @@ std::string Tail(const std::string& path, size_t max_chars) {
   return text.size() > max_chars ? "…" + text.substr(text.size() - max_chars) : text;
 }
 
-// A unique temporary folder (removed by the caller).
-fs::path MakeTempDir(const char* prefix) {
-  std::string pattern = (fs::temp_directory_path() / (std::string(prefix) + "XXXXXX")).string();
-  if (!::mkdtemp(pattern.data())) throw RunError("cannot create a temporary folder: " + std::string(std::strerror(errno)));
-  return pattern;
-}
-
-struct TempDir {
-  fs::path path;
-  ~TempDir() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
-  }
-};
-
 }  // namespace
 
 std::string SelfExecutable() {
@@ -53,16 +40,11 @@ std::string SelfExecutable() {
   return ec ? std::string() : self.string();
 }
 
-VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                                 bool figures, const RenderRequest& request) {
-  TempDir scratch{MakeTempDir("xstiff_worker_")};
-  const std::string out = variant_dir.empty() ? (scratch.path / "run").string() : variant_dir;
-  const std::string log = (scratch.path / "worker.log").string();
+namespace {
 
-  std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", out};
-  if (!figures) args.push_back("--no-figures");
-  if (request.frames) args.push_back("--render");
-  if (request.video) args.push_back("--video");
+// Runs `args` (args[0] the executable) with its output in `log`, waits for it, and throws
+// RunError naming `who` when it was killed or exited non-zero.
+void RunWorkerProcess(std::vector<std::string> args, const std::string& log, const std::string& who) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -98,13 +80,38 @@ VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& 
     ::usleep(10000);  // 10 ms: a run takes seconds, a signal is answered within a step
   }
 
-  const std::string who = "worker process for " + s.name + "/" + s.variant;
   if (WIFSIGNALED(status)) {
     throw RunError(who + " was killed by signal " + std::to_string(WTERMSIG(status)) + ": " + Tail(log, 400));
   }
   if (WEXITSTATUS(status) != 0) {
     throw RunError(who + " exited with code " + std::to_string(WEXITSTATUS(status)) + ": " + Tail(log, 400));
   }
+}
+
+}  // namespace
+
+void SolveStartInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                              int start) {
+  const TempDir scratch("xstiff_worker_");
+  const std::string who = "worker process for " + s.name + "/" + s.variant + " start " + std::to_string(start);
+  RunWorkerProcess({executable, "worker", s.source_file, "--variant", s.variant, "--out", variant_dir, "--start",
+                    std::to_string(start)},
+                   (scratch.path() / "worker.log").string(), who);
+  if (!ReadStartFile(VariantFolder(variant_dir), s, start)) {
+    throw RunError(who + " left no valid " + StartFile(VariantFolder(variant_dir), start));
+  }
+}
+
+VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                                 bool figures, const RenderRequest& request) {
+  const TempDir scratch("xstiff_worker_");
+  const std::string out = variant_dir.empty() ? (scratch.path() / "run").string() : variant_dir;
+  std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", out};
+  if (!figures) args.push_back("--no-figures");
+  if (request.frames) args.push_back("--render");
+  if (request.video) args.push_back("--video");
+  const std::string who = "worker process for " + s.name + "/" + s.variant;
+  RunWorkerProcess(args, (scratch.path() / "worker.log").string(), who);
   std::optional<VariantOutcome> o = LoadRecordedOutcome(VariantFolder(out), s);
   if (!o) throw RunError(who + " left no complete outputs of this scenario in " + out);
   return std::move(*o);

@@ -44,21 +44,40 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
   return p;
 }
 
-RunResult RunOptimalControl(const Scenario& s) {
-  // the transcription's model: gravity as the scenario sets it; K from the core builder
-  const ModelPtr m = PrepareModel(s);
-  const BuiltStiffness built = BuildStiffness(m.get(), s.stiffness, s.initial.q);
+namespace {
+
+// the transcription's model: gravity as the scenario sets it; K from the core builder
+BuiltStiffness ConstantStiffnessOnEveryJoint(const Scenario& s, const mjModel* m) {
+  BuiltStiffness built = BuildStiffness(m, s.stiffness, s.initial.q);
   if (static_cast<int>(built.joints.size()) != m->nv || !built.law->IsConstant()) {
     throw InputError(s.name + "/" + s.variant + ": optimal control needs a constant K on every joint");
   }
-  const ThrowProblem problem = MakeThrowProblem(s, m.get(), built.K_ref);
-  const ThrowResult result = SolveThrow(problem);
+  return built;
+}
 
-  // console only: wall time must never reach the outputs
+}  // namespace
+
+StartSolution SolveOptimalControlStart(const Scenario& s, int start) {
+  const ModelPtr m = PrepareModel(s);
+  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m.get());
+  const StartSolution solution = SolveThrowStart(MakeThrowProblem(s, m.get(), built.K_ref), start);
+  std::fprintf(stderr, "optimal_control %s/%s start %d: %s after %d iterations, ee speed %.4f m/s, Ipopt %.3f s\n",
+               s.name.c_str(), s.variant.c_str(), start, solution.stats.status_name.c_str(),
+               solution.stats.iterations, solution.stats.ee_speed, solution.stats.wall_time);
+  return solution;
+}
+
+RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
+  const ModelPtr m = PrepareModel(s);
+  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m.get());
+  const ThrowProblem problem = MakeThrowProblem(s, m.get(), built.K_ref);
+  const ThrowResult result = SolveThrow(problem, starts);
+
+  // console only: wall time must never reach the outputs (a start given as solved has none)
   double wall = 0;
   for (const SolveStats& st : result.starts) wall += st.wall_time;
   std::fprintf(stderr, "optimal_control %s/%s: %s after %d iterations (start %d of %zu), ee speed %.4f m/s, "
-               "Ipopt %.3f s\n", s.name.c_str(), s.variant.c_str(), result.stats.status_name.c_str(),
+               "Ipopt %.3f s in this process\n", s.name.c_str(), s.variant.c_str(), result.stats.status_name.c_str(),
                result.stats.iterations, result.best_start, result.starts.size(), result.stats.ee_speed, wall);
 
   const ElasticJointModel model = MakeElasticJointModel(m.get(), problem.K, problem.site);

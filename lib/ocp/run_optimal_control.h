@@ -9,6 +9,7 @@
 // stderr only, so outputs stay byte-identical from run to run.
 #pragma once
 
+#include "ocp/solve_throw.h"
 #include "ocp/throw_problem.h"
 #include "scenario/scenario.h"
 #include "record/run_result.h"
@@ -18,6 +19,12 @@ namespace xstiff {
 // The ThrowProblem a scenario describes (model must outlive it: it is m). Throws InputError.
 ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::MatrixXd& K);
 
-RunResult RunOptimalControl(const Scenario& s);
+// The run; its starts are taken from `starts` where it has them and given to it as solved
+// (solve_throw.h StartStore).
+RunResult RunOptimalControl(const Scenario& s, const StartStore& starts = {});
+
+// Start `start` of the scenario's multistart alone (a batch task, lib/batch); InputError when
+// there is no such start.
+StartSolution SolveOptimalControlStart(const Scenario& s, int start);
 
 }  // namespace xstiff

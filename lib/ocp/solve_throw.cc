@@ -92,48 +92,84 @@ SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcript
   return stats;
 }
 
-ThrowResult SolveThrow(const ThrowProblem& problem) {
-  const mjModel* m = problem.model;
-  ValidateThrowProblem(problem, m);
-  ElasticJointModel model = MakeElasticJointModel(m, problem.K, problem.site);
+namespace {
+
+// The transcription's model for a problem, with finite differences when the problem asks.
+ElasticJointModel ModelFor(const ThrowProblem& problem) {
+  ValidateThrowProblem(problem, problem.model);
+  ElasticJointModel model = MakeElasticJointModel(problem.model, problem.K, problem.site);
   if (!problem.exact_derivatives && model.exact_derivatives) {
     model.exact_derivatives = false;
     model.derivatives_note = "finite differences requested";
   }
-  ThrowTranscription transcription(problem, model);
+  return model;
+}
 
-  ThrowResult result;
-  result.exact_derivatives = model.exact_derivatives;
-  result.derivatives_note = model.derivatives_note;
-  Eigen::VectorXd best_z;
-  for (int s = 0; s < problem.multistart; ++s) {
-    const std::uint64_t seed = problem.seed + s;
-    Trajectory guess;
-    if (s == 0 && problem.initial_guess == InitialGuessKind::kRest) {
-      guess = RestGuess(transcription, problem.T);
-    } else if (s == 0 && problem.initial_guess == InitialGuessKind::kGiven) {
-      guess = problem.guess;
-    } else {
-      guess = RandomGuess(problem, transcription, seed);
-    }
-    Eigen::VectorXd z;
-    SolveStats stats = SolveOnce(problem, transcription, transcription.Pack(guess), z);
-    ThrowIfInterrupted(" during Ipopt; nothing written for this run");  // not a failed solve
-    stats.seed = seed;
-    result.starts.push_back(stats);
-    // successful starts beat failed ones; then the lower objective
-    const bool better =
-        result.best_start < 0 ||
-        (stats.success && !result.stats.success) ||
-        (stats.success == result.stats.success && stats.objective < result.stats.objective);
-    if (better) {
-      result.best_start = s;
-      result.stats = stats;
-      best_z = z;
-    }
+StartSolution SolveStart(const ThrowProblem& problem, ThrowTranscription& transcription, int s) {
+  const std::uint64_t seed = problem.seed + s;
+  Trajectory guess;
+  if (s == 0 && problem.initial_guess == InitialGuessKind::kRest) {
+    guess = RestGuess(transcription, problem.T);
+  } else if (s == 0 && problem.initial_guess == InitialGuessKind::kGiven) {
+    guess = problem.guess;
+  } else {
+    guess = RandomGuess(problem, transcription, seed);
   }
-  result.trajectory = transcription.Unpack(best_z.data());
+  StartSolution solution;
+  solution.stats = SolveOnce(problem, transcription, transcription.Pack(guess), solution.z);
+  ThrowIfInterrupted(" during Ipopt; nothing written for this run");  // not a failed solve
+  solution.stats.seed = seed;
+  return solution;
+}
+
+}  // namespace
+
+ThrowResult PickBestStart(const ThrowTranscription& transcription, std::vector<StartSolution> starts) {
+  ThrowResult result;
+  result.exact_derivatives = transcription.model().exact_derivatives;
+  result.derivatives_note = transcription.model().derivatives_note;
+  size_t best = 0;
+  for (size_t s = 0; s < starts.size(); ++s) {
+    const SolveStats& stats = starts[s].stats;
+    result.starts.push_back(stats);
+    // successful starts beat failed ones; then the lower objective; a tie keeps the lower index
+    const SolveStats& held = starts[best].stats;
+    const bool better = s > 0 && ((stats.success && !held.success) ||
+                                  (stats.success == held.success && stats.objective < held.objective));
+    if (better) best = s;
+  }
+  if (starts.empty()) return result;
+  result.best_start = static_cast<int>(best);
+  result.stats = starts[best].stats;
+  result.trajectory = transcription.Unpack(starts[best].z.data());
   return result;
+}
+
+ThrowResult SolveThrow(const ThrowProblem& problem, const StartStore& store) {
+  const ElasticJointModel model = ModelFor(problem);
+  ThrowTranscription transcription(problem, model);
+  const Eigen::Index z_size = transcription.Pack(RestGuess(transcription, problem.T)).size();
+  std::vector<StartSolution> starts;
+  for (int s = 0; s < problem.multistart; ++s) {
+    std::optional<StartSolution> known = store.load ? store.load(s) : std::nullopt;
+    if (known && known->z.size() == z_size) {
+      starts.push_back(std::move(*known));
+      continue;
+    }
+    starts.push_back(SolveStart(problem, transcription, s));
+    if (store.save) store.save(s, starts.back());
+  }
+  return PickBestStart(transcription, std::move(starts));
+}
+
+StartSolution SolveThrowStart(const ThrowProblem& problem, int s) {
+  if (s < 0 || s >= problem.multistart) {
+    throw InputError("start " + std::to_string(s) + " is not one of the " + std::to_string(problem.multistart) +
+                     " starts (0 to " + std::to_string(problem.multistart - 1) + ")");
+  }
+  const ElasticJointModel model = ModelFor(problem);
+  ThrowTranscription transcription(problem, model);
+  return SolveStart(problem, transcription, s);
 }
 
 }  // namespace xstiff

@@ -2,18 +2,47 @@
 //
 // Start s = 0 uses problem.initial_guess; starts s ≥ 1 are random with seed + s. The result
 // is the successful start with the lowest objective (fastest throw); if none succeeded it is
-// the lowest-objective failed start, with success() false. Every start's stats are kept.
+// the lowest-objective failed start, with success() false; ties go to the lower start index.
+// Every start's stats are kept.
+//
+// Each start is solved from its own guess in a fresh Ipopt application, so its solution does not
+// depend on which starts were solved before it or in which process: the starts of one run can
+// be spread over processes and machines (lib/batch, "starts as tasks") and picked afterwards
+// with the same result, byte for byte (tested).
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
 
 #include "ocp/throw_problem.h"
 #include "ocp/throw_transcription.h"
 
 namespace xstiff {
 
+// One start's outcome: its stats and the point Ipopt returned (ThrowTranscription::Pack layout).
+struct StartSolution {
+  SolveStats stats;
+  Eigen::VectorXd z;
+};
+
+// Where a solve's starts come from and go. `load(s)`: start s already solved (elsewhere, or by
+// an earlier run of the same problem), or nothing; `save(s, solution)`: start s just solved.
+// Either may be empty: every start is then solved, none kept.
+struct StartStore {
+  std::function<std::optional<StartSolution>(int start)> load;
+  std::function<void(int start, const StartSolution& solution)> save;
+};
+
 // the whole solve (problem.model must be set); throws InputError for a bad problem
-ThrowResult SolveThrow(const ThrowProblem& problem);
+ThrowResult SolveThrow(const ThrowProblem& problem, const StartStore& store = {});
+
+// start s (0 ≤ s < problem.multistart) alone, as SolveThrow solves it
+StartSolution SolveThrowStart(const ThrowProblem& problem, int s);
+
+// The result of a multistart from its starts' solutions, in start order (the rule above).
+ThrowResult PickBestStart(const ThrowTranscription& transcription, std::vector<StartSolution> starts);
 
 // one Ipopt run from z0 on a ready transcription; z_out is the point Ipopt returned
 SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcription,

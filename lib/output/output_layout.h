@@ -6,7 +6,8 @@
 //                                                 the paper-layout figure figNN_MM.svg/.pdf/.png
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
-//                                                 scenario.yaml, the figures, frames/, video.mp4
+//                                                 scenario.yaml, the figures, frames/, video.mp4,
+//                                                 starts/ (optimal control: start_files.h)
 // A variant folder may also stand alone (the folder `xstiff worker --out` is given).
 //
 // Scenario, variant and metric names become path components. They are checked in one place
@@ -38,6 +39,7 @@ class VariantFolder {
   std::string TimeseriesFigure() const;  // timeseries.png
   std::string Frames() const;        // frames/ (--render)
   std::string Video() const;         // video.mp4 (--video)
+  std::string Starts() const;        // starts/: an optimal-control run's solved starts (start_files.h)
 
  private:
   std::string File(const char* name) const;

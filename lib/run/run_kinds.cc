@@ -11,22 +11,30 @@ namespace {
 // simulations by steps
 double Steps(const Scenario& s) { return s.duration / s.timestep; }
 
-// Optimal control before any simulation, then by multistart × N × joints³: the
-// finite-difference Hessian of each interval's block grows about cubically (measured 22 s for
-// the 3-joint shoulder against 4 s for the double pendulum at the same multistart × N).
+// Optimal control before any simulation, then by N × joints³ per start: the Hessian of each
+// interval's block grows about cubically (measured 22 s for the 3-joint shoulder against 4 s
+// for the double pendulum at the same multistart × N). Per start, so that one start of a run
+// split into start tasks (a batch divides by the starts) still goes before any simulation.
 double SolveCost(const Scenario& s) {
   const OptimalControlSpec& oc = *s.optimal_control();
   const double joints = static_cast<double>(s.initial.q.size());
-  return 1e12 + oc.multistart * oc.N * joints * joints * joints;
+  return oc.multistart * (1e12 + oc.N * joints * joints * joints);
 }
+
+int NoStarts(const Scenario&) { return 0; }
+int Multistart(const Scenario& s) { return s.optimal_control()->multistart; }
+
+RunResult FreeSimulation(const Scenario& s, const RunInputs&) { return RunFreeSimulation(s); }
+RunResult OptimalControl(const Scenario& s, const RunInputs& inputs) { return RunOptimalControl(s, inputs.starts); }
+RunResult VirtualCoupling(const Scenario& s, const RunInputs&) { return RunVirtualCoupling(s); }
 
 }  // namespace
 
 const std::vector<RunKind>& RunKinds() {
   static const std::vector<RunKind> kinds = {
-      {"free_simulation", "", RunFreeSimulation, Steps, false},
-      {"optimal_control", "optimal_control", RunOptimalControl, SolveCost, true},
-      {"virtual_coupling", "virtual", RunVirtualCoupling, Steps, false},
+      {"free_simulation", "", FreeSimulation, Steps, false, NoStarts, nullptr},
+      {"optimal_control", "optimal_control", OptimalControl, SolveCost, true, Multistart, SolveOptimalControlStart},
+      {"virtual_coupling", "virtual", VirtualCoupling, Steps, false, NoStarts, nullptr},
   };
   static_assert(std::variant_size_v<RunKindSpec> == 3, "one RunKinds() entry per RunKindSpec alternative");
   return kinds;
@@ -37,6 +45,6 @@ const RunKind& KindOf(const Scenario& s) {
   return RunKinds()[s.kind.index()];
 }
 
-RunResult RunScenario(const Scenario& s) { return KindOf(s).run(s); }
+RunResult RunScenario(const Scenario& s, const RunInputs& inputs) { return KindOf(s).run(s, inputs); }
 
 }  // namespace xstiff

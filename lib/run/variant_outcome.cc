@@ -25,9 +25,9 @@ bool VariantOutcome::passed() const {
   return true;
 }
 
-VariantOutcome RunVariant(const Scenario& s) {
+VariantOutcome RunVariant(const Scenario& s, const RunInputs& inputs) {
   const auto start = std::chrono::steady_clock::now();
-  VariantOutcome o = OutcomeOfRun(s, RunScenario(s));
+  VariantOutcome o = OutcomeOfRun(s, RunScenario(s, inputs));
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
 }

@@ -9,6 +9,7 @@
 #include "metrics/run_metrics.h"
 #include "record/run_result.h"
 #include "run/expectations.h"
+#include "run/run_kinds.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {
@@ -25,7 +26,8 @@ struct VariantOutcome {
   bool passed() const;
 };
 
-VariantOutcome RunVariant(const Scenario& s);
+// `inputs`: what the run is given besides its scenario (run_kinds.h RunInputs)
+VariantOutcome RunVariant(const Scenario& s, const RunInputs& inputs = {});
 
 // The outcome of a run already made (RunVariant's second half): metrics, model settings,
 // expectations. `xstiff view --record` writes a hand-guided trial through it.
