@@ -47,7 +47,7 @@ Command AddBatch(CLI::App& app) {
   cmd->add_flag("--video", o->video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
   return [o] {
     const std::vector<ScenarioFile> files = LoadScenarioFiles(o->files, "");
-    std::vector<RunRef> runs = AllRuns(files);
+    std::vector<RunRef> runs = AllRuns(files);  // a shard: ShardUnits below
     BatchOptions options;
     options.out_dir = o->out;
     options.jobs = o->jobs;
@@ -58,7 +58,7 @@ Command AddBatch(CLI::App& app) {
     options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
     if (!o->shard.empty()) {
       const auto [k, n] = ParseShard(o->shard);
-      runs = Shard(runs, k, n);
+      runs = Shard(ShardUnits(files), k, n);
       options.shard = k;
       options.shards = n;
       options.comparisons = false;  // a shard sees part of each comparison; `merge` writes them

@@ -167,6 +167,46 @@ TEST(Batch, MergedShardsEqualASingleMachineRun) {
   EXPECT_EQ(test::RunCli("batch " + file + " --shard 3/2 --out " + (dir / "bad").string()).exit_code, 2);
 }
 
+// The starts of a multistart throw are shard units of their own (run_list.h ShardUnits): each
+// shard solves its share, `merge` finishes the run from the starts, and the merged folder is
+// the single machine's, byte for byte. A missing shard is named by the start it owed.
+TEST(Batch, ThrowStartsSpreadOverShardsMergeToASingleMachineRun) {
+  const fs::path dir = test::TempDir("batch_shard_starts");
+  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
+initial: {q: [0, 0]}
+optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 3, guess: random, seed: 3}
+variants:
+  c: {stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}}
+  u: {stiffness: {law: diagonal, k: 10}}
+)");
+  const std::string file = (dir / "throw.yaml").string();
+  auto shard = [&](const std::string& which, const std::string& extra) {
+    const std::string folder = (dir / ("s" + which.substr(0, 1))).string();
+    return test::RunCli("batch " + file + " --jobs 1 --shard " + which + " --out " + folder + extra);
+  };
+  ASSERT_EQ(test::RunCli("batch " + file + " --jobs 2 --out " + (dir / "single").string()).exit_code, 0);
+  const test::CliResult first = shard("1/2", "");
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("start 0 of 3 solved"), std::string::npos) << first.output;
+  EXPECT_FALSE(fs::exists(dir / "s1" / "throw" / "c" / "metrics.json"));  // a share: only starts
+  EXPECT_TRUE(fs::exists(dir / "s1" / "throw" / "c" / "starts" / "start_0.json"));
+  EXPECT_FALSE(fs::exists(dir / "s1" / "throw" / "c" / "starts" / "start_1.json"));
+
+  const std::string merge = "merge " + file + " --shards " + (dir / "s1").string() + " " + (dir / "s2").string() +
+                            " --out " + (dir / "merged").string();
+  fs::create_directories(dir / "s2");  // shard 2 never ran
+  const test::CliResult missing = test::RunCli(merge);
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  EXPECT_NE(missing.output.find("start 1: shard 2/2 is missing"), std::string::npos) << missing.output;
+
+  const test::CliResult second = shard("2/2", " --resume");
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  const test::CliResult merged = test::RunCli(merge);
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  ExpectSameFiles(dir / "single", dir / "merged");
+  EXPECT_TRUE(fs::exists(dir / "merged" / "throw" / "u" / "timeseries.png"));  // merge drew the finished run
+}
+
 TEST(Batch, ResumeSkipsCompleteRunsAndRerunsChangedOnes) {
   const fs::path dir = test::TempDir("batch_resume");
   test::WriteText(dir / "many.yaml", ManyVariants(3, 1, false));

@@ -48,7 +48,8 @@ namespace {
 struct BatchTask {
   size_t run = 0;
   int start = -1;
-  double cost = 0;  // for longest-first scheduling
+  double cost = 0;     // for longest-first scheduling
+  bool share = false;  // a shard's share of a run's starts (RunRef::start): `merge` finishes the run
 };
 
 // A split run's state, shared by its start tasks: each writes only its own start's slots.
@@ -129,6 +130,10 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   for (size_t i = 0; i < runs.size(); ++i) {
     const Scenario& s = scenario(i);
     const double cost = KindOf(s).cost(s);
+    if (runs[i].start >= 0) {
+      tasks.push_back({i, runs[i].start, cost / std::max(1, KindOf(s).starts(s)), true});
+      continue;
+    }
     if (!split(s)) {
       tasks.push_back({i, -1, cost});
       continue;
@@ -139,7 +144,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     splits[i].remaining = starts;
     splits[i].errors.resize(starts);
     splits[i].began.resize(starts);
-    for (int k = 0; k < starts; ++k) tasks.push_back({i, k, cost / starts});
+    for (int k = 0; k < starts; ++k) tasks.push_back({i, k, cost / starts, false});
   }
   std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) { return a.cost > b.cost; });
 
@@ -164,10 +169,42 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     report(i);
   };
 
+  // one start of a run whose other starts other shards solve: its file only
+  auto solve_share = [&](size_t i, int start) {
+    const Scenario& s = scenario(i);
+    const VariantFolder folder = starts_layout.VariantDir(s);
+    const std::string what = "start " + std::to_string(start) + " of " + std::to_string(KindOf(s).starts(s));
+    const auto t0 = std::chrono::steady_clock::now();
+    BatchRow& row = result.rows[i];
+    try {
+      if (options.resume && (LoadRecordedOutcome(folder, s) || ReadStartFile(folder, s, start))) {
+        row.status = RunStatus::kSkipped;
+        row.detail = what + ": kept from an earlier run";
+      } else {
+        if (in_child(s)) {
+          SolveStartInChildProcess(options.worker_executable, s, folder.dir(), start);
+        } else {
+          WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
+        }
+        row.status = RunStatus::kPassed;
+        row.detail = what + " solved; `merge` finishes the run";
+      }
+    } catch (const std::exception& e) {
+      row.status = RunStatus::kError;
+      row.detail = what + ": " + e.what();
+    }
+    row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report(i);
+  };
+
   auto run_task = [&](size_t k) {
     const BatchTask& task = tasks[k];
     const size_t i = task.run;
     const Scenario& s = scenario(i);
+    if (task.share) {
+      solve_share(i, task.start);
+      return;
+    }
     if (task.start >= 0) {
       SplitRun& sr = splits[i];
       sr.began[task.start] = std::chrono::steady_clock::now();
@@ -229,6 +266,28 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   return result;
 }
 
+namespace {
+
+// Why a run has no merged outputs: the shard its unit belongs to (run_list.h ShardUnits), or
+// for a run whose starts the shards solved apart, the shard of its first missing start.
+std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vector<ShardMarker>& markers,
+                          const std::string& out_dir, const RunRef& r) {
+  const Scenario& s = files[r.file].variants[r.variant];
+  const std::vector<RunRef> units = ShardUnits(files);
+  const VariantFolder merged = OutputLayout(out_dir).VariantDir(s);
+  for (size_t u = 0; u < units.size(); ++u) {
+    const RunRef& unit = units[u];
+    if (unit.file != r.file || unit.variant != r.variant) continue;
+    if (unit.start < 0) return MissingRunDetail(markers, u);
+    if (!ReadStartFile(merged, s, unit.start)) {
+      return "start " + std::to_string(unit.start) + ": " + MissingRunDetail(markers, u);
+    }
+  }
+  return "every start is solved, but the run could not be finished from them";
+}
+
+}  // namespace
+
 BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
                        const std::string& out_dir) {
   MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
@@ -241,7 +300,7 @@ BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector
     const Scenario& s = files[r.file].variants[r.variant];
     std::optional<VariantOutcome>& recorded = merged.outcomes[r.file][r.variant];
     if (!recorded) {
-      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, MissingRunDetail(markers, i)});
+      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, MissingDetail(files, markers, out_dir, r)});
       continue;
     }
     result.rows.push_back({s.name, s.variant, StatusOf(*recorded), 0, ""});

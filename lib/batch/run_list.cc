@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 
 #include "common/errors.h"
+#include "run/run_kinds.h"
 
 namespace xstiff {
 
@@ -35,12 +38,42 @@ std::vector<RunRef> AllRuns(const std::vector<ScenarioFile>& files) {
   return runs;
 }
 
-std::vector<RunRef> Shard(const std::vector<RunRef>& runs, int k, int n) {
-  std::vector<RunRef> slice;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (static_cast<int>(i % n) == k - 1) slice.push_back(runs[i]);
+std::vector<RunRef> ShardUnits(const std::vector<ScenarioFile>& files) {
+  std::vector<RunRef> units;
+  for (const RunRef& r : AllRuns(files)) {
+    const Scenario& s = files[r.file].variants[r.variant];
+    const int starts = KindOf(s).starts(s);
+    if (starts <= 1) {
+      units.push_back(r);
+      continue;
+    }
+    for (int k = 0; k < starts; ++k) units.push_back({r.file, r.variant, k});
   }
-  return slice;
+  return units;
+}
+
+std::vector<RunRef> Shard(const std::vector<RunRef>& units, int k, int n) {
+  using Run = std::pair<size_t, size_t>;
+  std::map<Run, int> starts_in_all, starts_in_slice;
+  std::vector<RunRef> slice;
+  for (size_t i = 0; i < units.size(); ++i) {
+    const Run run{units[i].file, units[i].variant};
+    if (units[i].start >= 0) ++starts_in_all[run];
+    if (static_cast<int>(i % n) != k - 1) continue;
+    slice.push_back(units[i]);
+    if (units[i].start >= 0) ++starts_in_slice[run];
+  }
+  std::vector<RunRef> whole;
+  std::set<Run> given;
+  for (const RunRef& u : slice) {
+    const Run run{u.file, u.variant};
+    if (u.start < 0 || starts_in_slice[run] < starts_in_all[run]) {
+      whole.push_back(u);
+    } else if (given.insert(run).second) {
+      whole.push_back({u.file, u.variant, -1});
+    }
+  }
+  return whole;
 }
 
 std::pair<int, int> ParseShard(const std::string& text) {

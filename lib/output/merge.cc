@@ -4,6 +4,7 @@
 
 #include "output/comparison.h"
 #include "output/run_renders.h"
+#include "output/start_files.h"
 #include "output/sweep_plots.h"
 #include "output/variant_outputs.h"
 
@@ -25,6 +26,34 @@ void CopyFromFirstShard(const std::vector<std::string>& shard_dirs, const Scenar
   }
 }
 
+// Each start of `s` from the first shard with a valid file of it, into `target`; true when
+// `target` then has every start.
+bool GatherStarts(const std::vector<std::string>& shard_dirs, const Scenario& s, const VariantFolder& target) {
+  bool all = true;
+  for (int k = 0; k < KindOf(s).starts(s); ++k) {
+    if (ReadStartFile(target, s, k)) continue;
+    bool found = false;
+    for (const std::string& shard : shard_dirs) {
+      const VariantFolder source = OutputLayout(shard).VariantDir(s);
+      if (!ReadStartFile(source, s, k)) continue;
+      fs::create_directories(target.Starts());
+      fs::copy_file(StartFile(source, k), StartFile(target, k), fs::copy_options::overwrite_existing);
+      found = true;
+      break;
+    }
+    all = all && found;
+  }
+  return all;
+}
+
+// The run of `s` given every start from `target`'s files, written there as a batch writes it.
+void FinishFromStarts(const Scenario& s, const VariantFolder& target) {
+  VariantOutcome o = RunVariant(s, RunInputs{StartFileStore(target, s, true)});
+  WriteVariantOutputs(target, o);
+  WriteRunRenders(target, o, RenderRequest{});
+  ReleaseThreadRenderers();
+}
+
 }  // namespace
 
 MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::string>& shard_dirs,
@@ -36,6 +65,9 @@ MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::
     for (const Scenario& s : files[f].variants) {
       const VariantFolder target = out.VariantDir(s);
       CopyFromFirstShard(shard_dirs, s, target);
+      if (KindOf(s).starts(s) > 1 && !LoadRecordedOutcome(target, s) && GatherStarts(shard_dirs, s, target)) {
+        FinishFromStarts(s, target);
+      }
       merged.outcomes[f].push_back(LoadRecordedOutcome(target, s));
       if (merged.outcomes[f].back()) known.push_back(*merged.outcomes[f].back());
     }
