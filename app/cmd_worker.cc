@@ -2,8 +2,9 @@
 // internal, started by `batch` (lib/batch/child_run.h): one run with the outputs and figures a
 // batch worker thread writes for it, into VARIANT_DIR. The status is in metrics.json; the exit
 // code is non-zero only when the run could not be done.
-// With --start S: only start S of the run's solver, into VARIANT_DIR/starts/start_S.json
-// (output/start_files.h); the batch finishes the run once all its starts are there.
+// With --start S...: only those starts of the run's solver, in order, each into
+// VARIANT_DIR/starts/start_S.json (output/start_files.h); the batch finishes the run once all
+// its starts are there.
 #include "common/cancellation.h"
 #include "signal_handlers.h"
 #include "commands.h"
@@ -22,7 +23,7 @@ Command AddWorker(CLI::App& app) {
   struct Options {
     std::string file, variant, out;
     bool no_figures = false, render = false, video = false;
-    int start = -1;
+    std::vector<int> starts;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("file", o->file, "scenario YAML file")->required();
@@ -31,16 +32,16 @@ Command AddWorker(CLI::App& app) {
   cmd->add_flag("--no-figures", o->no_figures, "write no still figures");
   cmd->add_flag("--render", o->render, "video frames");
   cmd->add_flag("--video", o->video, "frames and video.mp4");
-  cmd->add_option("--start", o->start, "solve only this start of the run's multistart")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--start", o->starts, "solve only these starts of the run's multistart")->check(CLI::NonNegativeNumber);
   return [o] {
     InstallInterruptHandlers();  // as a worker thread: the run in flight finishes
     const ScenarioFile file = LoadScenarioFiles({o->file}, "").front();
     for (const Scenario& s : file.variants) {
       if (s.variant != o->variant) continue;
       const VariantFolder folder(o->out);
-      if (o->start >= 0) {
+      if (!o->starts.empty()) {
         if (!KindOf(s).solve_start) throw InputError(o->file + ": variant '" + o->variant + "' is not made of solver starts");
-        WriteStartFile(folder, s, o->start, KindOf(s).solve_start(s, o->start));
+        for (int start : o->starts) WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
         return 0;
       }
       RemoveStartFiles(folder);  // every start solved again, and kept

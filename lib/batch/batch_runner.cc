@@ -42,22 +42,29 @@ int BatchResult::Failed() const {
 
 namespace {
 
-// One task of the batch's pool: a whole run (start < 0), or one start of a run whose solver
-// starts are split into tasks (RunKind::starts); the run itself is then finished by the task
-// that solves its last start, with every start given from its file (output/start_files.h).
+// One task of the batch's pool: a whole run (no starts), or some of the solver starts of a run
+// split into tasks (RunKind::starts); the run itself is then finished by the task that solves
+// its last starts, with every start given from its file (output/start_files.h).
 struct BatchTask {
   size_t run = 0;
-  int start = -1;
-  double cost = 0;     // for longest-first scheduling
-  bool share = false;  // a shard's share of a run's starts (RunRef::start): `merge` finishes the run
+  std::vector<int> starts;  // the starts this task solves; empty: the whole run
+  double cost = 0;          // for longest-first scheduling
+  bool share = false;       // a shard's share of a run's starts (RunRef::start): `merge` finishes the run
 };
+
+// How many tasks a run's `starts` go into with `jobs` workers: one per worker (at most one
+// per start). A worker process costs 0.3-0.7 s to start and load its scenario file here
+// (`xstiff worker` of fig12_13 and of the λ × T sweep), against 0.2-0.4 s for one start of the
+// double-pendulum throw, so a task per start would spend more on processes than it balances;
+// one per worker keeps every worker on the run's starts, and the other runs balance the rest.
+int StartTasks(int starts, int jobs) { return std::max(1, std::min(starts, jobs)); }
 
 // A split run's state, shared by its start tasks: each writes only its own start's slots.
 struct SplitRun {
-  std::atomic<int> remaining{0};
+  std::atomic<int> remaining{0};    // its tasks not yet done
   std::atomic<bool> failed{false};  // a start failed: the run fails, its other starts are not solved
   std::vector<std::string> errors;  // per start: the error that task ended with, "" if none
-  std::vector<std::chrono::steady_clock::time_point> began;
+  std::vector<std::chrono::steady_clock::time_point> began;  // per task
 };
 
 }  // namespace
@@ -131,20 +138,24 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     const Scenario& s = scenario(i);
     const double cost = KindOf(s).cost(s);
     if (runs[i].start >= 0) {
-      tasks.push_back({i, runs[i].start, cost / std::max(1, KindOf(s).starts(s)), true});
+      tasks.push_back({i, {runs[i].start}, cost / std::max(1, KindOf(s).starts(s)), true});
       continue;
     }
     if (!split(s)) {
-      tasks.push_back({i, -1, cost});
+      tasks.push_back({i, {}, cost, false});
       continue;
     }
     if (resumed(i)) continue;
     if (!options.resume) RemoveStartFiles(starts_layout.VariantDir(s));  // every start solved again
     const int starts = KindOf(s).starts(s);
-    splits[i].remaining = starts;
+    const int chunks = StartTasks(starts, jobs);
+    splits[i].remaining = chunks;
     splits[i].errors.resize(starts);
-    splits[i].began.resize(starts);
-    for (int k = 0; k < starts; ++k) tasks.push_back({i, k, cost / starts, false});
+    splits[i].began.resize(chunks);
+    // start k in task k mod chunks: the expensive and cheap starts of a seed range mix
+    std::vector<BatchTask> run_tasks(chunks, BatchTask{i, {}, cost / chunks, false});
+    for (int k = 0; k < starts; ++k) run_tasks[k % chunks].starts.push_back(k);
+    tasks.insert(tasks.end(), run_tasks.begin(), run_tasks.end());
   }
   std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) { return a.cost > b.cost; });
 
@@ -182,7 +193,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
         row.detail = what + ": kept from an earlier run";
       } else {
         if (in_child(s)) {
-          SolveStartInChildProcess(options.worker_executable, s, folder.dir(), start);
+          SolveStartsInChildProcess(options.worker_executable, s, folder.dir(), {start});
         } else {
           WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
         }
@@ -202,19 +213,23 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     const size_t i = task.run;
     const Scenario& s = scenario(i);
     if (task.share) {
-      solve_share(i, task.start);
+      solve_share(i, task.starts.front());
       return;
     }
-    if (task.start >= 0) {
+    if (!task.starts.empty()) {
       SplitRun& sr = splits[i];
-      sr.began[task.start] = std::chrono::steady_clock::now();
+      sr.began[task.starts.front()] = std::chrono::steady_clock::now();  // task c holds starts c, c + chunks, ...
       const VariantFolder folder = starts_layout.VariantDir(s);
+      std::vector<int> to_solve;
+      for (int start : task.starts) {
+        if (!(options.resume && ReadStartFile(folder, s, start))) to_solve.push_back(start);
+      }
       try {
-        if (!sr.failed && !Interrupted() && !(options.resume && ReadStartFile(folder, s, task.start))) {
-          SolveStartInChildProcess(options.worker_executable, s, folder.dir(), task.start);
+        if (!sr.failed && !Interrupted() && !to_solve.empty()) {
+          SolveStartsInChildProcess(options.worker_executable, s, folder.dir(), to_solve);
         }
       } catch (const std::exception& e) {
-        sr.errors[task.start] = e.what();
+        sr.errors[to_solve.front()] = e.what();
         sr.failed = true;
       }
       // the last start's task sees every other start's slots (acquire-release on the count)

@@ -90,15 +90,22 @@ void RunWorkerProcess(std::vector<std::string> args, const std::string& log, con
 
 }  // namespace
 
-void SolveStartInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                              int start) {
+void SolveStartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                               const std::vector<int>& starts) {
   const TempDir scratch("xstiff_worker_");
-  const std::string who = "worker process for " + s.name + "/" + s.variant + " start " + std::to_string(start);
-  RunWorkerProcess({executable, "worker", s.source_file, "--variant", s.variant, "--out", variant_dir, "--start",
-                    std::to_string(start)},
-                   (scratch.path() / "worker.log").string(), who);
-  if (!ReadStartFile(VariantFolder(variant_dir), s, start)) {
-    throw RunError(who + " left no valid " + StartFile(VariantFolder(variant_dir), start));
+  std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", variant_dir,
+                                   "--start"};
+  std::string named;
+  for (int start : starts) {
+    args.push_back(std::to_string(start));
+    named += (named.empty() ? "" : ",") + std::to_string(start);
+  }
+  const std::string who = "worker process for " + s.name + "/" + s.variant + " start " + named;
+  RunWorkerProcess(args, (scratch.path() / "worker.log").string(), who);
+  for (int start : starts) {
+    if (!ReadStartFile(VariantFolder(variant_dir), s, start)) {
+      throw RunError(who + " left no valid " + StartFile(VariantFolder(variant_dir), start));
+    }
   }
 }
 

@@ -6,18 +6,19 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "output/run_renders.h"
 #include "output/variant_outputs.h"
 
 namespace xstiff {
 
-// Start `start` of scenario `s`'s solver (run_kinds.h RunKind::starts) in a child process of
-// `executable` (`xstiff worker FILE --variant V --out VARIANT_DIR --start S`), which writes
-// VARIANT_DIR/starts/start_S.json (output/start_files.h) and nothing else. Throws RunError as
-// RunInChildProcess does, and when the child left no valid start file.
-void SolveStartInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                              int start);
+// The starts `starts` of scenario `s`'s solver (run_kinds.h RunKind::starts), in order, in one
+// child process of `executable` (`xstiff worker FILE --variant V --out VARIANT_DIR --start S...`),
+// which writes VARIANT_DIR/starts/start_S.json for each (output/start_files.h) and nothing else.
+// Throws RunError as RunInChildProcess does, and when the child left a start file missing.
+void SolveStartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                               const std::vector<int>& starts);
 
 // Runs scenario `s` (loaded from s.source_file) in a child process of `executable`, which
 // writes DIR's outputs (figures when `figures`), and returns the outcome read back from them
