@@ -294,7 +294,16 @@ TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
   ASSERT_TRUE(f.exited()) << f.output;
   EXPECT_EQ(f.code(), 130) << f.output;  // 128 + SIGINT
   EXPECT_NE(f.output.find("interrupted by signal 2"), std::string::npos) << f.output;
-  EXPECT_EQ(CountFiles(out), 0u);
+  // the run is not written; only the starts solved before the signal are kept, whole, for
+  // --resume (output/start_files.h)
+  const fs::path starts = out / "fig10_11_double_pendulum_throw" / "coupled" / "starts";
+  EXPECT_EQ(CountFiles(out), CountFiles(starts));
+  if (fs::exists(starts)) {
+    for (const auto& e : fs::directory_iterator(starts)) {
+      EXPECT_EQ(e.path().filename().string().rfind("start_", 0), 0u) << e.path();
+      EXPECT_EQ(test::ReadText(e.path()).back(), '\n') << e.path();  // complete (written atomically)
+    }
+  }
 }
 
 // An energy blow-up (RK4 at ωh ≈ 3.6, past its stability limit 2.83) is caught as such before

@@ -117,7 +117,8 @@ StartSolution SolveStart(const ThrowProblem& problem, ThrowTranscription& transc
   }
   StartSolution solution;
   solution.stats = SolveOnce(problem, transcription, transcription.Pack(guess), solution.z);
-  ThrowIfInterrupted(" during Ipopt; nothing written for this run");  // not a failed solve
+  // not a failed solve; the starts solved before it stay saved (StartStore), for --resume
+  ThrowIfInterrupted(" during Ipopt; the run was not written (starts already solved are kept for --resume)");
   solution.stats.seed = seed;
   return solution;
 }
