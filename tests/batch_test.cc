@@ -82,7 +82,7 @@ sweep:
   ASSERT_EQ(two.exit_code, 0) << two.output;
   ExpectSameFiles(dir / "j1", dir / "j2");
   EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "timeseries.png"));
-  // the starts were tasks of their own with two jobs: each kept, the same bytes as in process
+  // each start kept, the same bytes from a worker process as in process
   EXPECT_TRUE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "starts" / "start_1.json"));
   EXPECT_FALSE(fs::exists(dir / "j2" / "throw" / "u_lambda=40" / "starts" / "start_2.json"));
   EXPECT_TRUE(fs::is_empty(dir / "tmp"));  // no worker scratch folder left behind
@@ -184,6 +184,7 @@ variants:
     const std::string folder = (dir / ("s" + which.substr(0, 1))).string();
     return test::RunCli("batch " + file + " --jobs 1 --shard " + which + " --out " + folder + extra);
   };
+  // two throws of equal work on two jobs: each is one job's share, so its starts are split
   ASSERT_EQ(test::RunCli("batch " + file + " --jobs 2 --out " + (dir / "single").string()).exit_code, 0);
   const test::CliResult first = shard("1/2", "");
   ASSERT_EQ(first.exit_code, 0) << first.output;

@@ -48,7 +48,8 @@ namespace {
 struct BatchTask {
   size_t run = 0;
   std::vector<int> starts;  // the starts this task solves; empty: the whole run
-  double cost = 0;          // for longest-first scheduling
+  bool solver = false;      // a child-process kind (optimal control): scheduled before the rest
+  double cost = 0;          // for longest-first scheduling within solver and other tasks
   bool share = false;       // a shard's share of a run's starts (RunRef::start): `merge` finishes the run
 };
 
@@ -58,6 +59,13 @@ struct BatchTask {
 // double-pendulum throw, so a task per start would spend more on processes than it balances;
 // one per worker keeps every worker on the run's starts, and the other runs balance the rest.
 int StartTasks(int starts, int jobs) { return std::max(1, std::min(starts, jobs)); }
+
+// Whether a run's starts become tasks of their own: when the run alone is at least one job's
+// share of the batch's solver work (RunKind::cost summed over the solver runs, over the jobs),
+// so that as one task it would set the batch's wall time; a smaller run is balanced by the
+// others at no cost in worker processes. A single throw is always split, the paper batch's
+// are not (its biggest, a shoulder variant, is a seventh of the throws' work).
+bool WorthSplitting(double run_cost, double solver_work, int jobs) { return run_cost * jobs >= solver_work; }
 
 // A split run's state, shared by its start tasks: each writes only its own start's slots.
 struct SplitRun {
@@ -89,7 +97,14 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   };
   // the starts of a multistart solve as tasks of their own, in worker processes: the last one
   // to finish picks the best (ties by start index), whatever the split (solve_throw.h)
-  auto split = [&](const Scenario& s) { return in_child(s) && KindOf(s).starts(s) > 1; };
+  double solver_work = 0;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+    if (KindOf(s).child_process) solver_work += KindOf(s).cost(s);
+  }
+  auto split = [&](const Scenario& s) {
+    return in_child(s) && KindOf(s).starts(s) > 1 && WorthSplitting(KindOf(s).cost(s), solver_work, jobs);
+  };
   // where the starts are kept: the run's folder, or a scratch folder when nothing is written
   std::optional<TempDir> scratch;
   if (!out) scratch.emplace("xstiff_starts_");
@@ -137,12 +152,13 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   for (size_t i = 0; i < runs.size(); ++i) {
     const Scenario& s = scenario(i);
     const double cost = KindOf(s).cost(s);
+    const bool solver = KindOf(s).child_process;
     if (runs[i].start >= 0) {
-      tasks.push_back({i, {runs[i].start}, cost / std::max(1, KindOf(s).starts(s)), true});
+      tasks.push_back({i, {runs[i].start}, solver, cost / std::max(1, KindOf(s).starts(s)), true});
       continue;
     }
     if (!split(s)) {
-      tasks.push_back({i, {}, cost, false});
+      tasks.push_back({i, {}, solver, cost, false});
       continue;
     }
     if (resumed(i)) continue;
@@ -153,11 +169,13 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
     splits[i].errors.resize(starts);
     splits[i].began.resize(chunks);
     // start k in task k mod chunks: the expensive and cheap starts of a seed range mix
-    std::vector<BatchTask> run_tasks(chunks, BatchTask{i, {}, cost / chunks, false});
+    std::vector<BatchTask> run_tasks(chunks, BatchTask{i, {}, solver, cost / chunks, false});
     for (int k = 0; k < starts; ++k) run_tasks[k % chunks].starts.push_back(k);
     tasks.insert(tasks.end(), run_tasks.begin(), run_tasks.end());
   }
-  std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) { return a.cost > b.cost; });
+  std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) {
+    return a.solver != b.solver ? a.solver : a.cost > b.cost;
+  });
 
   // a split run, once its last start is solved (by the task that solved it)
   auto finish_split = [&](size_t i) {

@@ -11,14 +11,13 @@ namespace {
 // simulations by steps
 double Steps(const Scenario& s) { return s.duration / s.timestep; }
 
-// Optimal control before any simulation, then by N × joints³ per start: the Hessian of each
-// interval's block grows about cubically (measured 22 s for the 3-joint shoulder against 4 s
-// for the double pendulum at the same multistart × N). Per start, so that one start of a run
-// split into start tasks (a batch divides by the starts) still goes before any simulation.
+// By multistart × N × joints³: the Hessian of each interval's block grows about cubically
+// (measured 22 s for the 3-joint shoulder against 4 s for the double pendulum at the same
+// multistart × N). A batch starts these before any simulation (RunKind::child_process).
 double SolveCost(const Scenario& s) {
   const OptimalControlSpec& oc = *s.optimal_control();
   const double joints = static_cast<double>(s.initial.q.size());
-  return oc.multistart * (1e12 + oc.N * joints * joints * joints);
+  return oc.multistart * oc.N * joints * joints * joints;
 }
 
 int NoStarts(const Scenario&) { return 0; }

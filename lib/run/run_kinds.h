@@ -26,7 +26,8 @@ struct RunKind {
   const char* name;     // "free_simulation", "optimal_control", "virtual_coupling"
   const char* section;  // the scenario key that selects it; "" for the default kind
   RunResult (*run)(const Scenario& s, const RunInputs& inputs);
-  // relative cost for scheduling the longest runs first (only the order matters)
+  // relative cost for scheduling the longest runs first, comparable between runs of one kind
+  // (only the order matters; a batch starts the child-process kinds first)
   double (*cost)(const Scenario& s);
   // true: a batch with more than one job runs it in an `xstiff worker` process (the solver it
   // uses is not thread-safe, lib/batch/child_run.h)
