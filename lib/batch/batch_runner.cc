@@ -54,9 +54,10 @@ struct BatchTask {
 };
 
 // How many tasks a run's `starts` go into with `jobs` workers: one per worker (at most one
-// per start). A worker process costs 0.3-0.7 s to start and load its scenario file here
-// (`xstiff worker` of fig12_13 and of the λ × T sweep), against 0.2-0.4 s for one start of the
-// double-pendulum throw, so a task per start would spend more on processes than it balances;
+// per start). A worker process costs 0.1-0.2 s to start and load its scenario file here
+// (`xstiff worker` of fig10_11, fig12_13 and the λ × T sweep; 0.5-0.7 s with the machine
+// loaded), against 0.2-0.4 s for one start of the double-pendulum throw, so a task per start
+// would spend about as much on processes as on solving;
 // one per worker keeps every worker on the run's starts, and the other runs balance the rest.
 int StartTasks(int starts, int jobs) { return std::max(1, std::min(starts, jobs)); }
 
