@@ -1,4 +1,5 @@
-// xstiff worker FILE --variant NAME --out VARIANT_DIR [--no-figures] [--render] [--video]:
+// xstiff worker FILE --variant NAME --out VARIANT_DIR [--no-figures] [--render] [--video]
+// [--reuse-starts]:
 // internal, started by `batch` (lib/batch/child_run.h): one run with the outputs and figures a
 // batch worker thread writes for it, into VARIANT_DIR. The status is in metrics.json; the exit
 // code is non-zero only when the run could not be done.
@@ -22,7 +23,7 @@ Command AddWorker(CLI::App& app) {
   cmd->group("");  // not listed in --help: users call `batch`
   struct Options {
     std::string file, variant, out;
-    bool no_figures = false, render = false, video = false;
+    bool no_figures = false, render = false, video = false, reuse_starts = false;
     std::vector<int> starts;
   };
   auto o = std::make_shared<Options>();
@@ -32,6 +33,7 @@ Command AddWorker(CLI::App& app) {
   cmd->add_flag("--no-figures", o->no_figures, "write no still figures");
   cmd->add_flag("--render", o->render, "video frames");
   cmd->add_flag("--video", o->video, "frames and video.mp4");
+  cmd->add_flag("--reuse-starts", o->reuse_starts, "take the solved starts already in OUT/starts/ (a resumed batch)");
   cmd->add_option("--start", o->starts, "solve only these starts of the run's multistart")->check(CLI::NonNegativeNumber);
   return [o] {
     InstallInterruptHandlers();  // as a worker thread: the run in flight finishes
@@ -44,8 +46,8 @@ Command AddWorker(CLI::App& app) {
         for (int start : o->starts) WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
         return 0;
       }
-      RemoveStartFiles(folder);  // every start solved again, and kept
-      VariantOutcome outcome = RunVariant(s, RunInputs{StartFileStore(folder, s, false)});
+      if (!o->reuse_starts) RemoveStartFiles(folder);  // every start solved again, and kept
+      VariantOutcome outcome = RunVariant(s, RunInputs{StartFileStore(folder, s, o->reuse_starts)});
       WriteVariantOutputs(folder, outcome);
       if (!o->no_figures) WriteRunRenders(folder, outcome, RenderRequest{o->render || o->video, o->video});
       ReleaseThreadRenderers();

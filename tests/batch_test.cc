@@ -208,6 +208,29 @@ variants:
   EXPECT_TRUE(fs::exists(dir / "merged" / "throw" / "u" / "timeseries.png"));  // merge drew the finished run
 }
 
+// A resumed whole-run worker takes the starts already solved (a killed batch keeps them) and
+// solves none again; without --reuse-starts it solves them all.
+TEST(Batch, AResumedWorkerTakesTheStartsAlreadySolved) {
+  const fs::path dir = test::TempDir("batch_reuse_starts");
+  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
+initial: {q: [0, 0]}
+stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
+optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 2, guess: random, seed: 3}
+)");
+  const std::string worker = "worker " + (dir / "throw.yaml").string() + " --variant default --no-figures --out " +
+                             (dir / "run").string();
+  const test::CliResult first = test::RunCli(worker);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string metrics = test::ReadText(dir / "run" / "metrics.json");
+  fs::remove(dir / "run" / "metrics.json");  // as a run killed after its starts
+  const test::CliResult resumed = test::RunCli(worker + " --reuse-starts");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("Ipopt 0.000 s in this process"), std::string::npos) << resumed.output;
+  EXPECT_EQ(test::ReadText(dir / "run" / "metrics.json"), metrics);
+  const test::CliResult again = test::RunCli(worker);
+  EXPECT_EQ(again.output.find("Ipopt 0.000 s in this process"), std::string::npos) << again.output;
+}
+
 TEST(Batch, ResumeSkipsCompleteRunsAndRerunsChangedOnes) {
   const fs::path dir = test::TempDir("batch_resume");
   test::WriteText(dir / "many.yaml", ManyVariants(3, 1, false));

@@ -262,7 +262,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
       VariantOutcome o;
       if (in_child(s)) {
         // its figures are written by the child; the scenario's pictures read its CSV back
-        o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render);
+        o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render,
+                              options.resume);
       } else {
         if (out && !options.resume) RemoveStartFiles(out->VariantDir(s));  // every start solved again
         o = run_variant(i, options.resume);

@@ -110,13 +110,14 @@ void SolveStartsInChildProcess(const std::string& executable, const Scenario& s,
 }
 
 VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                                 bool figures, const RenderRequest& request) {
+                                 bool figures, const RenderRequest& request, bool reuse_starts) {
   const TempDir scratch("xstiff_worker_");
   const std::string out = variant_dir.empty() ? (scratch.path() / "run").string() : variant_dir;
   std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", out};
   if (!figures) args.push_back("--no-figures");
   if (request.frames) args.push_back("--render");
   if (request.video) args.push_back("--video");
+  if (reuse_starts) args.push_back("--reuse-starts");
   const std::string who = "worker process for " + s.name + "/" + s.variant;
   RunWorkerProcess(args, (scratch.path() / "worker.log").string(), who);
   std::optional<VariantOutcome> o = LoadRecordedOutcome(VariantFolder(out), s);

@@ -23,10 +23,11 @@ void SolveStartsInChildProcess(const std::string& executable, const Scenario& s,
 // Runs scenario `s` (loaded from s.source_file) in a child process of `executable`, which
 // writes DIR's outputs (figures when `figures`), and returns the outcome read back from them
 // (metrics, expectations, status; no recording). With `variant_dir` empty the outputs go to a
-// temporary folder that is removed. Throws RunError when the child fails, is killed, or its
-// outputs are not those of the same resolved scenario and inputs.
+// temporary folder that is removed. With `reuse_starts` (a resumed batch) the child takes the
+// solved starts already in DIR/starts/ (output/start_files.h). Throws RunError when the child
+// fails, is killed, or its outputs are not those of the same resolved scenario and inputs.
 VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                                 bool figures, const RenderRequest& request);
+                                 bool figures, const RenderRequest& request, bool reuse_starts = false);
 
 // The running program's own path (/proc/self/exe), for BatchOptions::worker_executable.
 std::string SelfExecutable();
