@@ -101,15 +101,18 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   double solver_work = 0;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Scenario& s = files[runs[i].file].variants[runs[i].variant];
-    if (KindOf(s).child_process) solver_work += KindOf(s).cost(s);
+    if (KindOf(s).child_process) solver_work += KindOf(s).cost(s) / (runs[i].start >= 0 ? KindOf(s).starts(s) : 1);
   }
   auto split = [&](const Scenario& s) {
     return in_child(s) && KindOf(s).starts(s) > 1 && WorthSplitting(KindOf(s).cost(s), solver_work, jobs);
   };
-  // where the starts are kept: the run's folder, or a scratch folder when nothing is written
+  // where the starts are kept: the run's folder, or when nothing is written a scratch folder
+  // for the worker processes of split runs (in process, nothing is kept then)
   std::optional<TempDir> scratch;
-  if (!out) scratch.emplace("xstiff_starts_");
-  const OutputLayout starts_layout = out ? *out : OutputLayout(scratch->path().string());
+  for (size_t i = 0; i < runs.size() && !out && !scratch; ++i) {
+    if (split(scenario(i))) scratch.emplace("xstiff_starts_");
+  }
+  const OutputLayout starts_layout(out ? out->root() : scratch ? scratch->path().string() : std::string());
 
   Progress progress(runs.size(), options.live_progress);
   auto report = [&](size_t i) {
@@ -136,8 +139,8 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   // the run itself, given the starts kept in its folder (loaded when `reuse_starts`)
   auto run_variant = [&](size_t i, bool reuse_starts) {
     const Scenario& s = scenario(i);
-    const VariantFolder starts_folder = starts_layout.VariantDir(s);
-    VariantOutcome o = RunVariant(s, RunInputs{StartFileStore(starts_folder, s, reuse_starts)});
+    const bool keep = out.has_value() || scratch.has_value();
+    VariantOutcome o = RunVariant(s, keep ? RunInputs{StartFileStore(starts_layout.VariantDir(s), s, reuse_starts)} : RunInputs{});
     if (out) {
       WriteVariantOutputs(out->VariantDir(s), o);
       kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
