@@ -44,6 +44,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 # the paper-layout figures (render/paper_plot.cc): PLplot with its cairo drivers
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# the text of video frames (render/frame_font.cc), painted on the CPU (Debian libfreetype-dev)
+find_package(Freetype REQUIRED)
 # the window of `xstiff view` (Debian libglfw3-dev)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
@@ -74,7 +76,7 @@ xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 # the plugin's public headers, <xstiff/stiffness.h> and <xstiff/stiffness_c.h> (include/)
 target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 xstiff_layer(metrics xstiff_record)
-xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT)
+xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT Freetype::Freetype)
 xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 # layer 3
 xstiff_layer(analysis xstiff_common)

@@ -17,6 +17,7 @@
 
 #include "model/model.h"
 #include "render/frame_renderer.h"
+#include "render/frame_sequence.h"
 #include "render/png_io.h"
 #include "render/png_queue.h"
 #include "output/run_renders.h"
@@ -87,10 +88,10 @@ struct Bench {
     for (int f = first; f < first + kBlock; ++f) {
       renderer.Draw(full_view, f / kFps);
       Image image = queue.TakeBuffer();
-      renderer.Read(image);
+      renderer.ReadBottomUp(image);
       char name[32];
       std::snprintf(name, sizeof(name), "/frame_%05d.png", f - first);
-      queue.Push(out + name, std::move(image));
+      QueueFrame(renderer, queue, out + name, std::move(image));
     }
     queue.Finish();
     return std::chrono::duration<double>(Clock::now() - t0).count();

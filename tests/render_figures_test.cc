@@ -142,7 +142,7 @@ TEST_F(RenderFiguresTest, VideoIsMadeOrExplained) {
 namespace xstiff {
 namespace {
 
-TEST(RenderLayoutViewTest, ScenePanelsAndBlankTileTheViewportWithoutOverlap) {
+TEST(RenderLayoutViewTest, ScenePanelsTileTheViewportWithoutOverlapOrGaps) {
   for (const mjrRect viewport : {mjrRect{0, 0, 1280, 720}, mjrRect{640, 0, 640, 720},
                                  mjrRect{0, 0, 333, 201}}) {
     for (int n = 0; n <= 7; ++n) {
@@ -150,7 +150,6 @@ TEST(RenderLayoutViewTest, ScenePanelsAndBlankTileTheViewportWithoutOverlap) {
       ASSERT_EQ(static_cast<int>(layout.panels.size()), n);
       std::vector<mjrRect> all = layout.panels;
       all.push_back(layout.scene);
-      all.insert(all.end(), layout.blank.begin(), layout.blank.end());
       // every pixel of the viewport in exactly one rectangle
       std::vector<int> cover(viewport.width * viewport.height, 0);
       for (const mjrRect& r : all) {

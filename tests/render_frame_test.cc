@@ -43,14 +43,17 @@ TEST_F(RenderFrameTest, FrameIsNotUniform) {
 }
 
 TEST_F(RenderFrameTest, FrameWiderThanModelOffscreenBufferIsComplete) {
-  // the model keeps MuJoCo's default 640x480 offscreen size; the panels sit right of x=640
+  // the model keeps MuJoCo's default 640x480 offscreen size; in the compare layout the right
+  // pendulum is drawn by GL (panels are painted on the CPU) around x = 720, which a buffer
+  // cropped at 640 would lose
   ASSERT_LT(model_->vis.global.offwidth, kWidth);
-  RenderView view(model_, StillAt(0.5, -0.7), PendulumView());
-  const Image image = renderer_->Render(view, 0);
-  const mjrRect panel = FrameRenderer::Layout(view, renderer_->Full()).panels.at(0);
-  ASSERT_GT(panel.left, 640);
-  const int white = CountIn(image, panel, [](auto c) { return c[0] > 240 && c[1] > 240 && c[2] > 240; });
-  EXPECT_GT(white, panel.width * panel.height / 2);
+  ViewOptions options = PendulumView();
+  options.phase_panels = false;
+  RenderView left(model_, StillAt(0.5, -0.7), options);
+  RenderView right(model_, StillAt(0.5, -0.7), options);
+  const Image image = renderer_->RenderCompare(left, right, 0);
+  const mjrRect beyond{640, 0, kWidth - 640, kHeight};
+  EXPECT_GT(CountIn(image, beyond, [](auto c) { return LinkOrSite(c); }), 200);
 }
 
 TEST_F(RenderFrameTest, ProjectedEndEffectorHasLinkOrSiteColour) {

@@ -2,12 +2,21 @@
 
 #include <cstdio>
 
+#include "render/frame_canvas.h"
 #include "render/plot.h"
 
 namespace xstiff {
+namespace {
+
+// A GL rectangle (rows from the bottom) as a box of an image `height` rows tall (rows from the top).
+PixelBox BoxOf(const mjrRect& r, int height) {
+  return {r.left, height - (r.bottom + r.height), r.left + r.width, height - r.bottom};
+}
+
+}  // namespace
 
 FrameRenderer::FrameRenderer(const mjModel* m, const RenderSettings& settings)
-    : context_(m, settings), model_(m), figure_(NewFigure()) {}
+    : context_(m, settings), model_(m) {}
 
 mjrRect FrameRenderer::LeftHalf() const {
   const mjrRect full = context_.FullViewport();
@@ -22,6 +31,8 @@ mjrRect FrameRenderer::RightHalf() const {
 void FrameRenderer::Draw(RenderView& view, double t) {
   if (view.Model() != model_) context_.CheckCompatible(view.Model());
   context_.Bind();
+  overlay_ = FrameOverlay{};
+  overlay_.frame_height = context_.Settings().height;
   DrawView(view, t, context_.FullViewport());
 }
 
@@ -29,11 +40,18 @@ void FrameRenderer::DrawCompare(RenderView& left, RenderView& right, double t) {
   if (left.Model() != model_) context_.CheckCompatible(left.Model());
   if (right.Model() != model_) context_.CheckCompatible(right.Model());
   context_.Bind();
+  overlay_ = FrameOverlay{};
+  overlay_.frame_height = context_.Settings().height;
   const mjrRect a = LeftHalf(), b = RightHalf();
   DrawView(left, t, a);
   DrawView(right, t, b);
   // a thin light divider so the halves read as two panels, not one wide scene
-  mjr_rectangle({b.left - 1, 0, 2, b.height}, 0.85f, 0.85f, 0.85f, 1.0f);
+  overlay_.dividers.push_back(BoxOf({b.left - 1, 0, 2, b.height}, context_.Settings().height));
+}
+
+void FrameRenderer::Read(Image& image) {
+  ReadBottomUp(image);
+  FinishFrame(overlay_, image);
 }
 
 Image FrameRenderer::Render(RenderView& view, double t) {
@@ -51,30 +69,32 @@ Image FrameRenderer::RenderCompare(RenderView& left, RenderView& right, double t
 }
 
 void FrameRenderer::DrawView(RenderView& view, double t, const mjrRect& viewport) {
-  const mjrContext* con = context_.Con();
   const auto& joints = view.Joints();
   const ViewLayout layout = Layout(view, viewport);
-  // mjr_render clears only the scene's rectangle and the panels need not tile the rest; the
-  // offscreen buffer keeps the previous frame, so clear what neither covers (determinism).
-  // Only that: a full-frame rectangle costs as much as a panel on the software rasteriser.
-  for (const mjrRect& r : layout.blank) mjr_rectangle(r, 0, 0, 0, 1);
+  // only the scene is drawn by GL; the panels' rectangles are painted over entirely on the
+  // CPU, so nothing of an earlier frame shows through there (determinism)
   view.Pose(t);
-  mjr_render(layout.scene, &view.Scene(), con);
+  mjr_render(layout.scene, &view.Scene(), context_.Con());
 
+  const int height = context_.Settings().height;
   // one panel per joint; colours follow the joint's index in the palette
   for (size_t i = 0; i < joints.size(); ++i) {
-    FillPhaseFigure(joints[i], view.Traj(), view.Sample(), kPalette[i % kPaletteSize], true, *figure_);
-    mjr_figure(layout.panels[i], figure_.get(), con);
+    overlay_.panels.push_back(
+        {&joints[i], &view.Traj(), view.Sample(), BoxOf(layout.panels[i], height), RgbOf(kPalette[i % kPaletteSize])});
   }
-
   if (view.Options().time_label) {
     // the trajectory's own time, so a frame is labelled with the sample it shows
-    char text[160];
-    const std::string& label = view.Options().label;
-    std::snprintf(text, sizeof(text), "t = %.3f s%s%s", view.Data()->time,
-                  label.empty() ? "" : "\n", label.c_str());
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, layout.scene, text, "", con);
+    char time[64];
+    std::snprintf(time, sizeof(time), "t = %.3f s", view.Data()->time);
+    CaptionPaint caption{BoxOf(layout.scene, height), {time}};
+    if (!view.Options().label.empty()) caption.lines.push_back(view.Options().label);
+    overlay_.captions.push_back(std::move(caption));
   }
+}
+
+void FinishFrame(const FrameOverlay& overlay, Image& image) {
+  FlipRows(image);
+  PaintOverlay(overlay, image);
 }
 
 }  // namespace xstiff

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include "common/cancellation.h"
 #include "common/errors.h"
@@ -32,20 +33,27 @@ size_t RunFrames(FrameRenderer& renderer, double t0, double t1, const SequenceOp
     ThrowIfInterrupted(" while drawing frames; the frames folder is incomplete");
     draw(t0 + k / options.fps);
     Image image = queue.TakeBuffer();
-    renderer.Read(image);
-    // a frame with time label or panels is never one flat colour; a broken context is
+    renderer.ReadBottomUp(image);
+    // the scene alone is never one flat colour (the floor, the sky, the robot); a broken context's is
     if (k == 0 && IsUniform(image)) {
       throw RunError("the first frame is a single flat colour: the GL context (" +
                                renderer.Context().Gl().Description() +
                                ") does not draw. Try the other backend with XSTIFF_GL.");
     }
-    queue.Push(FramePath(options.folder, k), std::move(image));
+    QueueFrame(renderer, queue, FramePath(options.folder, k), std::move(image));
   }
   queue.Finish();
   return frames;
 }
 
 }  // namespace
+
+void QueueFrame(const FrameRenderer& renderer, PngWriteQueue& queue, std::string path, Image bottom_up) {
+  // the overlay points into the views (trajectories, joints), which outlive queue.Finish()
+  queue.Push(std::move(path), std::move(bottom_up), [overlay = renderer.Overlay()](Image& image) {
+    FinishFrame(overlay, image);
+  });
+}
 
 std::string FramePath(const std::string& folder, size_t k) {
   char name[32];

@@ -1,8 +1,9 @@
 // A run's frames: FOLDER/frame_00000.png ... at a fixed rate of simulated time.
 //
 // Rendering happens only at frame times (the trajectory is already recorded, so stepping is
-// never slowed); each frame is read back and handed to a PngWriteQueue, so zlib works in
-// parallel with the next frame's rendering.
+// never slowed). The render thread draws the 3D scene and reads it back; a PngWriteQueue's
+// worker flips the rows, paints the panels and caption and runs zlib, in parallel with the
+// next frame's rendering.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +11,7 @@
 
 #include "render/frame_renderer.h"
 #include "render/png_io.h"
+#include "render/png_queue.h"
 #include "render/render_view.h"
 
 namespace xstiff {
@@ -21,6 +23,11 @@ struct SequenceOptions {
   int png_workers = 1;     // one: the other core is busy rasterising (llvmpipe threads)
   size_t queue_capacity = 4;  // frames in flight, 2.7 MB each at 1280x720
 };
+
+// Queues the frame `renderer` drew last, read back bottom-up into `bottom_up`, to be finished
+// (FinishFrame) and written to `path` by a worker of `queue`. The views drawn must outlive
+// queue.Finish().
+void QueueFrame(const FrameRenderer& renderer, PngWriteQueue& queue, std::string path, Image bottom_up);
 
 // FOLDER/frame_%05d.png for index `k`; the pattern ffmpeg is given.
 std::string FramePath(const std::string& folder, size_t k);

@@ -73,46 +73,34 @@ ViewLayout LayoutView(const mjrRect& viewport, int n_panels) {
   layout.scene = viewport;
   if (n_panels <= 0) return layout;
   const int vw = viewport.width, vh = viewport.height;
+  // at most three panels per column (row); a column (row) with fewer panels gives each more
+  // room, so the block is tiled without gaps
+  const int lines = (n_panels + 2) / 3;
+  auto in_line = [&](int line) { return n_panels / lines + (line < n_panels % lines ? 1 : 0); };
+  const int most = in_line(0);
   if (vw >= 1.2 * vh) {
-    // column mode: panels about square, the column at most 30 % of the width
-    const int rows = std::min(n_panels, 3);
-    const int cols = (n_panels + rows - 1) / rows;
-    const int w = std::min(static_cast<int>(1.1 * vh / rows), static_cast<int>(0.3 * vw / cols));
-    const int h = std::min(vh / rows, static_cast<int>(1.1 * w));
-    layout.scene.width = vw - cols * w;
-    for (int i = 0; i < n_panels; ++i) {
-      const int col = i / rows, row = i % rows;
-      layout.panels.push_back({viewport.left + layout.scene.width + col * w,
-                               viewport.bottom + vh - (row + 1) * h, w, h});
-    }
-    // below the panels of each column (the last column may hold fewer)
-    for (int col = 0; col < cols; ++col) {
-      const int in_col = std::min(rows, n_panels - col * rows);
-      const int free = vh - in_col * h;
-      if (free > 0) {
-        layout.blank.push_back({viewport.left + layout.scene.width + col * w, viewport.bottom, w, free});
+    // columns on the right, the full height; panels 1.3:1 (wide enough for tick labels), the
+    // block at most 42 % of the width
+    const int w = std::min(static_cast<int>(1.3 * vh / most), static_cast<int>(0.42 * vw / lines));
+    layout.scene.width = vw - lines * w;
+    for (int col = 0; col < lines; ++col) {
+      const int count = in_line(col);
+      for (int row = 0; row < count; ++row) {
+        const int top = row * vh / count, bottom = (row + 1) * vh / count;  // from the top
+        layout.panels.push_back({viewport.left + layout.scene.width + col * w, viewport.bottom + vh - bottom, w,
+                                 bottom - top});
       }
     }
   } else {
-    // row mode: up to three panels side by side, the strip at most 40 % of the height
-    const int cols = std::min(n_panels, 3);
-    const int rows = (n_panels + cols - 1) / cols;
-    const int w = vw / cols;
-    const int h = std::min(static_cast<int>(0.9 * w), static_cast<int>(0.4 * vh / rows));
-    layout.scene.bottom = viewport.bottom + rows * h;
-    layout.scene.height = vh - rows * h;
-    for (int i = 0; i < n_panels; ++i) {
-      const int row = i / cols, col = i % cols;
-      layout.panels.push_back({viewport.left + col * w,
-                               viewport.bottom + (rows - 1 - row) * h, w, h});
-    }
-    // right of the panels of each row (integer division remainder, a short last row)
-    for (int row = 0; row < rows; ++row) {
-      const int in_row = std::min(cols, n_panels - row * cols);
-      const int free = vw - in_row * w;
-      if (free > 0) {
-        layout.blank.push_back({viewport.left + in_row * w, viewport.bottom + (rows - 1 - row) * h,
-                                free, h});
+    // rows at the bottom, the full width (a half of the compare layout), at most 42 % of the height
+    const int h = std::min(static_cast<int>(0.8 * vw / most), static_cast<int>(0.42 * vh / lines));
+    layout.scene.bottom = viewport.bottom + lines * h;
+    layout.scene.height = vh - lines * h;
+    for (int row = 0; row < lines; ++row) {
+      const int count = in_line(row);
+      for (int col = 0; col < count; ++col) {
+        const int left = col * vw / count, right = (col + 1) * vw / count;
+        layout.panels.push_back({viewport.left + left, viewport.bottom + (lines - 1 - row) * h, right - left, h});
       }
     }
   }

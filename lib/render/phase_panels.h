@@ -32,13 +32,14 @@ std::vector<PhaseJoint> PhaseJoints(const mjModel* m, const StateTrajectory& tra
 void FillPhaseFigure(const PhaseJoint& j, const StateTrajectory& traj, size_t upto, const float rgb[3],
                      bool in_frame, mjvFigure& fig);
 
-// Where a view's scene and its panels go inside `viewport`, without overlap so no panel
-// hides the motion. A wide viewport gets a panel column on the right (up to three panels
-// per column); a narrow one (a half of the compare layout) gets a panel row at the bottom.
+// Where a view's scene and its panels go inside `viewport` (GL coordinates, rows from the
+// bottom): scene and panels tile the viewport, no overlap (no panel hides the motion) and no
+// empty area. A wide viewport gets panel columns on the right (up to three panels per
+// column, each column the full height); a narrow one (a half of the compare layout) panel
+// rows at the bottom (each row the full width).
 struct ViewLayout {
   mjrRect scene;
   std::vector<mjrRect> panels;
-  std::vector<mjrRect> blank;  // the rest of the viewport, covered by neither
 };
 ViewLayout LayoutView(const mjrRect& viewport, int n_panels);
 

@@ -1,6 +1,7 @@
 #include "render/png_queue.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "common/errors.h"
 
@@ -31,11 +32,13 @@ Image PngWriteQueue::TakeBuffer() {
   return image;
 }
 
-void PngWriteQueue::Push(std::string path, Image image) {
+void PngWriteQueue::Push(std::string path, Image image) { Push(std::move(path), std::move(image), nullptr); }
+
+void PngWriteQueue::Push(std::string path, Image image, std::function<void(Image&)> finish) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return jobs_.size() < capacity_ || error_; });
   RethrowLocked();
-  jobs_.emplace_back(std::move(path), std::move(image));
+  jobs_.push_back({std::move(path), std::move(image), std::move(finish)});
   lock.unlock();
   changed_.notify_all();
 }
@@ -69,7 +72,8 @@ void PngWriteQueue::Work() {
     // encode and write without the lock: this is the work that overlaps with rendering
     std::exception_ptr error;
     try {
-      WritePng(job.first, job.second, options_);
+      if (job.finish) job.finish(job.image);
+      WritePng(job.path, job.image, options_);
     } catch (...) {
       error = std::current_exception();
     }
@@ -82,7 +86,7 @@ void PngWriteQueue::Work() {
     } else {
       ++written_;
     }
-    if (spare_.size() < capacity_ + worker_count_) spare_.push_back(std::move(job.second));
+    if (spare_.size() < capacity_ + worker_count_) spare_.push_back(std::move(job.image));
     changed_.notify_all();
   }
 }

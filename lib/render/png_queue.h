@@ -10,10 +10,10 @@
 #include <cstddef>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
-#include <utility>
 #include <vector>
 
 #include "render/image.h"
@@ -35,6 +35,9 @@ class PngWriteQueue {
   // Queues `image` to be written to `path`, blocking while the queue is full. Rethrows the
   // first error a worker met (unwritable folder, full disk) so a run stops early.
   void Push(std::string path, Image image);
+  // The same, with `finish` run on the image by the worker before it is encoded (the row flip
+  // and the frame's 2D layer, FinishFrame), so that work too is off the render thread.
+  void Push(std::string path, Image image, std::function<void(Image&)> finish);
 
   // Waits until every queued image is on disk; rethrows the first worker error.
   void Finish();
@@ -50,7 +53,12 @@ class PngWriteQueue {
   const size_t worker_count_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<std::string, Image>> jobs_;
+  struct Job {
+    std::string path;
+    Image image;
+    std::function<void(Image&)> finish;  // may be empty
+  };
+  std::deque<Job> jobs_;
   std::vector<Image> spare_;  // recycled buffers
   size_t busy_ = 0;           // jobs taken by workers, not yet written
   size_t written_ = 0;

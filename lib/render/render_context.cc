@@ -76,12 +76,16 @@ void RenderContext::Bind() {
 }
 
 void RenderContext::ReadFrame(Image& image) {
+  ReadFrameBottomUp(image);
+  FlipRows(image);
+}
+
+void RenderContext::ReadFrameBottomUp(Image& image) {
   Bind();
   if (image.width != settings_.width || image.height != settings_.height) {
     image = Image(settings_.width, settings_.height);
   }
   mjr_readPixels(image.rgb.data(), nullptr, FullViewport(), &con_);
-  FlipRows(image);
 }
 
 }  // namespace xstiff

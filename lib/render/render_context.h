@@ -52,6 +52,9 @@ class RenderContext {
 
   // Reads the whole frame back into `image` (resized as needed), rows flipped top-down.
   void ReadFrame(Image& image);
+  // The same without the flip: rows bottom-up as GL has them (FlipRows makes an Image of it),
+  // so the flip can run off the render thread.
+  void ReadFrameBottomUp(Image& image);
 
  private:
   RenderSettings settings_;

@@ -1,0 +1,191 @@
+#include "render/frame_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/frame_canvas.h"
+#include "render/plot.h"
+
+namespace xstiff {
+namespace {
+
+constexpr Rgb kWhite{255, 255, 255}, kBlack{0, 0, 0}, kGrid{215, 215, 215}, kFrameLine{120, 120, 120},
+    kSeparator{170, 170, 170}, kBacking{24, 24, 24}, kDivider{217, 217, 217};
+
+// Text drawn and its box remembered.
+struct Writer {
+  Image& image;
+  std::vector<PlacedLabel>* placed;
+  FrameFont& font = ThreadFrameFont();
+  PixelBox Put(const std::string& text, int px, int x, int y, Rgb colour) {
+    const PixelBox box = font.Draw(image, text, px, x, y, colour);
+    if (placed) placed->push_back({text, box});
+    return box;
+  }
+};
+
+// A tick label centred on `centre` along one axis, kept inside [lo, hi].
+int Centred(int centre, int width, int lo, int hi) { return std::clamp(centre - width / 2, lo, std::max(lo, hi - width)); }
+
+void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
+  const PhaseJoint& j = *p.joint;
+  const StateTrajectory& traj = *p.traj;
+  const int tpx = FrameTextPx(frame_height), kpx = FrameTickPx(frame_height);
+  const int m = std::max(3, tpx / 3);  // margin, pixels
+  const PixelBox& b = p.box;
+  FillBox(w.image, b, kWhite);
+  // panels tile each other and the scene: a thin line marks each panel's top and left edge
+  FillBox(w.image, {b.x0, b.y0, b.x1, b.y0 + 1}, kSeparator);
+  FillBox(w.image, {b.x0, b.y0, b.x0 + 1, b.y1}, kSeparator);
+
+  const int kline = w.font.Measure("", kpx).Height();
+  // title: the joint, and the vertical axis' quantity; the name alone if both do not fit
+  const std::string rate_unit = j.angular ? "rad/s" : "m/s", unit = j.angular ? "rad" : "m";
+  std::string title = j.name + "   dq/dt [" + rate_unit + "]";
+  if (w.font.Measure(title, tpx).Width() > b.Width() - 2 * m) title = j.name;
+  const PixelBox title_box = w.Put(title, tpx, b.x0 + m, b.y0 + m, kBlack);
+  // the horizontal axis' quantity, bottom right
+  const std::string xlabel = "q [" + unit + "]";
+  const int xlabel_w = w.font.Measure(xlabel, kpx).Width();
+  const int xlabel_y = b.y1 - m / 2 - kline;
+  w.Put(xlabel, kpx, b.x1 - m - xlabel_w, xlabel_y, kBlack);
+  // x tick labels above it; the plot ends half a tick line above them (the lowest y label)
+  const int xtick_y = xlabel_y - kline;
+  const int top = title_box.y1 + m / 2 + kline / 2;
+  const int bottom = xtick_y - kline / 2 - 1;
+  if (bottom - top < 2 * kline) return;  // too small a panel to hold a plot (tiny frames)
+
+  // vertical axis: ticks at least two label lines apart
+  const Axis ya = NiceAxis(j.qdot_axis.lo, j.qdot_axis.hi, std::clamp((bottom - top) / (2 * kline) + 1, 3, 6));
+  std::vector<std::string> ylabels;
+  int yw = 0;
+  for (int i = 0; i < ya.ticks; ++i) {
+    ylabels.push_back(TickLabel(ya.lo + i * (ya.hi - ya.lo) / (ya.ticks - 1), ya.decimals));
+    yw = std::max(yw, w.font.Measure(ylabels.back(), kpx).Width());
+  }
+  const int left = b.x0 + m + yw + m / 2;
+
+  // horizontal axis: the most ticks (up to 6) whose labels keep a gap of half a text height
+  const int gap = std::max(4, kpx / 2);
+  Axis xa;
+  std::vector<PixelBox> xboxes;
+  std::vector<std::string> xlabels;
+  int right = b.x1 - m;
+  for (int k = 6; k >= 3; --k) {
+    xa = NiceAxis(j.q_axis.lo, j.q_axis.hi, k);
+    xlabels.clear();
+    xboxes.clear();
+    const std::string last = TickLabel(xa.hi, xa.decimals);
+    right = b.x1 - m - w.font.Measure(last, kpx).Width() / 2;
+    bool fits = right - left > 2 * kline;
+    for (int i = 0; i < xa.ticks && fits; ++i) {
+      xlabels.push_back(TickLabel(xa.lo + i * (xa.hi - xa.lo) / (xa.ticks - 1), xa.decimals));
+      const int lw = w.font.Measure(xlabels.back(), kpx).Width();
+      const int cx = left + static_cast<int>(std::lround(static_cast<double>(i) * (right - left) / (xa.ticks - 1)));
+      const int x0 = Centred(cx, lw, b.x0 + m, b.x1 - m);
+      xboxes.push_back({x0, xtick_y, x0 + lw, xtick_y + kline});
+      if (i > 0 && xboxes[i - 1].x1 + gap > x0) fits = false;
+    }
+    if (fits) break;
+    if (k == 3) {  // keep only the end labels when even three do not fit
+      xlabels = {xlabels.front(), TickLabel(xa.hi, xa.decimals)};
+      xboxes.clear();
+    }
+  }
+  if (right - left <= 2 * kline) return;
+  auto px_x = [&](double q) { return left + (q - xa.lo) / (xa.hi - xa.lo) * (right - left); };
+  auto px_y = [&](double v) { return bottom - (v - ya.lo) / (ya.hi - ya.lo) * (bottom - top); };
+
+  // grid and frame of the plot area
+  for (int i = 0; i < xa.ticks; ++i) {
+    const int x = left + static_cast<int>(std::lround(static_cast<double>(i) * (right - left) / (xa.ticks - 1)));
+    FillBox(w.image, {x, top, x + 1, bottom}, kGrid);
+  }
+  for (int i = 0; i < ya.ticks; ++i) {
+    const int y = bottom - static_cast<int>(std::lround(static_cast<double>(i) * (bottom - top) / (ya.ticks - 1)));
+    FillBox(w.image, {left, y, right, y + 1}, kGrid);
+  }
+  FillBox(w.image, {left, top, right + 1, top + 1}, kFrameLine);
+  FillBox(w.image, {left, bottom, right + 1, bottom + 1}, kFrameLine);
+  FillBox(w.image, {left, top, left + 1, bottom + 1}, kFrameLine);
+  FillBox(w.image, {right, top, right + 1, bottom + 1}, kFrameLine);
+
+  // tick labels: y right-aligned left of the plot, every other one if the lines crowd
+  const double ystep = static_cast<double>(bottom - top) / (ya.ticks - 1);
+  const int yevery = ystep >= kline + 2 ? 1 : ya.ticks - 1;
+  for (int i = 0; i < ya.ticks; i += yevery) {
+    const int lw = w.font.Measure(ylabels[i], kpx).Width();
+    const int cy = bottom - static_cast<int>(std::lround(i * ystep));
+    w.Put(ylabels[i], kpx, left - m / 2 - lw, cy - kline / 2, kBlack);
+  }
+  if (xboxes.size() == xlabels.size()) {
+    for (size_t i = 0; i < xlabels.size(); ++i) w.Put(xlabels[i], kpx, xboxes[i].x0, xtick_y, kBlack);
+  } else {  // only the ends
+    w.Put(xlabels[0], kpx, b.x0 + m, xtick_y, kBlack);
+    const int lw = w.font.Measure(xlabels[1], kpx).Width();
+    w.Put(xlabels[1], kpx, b.x1 - m - lw, xtick_y, kBlack);
+  }
+
+  // the orbit from the first sample to the current one, evenly decimated (first and last kept)
+  const size_t n = std::min(p.upto + 1, traj.Size());
+  const size_t points = std::min<size_t>(n, 1000);
+  const PixelBox plot{left + 1, top + 1, right, bottom};
+  Polyline orbit(plot);
+  for (size_t s = 0; s < points; ++s) {
+    const size_t k = points == 1 ? 0 : s * (n - 1) / (points - 1);
+    const double q = traj.Qpos(k)[j.qposadr], qd = traj.Qvel(k)[j.dofadr];
+    if (Plottable(q) && Plottable(qd)) orbit.Add(px_x(q), px_y(qd));
+  }
+  orbit.Draw(w.image, std::max(1.5, tpx / 9.0), p.colour);
+  // the current point: a red plus
+  const double q = traj.Qpos(n - 1)[j.qposadr], qd = traj.Qvel(n - 1)[j.dofadr];
+  if (Plottable(q) && Plottable(qd)) {
+    const double arm = std::max(4.0, tpx / 2.5), cx = px_x(q), cy = px_y(qd);
+    Polyline h(plot), v(plot);
+    h.Add(cx - arm, cy);
+    h.Add(cx + arm, cy);
+    v.Add(cx, cy - arm);
+    v.Add(cx, cy + arm);
+    h.Draw(w.image, 2.0, RgbOf(kMarkerRgb));
+    v.Draw(w.image, 2.0, RgbOf(kMarkerRgb));
+  }
+}
+
+void PaintCaption(const CaptionPaint& c, int frame_height, Writer& w) {
+  if (c.lines.empty()) return;
+  const int tpx = FrameTextPx(frame_height);
+  const int m = std::max(3, tpx / 3);
+  const int line = w.font.Measure("", tpx).Height();
+  int width = 0;
+  for (const std::string& s : c.lines) width = std::max(width, w.font.Measure(s, tpx).Width());
+  const PixelBox backing{c.scene.x0 + m, c.scene.y0 + m, std::min(c.scene.x1, c.scene.x0 + 3 * m + width),
+                         std::min(c.scene.y1, c.scene.y0 + 2 * m + static_cast<int>(c.lines.size()) * line)};
+  FillBox(w.image, backing, kBacking);
+  for (size_t i = 0; i < c.lines.size(); ++i) {
+    w.Put(c.lines[i], tpx, backing.x0 + m, backing.y0 + m / 2 + static_cast<int>(i) * line, kWhite);
+  }
+}
+
+}  // namespace
+
+int FrameTextPx(int frame_height) { return std::max(11, frame_height / 36); }
+int FrameTickPx(int frame_height) { return std::max(10, static_cast<int>(std::lround(0.85 * FrameTextPx(frame_height)))); }
+
+std::string TickLabel(double v, int decimals) {
+  char text[48];
+  std::snprintf(text, sizeof(text), "%.*f", decimals, v);
+  std::string s = text;
+  // "-0.0" reads as a value below zero; it is zero
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+void PaintOverlay(const FrameOverlay& overlay, Image& image, std::vector<PlacedLabel>* placed) {
+  Writer w{image, placed};
+  for (const PanelPaint& p : overlay.panels) PaintPanel(p, overlay.frame_height, w);
+  for (const CaptionPaint& c : overlay.captions) PaintCaption(c, overlay.frame_height, w);
+  for (const PixelBox& d : overlay.dividers) FillBox(image, d, kDivider);
+}
+
+}  // namespace xstiff
