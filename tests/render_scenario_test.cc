@@ -117,6 +117,24 @@ TEST(RenderSection, BadValuesFailWithLocationAndHowToFix) {
   ExpectLoadError("lonely", TwoVariants("render: {compare: [coupled, uncoupled]}\n"), R"(layout: compare)");
 }
 
+// render.panels: the joints that get a panel, kept as given and written back so the resolved
+// scenario loads to the same spec; without the key the resolved text has none (unchanged).
+TEST(RenderSection, PanelsNameTheJointsAndRoundTrip) {
+  const ScenarioFile file = LoadText("panels", TwoVariants("render: {panels: [joint2]}\n"));
+  EXPECT_EQ(file.variants[0].render->panels, (std::vector<std::string>{"joint2"}));
+  const std::string resolved = ResolvedScenarioYaml(file.variants[0]);
+  EXPECT_NE(resolved.find("panels: [joint2]"), std::string::npos) << resolved;
+  const ScenarioFile again = LoadText("panels_again", resolved);
+  EXPECT_EQ(again.variants[0].render->panels, (std::vector<std::string>{"joint2"}));
+  EXPECT_EQ(ResolvedScenarioYaml(again.variants[0]), resolved);
+
+  const ScenarioFile plain = LoadText("no_panels", TwoVariants("render: {fps: 10}\n"));
+  EXPECT_TRUE(plain.variants[0].render->panels.empty());
+  EXPECT_FALSE(std::regex_search(ResolvedScenarioYaml(plain.variants[0]), std::regex(R"(\spanels:)")));
+  ExpectLoadError("panels_unknown", TwoVariants("render: {panels: [joint3]}\n"),
+                  R"(render\.panels \(variant coupled\): unknown joint 'joint3'; expected one of: joint1, joint2)");
+}
+
 TEST(RenderAdapter, RecordingColumnsBecomeTheModelsState) {
   const ModelPtr m = LoadModel(test::SourcePath("models/double_pendulum.xml"));
   Recording rec({"time", "q:joint1", "q:joint2", "qd:joint1", "qd:joint2", "E:kin"});

@@ -64,7 +64,8 @@ RenderSettings SettingsOf(const RenderSpec& spec) {
 ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s) {
   const std::string& label = s.variant;
   ViewOptions options;
-  options.phase_joints = s.joints;
+  // render.panels, else the joints that take part (the law's: 1, 2, 4 of a 1-2-4 experiment)
+  options.phase_joints = spec.panels.empty() ? s.joints : spec.panels;
   if (!spec.camera.empty()) {
     options.camera = ModelCamera{spec.camera};
   } else if (spec.free_camera) {

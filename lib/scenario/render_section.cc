@@ -45,7 +45,8 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
   const std::string path = "render" + label;
   auto at = [&](const char* key) { return "render." + std::string(key) + label; };
   r.RejectUnknownKeys(node, path,
-                      {"fps", "width", "height", "camera", "trace_site", "shadows", "phase_panels", "layout", "compare"});
+                      {"fps", "width", "height", "camera", "trace_site", "shadows", "phase_panels", "panels", "layout",
+                       "compare"});
   RenderSpec spec;
   if (node["fps"]) spec.fps = r.PositiveNumber(node["fps"], at("fps"));
   if (spec.fps > 1000) r.Fail(node["fps"], at("fps"), "expected at most 1000 frames per second of simulated time");
@@ -81,6 +82,15 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
   }
   if (node["shadows"]) spec.shadows = r.Bool(node["shadows"], at("shadows"));
   if (node["phase_panels"]) spec.phase_panels = r.Bool(node["phase_panels"], at("phase_panels"));
+  if (node["panels"]) {
+    // distinct hinge or slide joints of the model (a ball or free joint has no q-q̇ plane)
+    std::vector<std::string> scalar;
+    for (const ScalarJoint& j : ScalarJoints(m)) scalar.push_back(j.name);
+    spec.panels = r.DistinctJointNames(node["panels"], at("panels"), scalar);
+    if (node["phase_panels"] && !spec.phase_panels) {
+      r.Fail(node["panels"], at("panels"), "the panels are off (phase_panels: false); give one of the two keys");
+    }
+  }
   if (node["layout"]) spec.layout = r.Enum(node["layout"], at("layout"), kRenderLayoutNames);
 
   if (node["compare"] && spec.layout != RenderLayout::kCompare) {
@@ -130,6 +140,7 @@ void WriteRenderSection(YAML::Emitter& out, const RenderSpec& spec) {
   out << YAML::Key << "trace_site" << YAML::Value << spec.trace_site;
   out << YAML::Key << "shadows" << YAML::Value << spec.shadows;
   out << YAML::Key << "phase_panels" << YAML::Value << spec.phase_panels;
+  if (!spec.panels.empty()) out << YAML::Key << "panels" << YAML::Value << YAML::Flow << spec.panels;
   out << YAML::Key << "layout" << YAML::Value << NameOf(kRenderLayoutNames, spec.layout);
   if (spec.layout == RenderLayout::kCompare) out << YAML::Key << "compare" << YAML::Value << YAML::Flow << spec.compare;
   out << YAML::EndMap;

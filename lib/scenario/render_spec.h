@@ -35,7 +35,12 @@ struct RenderSpec {
   std::optional<RenderFreeCamera> free_camera;
   std::string trace_site;     // site whose path is drawn; default: record.site
   bool shadows = true;
-  bool phase_panels = true;   // q–q̇ panels (mjr_figure) in each frame
+  bool phase_panels = true;   // q–q̇ panels in each frame
+  // The joints that get a panel, in this order (hinge or slide joints of the model). Empty:
+  // the scenario's joints (`joints:`, else the stiffness law's: 1, 2, 4 of a 1-2-4 Panda
+  // experiment), else the first four hinge/slide joints. Written back only when given, so
+  // the resolved scenario of a file without the key is unchanged.
+  std::vector<std::string> panels;
   RenderLayout layout = RenderLayout::kSingle;
   // kCompare: the two variants drawn side by side into DIR/<scenario>/compare/frames/
   // (default: the file's first two variants).
