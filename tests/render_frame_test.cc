@@ -77,6 +77,48 @@ TEST_F(RenderFrameTest, ProjectedEndEffectorHasLinkOrSiteColour) {
   }
 }
 
+// A push of 10 N along +x at the site `ee`, drawn at 2 cm per N: a 0.2 m arrow whose head
+// ends at the site (not halfway, not beyond), with its scale in the caption.
+TEST_F(RenderFrameTest, ForceArrowEndsAtThePointItActsOn) {
+  ViewOptions options = PendulumView();
+  options.phase_panels = false;
+  options.trace_site.clear();
+  options.force = {10, 0, 0};  // one sample
+  options.force_site = "ee";
+  options.force_scale = 0.02;
+  RenderView view(model_, StillAt(0.0, 0.0), options);
+  const Image image = renderer_->Render(view, 0);
+  const mjrRect scene = FrameRenderer::Layout(view, renderer_->Full()).scene;
+  const double* p = view.Data()->site_xpos + 3 * mj_name2id(model_, mjOBJ_SITE, "ee");
+  auto colour_at = [&](double along) {  // along the arrow, 0 at the tail, 1 at the site
+    const double at[3] = {p[0] - 0.2 * (1 - along), p[1], p[2]};
+    const PixelPoint px = ProjectToPixel(view.Scene(), scene, image.height, at);
+    EXPECT_TRUE(px.visible);
+    return image.At(static_cast<int>(px.x), static_cast<int>(px.y));
+  };
+  // (the last 10 % run inside the lower link's capsule)
+  for (double along : {0.1, 0.5, 0.8}) {
+    EXPECT_TRUE(SameHue(colour_at(along), options.force_rgba)) << "no arrow at " << along << " of its length";
+  }
+  EXPECT_FALSE(SameHue(colour_at(1.25), options.force_rgba)) << "the arrow runs past the point it acts on";
+  const std::vector<std::string>& caption = renderer_->Overlay().captions.at(0).lines;
+  EXPECT_EQ(caption.back(), "force 10.0 N, arrow 2 cm per N");
+}
+
+TEST_F(RenderFrameTest, ForceScaleDefaultsToA125StepThatFitsTheModel) {
+  ViewOptions options = PendulumView();
+  options.force = {0, 0, 0, 40, 0, 0};  // the peak decides
+  options.force_site = "ee";
+  RenderView view(model_, StillAt(0.0, 0.0, 2), options);
+  const double raw = 0.3 * model_->stat.extent / 40;
+  EXPECT_LE(view.ForceScale(), raw);
+  EXPECT_GT(view.ForceScale(), raw / 2.5);  // the next 1-2-5 step below is at most 2.5x smaller
+  const double mantissa = view.ForceScale() / std::pow(10.0, std::floor(std::log10(view.ForceScale())));
+  EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9) << mantissa;
+  options.force = {0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(RenderView(model_, StillAt(0.0, 0.0, 2), options).ForceScale(), 0) << "no force, no arrow";
+}
+
 TEST_F(RenderFrameTest, PhasePanelsContainTheirCurveColours) {
   RenderView view(model_, Swing(1.0), PendulumView());
   const Image image = renderer_->Render(view, 0.8);

@@ -60,8 +60,40 @@ RenderSettings SettingsOf(const RenderSpec& spec) {
   return settings;
 }
 
-// The view of a run: its camera and the phase panels of the joints that take part.
-ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s) {
+// The interaction force of each row, (T x 3) N, from the f_ext:x|y|z columns; empty without them.
+std::vector<double> ForceOf(const Recording& rec) {
+  const int x = rec.Find("f_ext:x"), y = rec.Find("f_ext:y"), z = rec.Find("f_ext:z");
+  if (x < 0 || y < 0 || z < 0) return {};
+  std::vector<double> force;
+  force.reserve(3 * rec.rows());
+  for (size_t k = 0; k < rec.rows(); ++k) {
+    for (const int c : {x, y, z}) force.push_back(rec.at(k, c));
+  }
+  return force;
+}
+
+// Where the arrow of f_ext is drawn: the point of the first push or guide (the site, or a
+// push's body origin); else (a hold, a replayed hand) the recorded site.
+void SetForcePoint(const Scenario& s, ViewOptions& options) {
+  options.force_site = s.record.site;
+  const VirtualCouplingSpec* v = s.virtual_coupling();
+  if (!v) return;
+  for (const InteractionSpec& i : v->interactions) {
+    if (const auto* push = std::get_if<PushSpec>(&i)) {
+      options.force_site = push->body.empty() ? push->site : "";
+      options.force_body = push->body;
+      return;
+    }
+    if (const auto* guide = std::get_if<GuideSpec>(&i)) {
+      options.force_site = guide->site;
+      return;
+    }
+  }
+}
+
+// The view of a run: its camera, the phase panels of the joints that take part, and the
+// interaction force `force` (T x 3 N, may be empty) as an arrow.
+ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s, const std::vector<double>& force) {
   const std::string& label = s.variant;
   ViewOptions options;
   // render.panels, else the joints that take part (the law's: 1, 2, 4 of a 1-2-4 experiment)
@@ -80,6 +112,8 @@ ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s) {
   options.shadows = spec.shadows;
   options.trace_site = spec.trace_site;
   options.phase_panels = spec.phase_panels;
+  options.force = force;
+  if (!force.empty()) SetForcePoint(s, options);
   return options;
 }
 
@@ -166,8 +200,8 @@ void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, 
   XSTIFF_CHECK(ls && rs);
   const ModelPtr lm = PrepareModel(*ls), rm = PrepareModel(*rs);
   FrameRenderer renderer(lm.get(), SettingsOf(spec));
-  RenderView lv(lm.get(), left.full, ViewOf(spec, *ls));
-  RenderView rv(rm.get(), right.full, ViewOf(spec, *rs));
+  RenderView lv(lm.get(), left.full, ViewOf(spec, *ls, left.force));
+  RenderView rv(rm.get(), right.full, ViewOf(spec, *rs, right.force));
   WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
                 [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
 }
@@ -185,9 +219,13 @@ std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenari
     keep.scenario = s.name;
     keep.variant = s.variant;
     const ModelPtr m = PrepareModel(s);
-    StateTrajectory traj = TrajectoryFromRecording(m.get(), ReadRecordingCsv(csv));
+    const Recording rec = ReadRecordingCsv(csv);
+    StateTrajectory traj = TrajectoryFromRecording(m.get(), rec);
     keep.phase = Decimate(traj, kKeptSamples);
-    if (SpecOf(s).layout == RenderLayout::kCompare) keep.full = std::move(traj);  // compare frames (--render)
+    if (SpecOf(s).layout == RenderLayout::kCompare) {  // compare frames (--render)
+      keep.full = std::move(traj);
+      keep.force = ForceOf(rec);
+    }
     return keep;
   }
   return std::nullopt;
@@ -213,7 +251,7 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
 
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
-    RenderView view(m, traj, ViewOf(spec, s));
+    RenderView view(m, traj, ViewOf(spec, s, ForceOf(outcome.run.recording)));
     WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
                   [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
   }
@@ -226,7 +264,10 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
   keep.phase = Decimate(traj, kKeptSamples);
   const bool compared = spec.layout == RenderLayout::kCompare &&
                         std::find(spec.compare.begin(), spec.compare.end(), s.variant) != spec.compare.end();
-  if ((request.frames || request.video) && compared) keep.full = std::move(traj);
+  if ((request.frames || request.video) && compared) {
+    keep.full = std::move(traj);
+    keep.force = ForceOf(outcome.run.recording);
+  }
   return keep;
 }
 

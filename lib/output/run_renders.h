@@ -33,6 +33,7 @@ struct RenderKeep {
   std::string source_file, scenario, variant;
   StateTrajectory phase;  // decimated to kKeptSamples: phase_compare.png
   StateTrajectory full;   // whole run, only for a variant of a compare layout with --render
+  std::vector<double> force;  // (T x 3) N, f_ext at each sample of `full`; empty: none recorded
 };
 
 // Writes the run's still figures (always) and frames (request.frames, layout single), and

@@ -1,5 +1,7 @@
 #include "render/camera.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "common/errors.h"
@@ -31,6 +33,36 @@ void SetupCamera(const mjModel* m, const CameraSpec& spec, mjvCamera& cam) {
     cam.type = mjCAMERA_FIXED;
     cam.fixedcamid = id;
   }
+}
+
+void FitCameraToMotion(const mjModel* m, mjData* d, const StateTrajectory& traj, mjvCamera& cam) {
+  double lo[3] = {mjMAXVAL, mjMAXVAL, mjMAXVAL}, hi[3] = {-mjMAXVAL, -mjMAXVAL, -mjMAXVAL};
+  bool any = false;
+  const size_t n = traj.Size(), samples = std::min<size_t>(n, 50);
+  for (size_t s = 0; s < samples; ++s) {
+    ApplySample(m, d, traj, samples == 1 ? 0 : s * (n - 1) / (samples - 1));
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] == 0) continue;  // the world's own geoms: floor, walls
+      const double r = m->geom_rbound[g];
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], d->geom_xpos[3 * g + i] - r);
+        hi[i] = std::max(hi[i], d->geom_xpos[3 * g + i] + r);
+      }
+      any = true;
+    }
+  }
+  if (!any) return;
+  double radius = 0;
+  for (int i = 0; i < 3; ++i) {
+    cam.lookat[i] = 0.5 * (lo[i] + hi[i]);
+    radius += 0.25 * (hi[i] - lo[i]) * (hi[i] - lo[i]);
+  }
+  radius = std::sqrt(radius);
+  cam.type = mjCAMERA_FREE;
+  cam.azimuth = 90;
+  cam.elevation = -15;
+  // the sphere touches the top and bottom of the view: sin(fovy/2) = radius / distance
+  cam.distance = radius / std::sin(0.5 * m->vis.global.fovy * mjPI / 180);
 }
 
 PixelPoint ProjectToPixel(const mjvScene& scn, const mjrRect& viewport, int frame_height,

@@ -7,9 +7,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include "render/state_trajectory.h"
+
 namespace xstiff {
 
-// MuJoCo's default free camera for the model (from its statistic center and extent).
+// A free camera that frames the robot over the whole motion (FitCameraToMotion); with no
+// motion to fit, MuJoCo's default free camera (from the model's statistic center and extent).
 struct DefaultCamera {};
 
 // A free camera orbiting `lookat`.
@@ -30,6 +33,13 @@ using CameraSpec = std::variant<DefaultCamera, FreeCamera, ModelCamera>;
 // Sets `cam` from `spec`; throws std::invalid_argument for an unknown model camera,
 // listing the model's cameras.
 void SetupCamera(const mjModel* m, const CameraSpec& spec, mjvCamera& cam);
+
+// Points `cam` (a free camera) at the bounding sphere of the moving bodies' geoms over the
+// samples of `traj` (at most 50, evenly spaced; the world body's floor and walls left out), from
+// azimuth 90 (looking along +y: world x to the right) and elevation -15, at the distance where
+// the sphere fills the vertical field of view. `d` is scratch. Leaves `cam` as it is for a
+// model whose bodies have no geoms.
+void FitCameraToMotion(const mjModel* m, mjData* d, const StateTrajectory& traj, mjvCamera& cam);
 
 // A point in a frame: x to the right, y down from the top row, in pixels of the whole frame.
 struct PixelPoint {

@@ -88,6 +88,13 @@ void FrameRenderer::DrawView(RenderView& view, double t, const mjrRect& viewport
     std::snprintf(time, sizeof(time), "t = %.3f s", view.Data()->time);
     CaptionPaint caption{BoxOf(layout.scene, height), {time}};
     if (!view.Options().label.empty()) caption.lines.push_back(view.Options().label);
+    if (view.ForceScale() > 0) {
+      // the arrow's length is s·|f|: its scale in words, so a reader can measure it
+      char force[96];
+      std::snprintf(force, sizeof(force), "force %.1f N, arrow %g cm per N", mju_norm3(view.Force()),
+                    100 * view.ForceScale());
+      caption.lines.push_back(force);
+    }
     overlay_.captions.push_back(std::move(caption));
   }
 }

@@ -30,6 +30,16 @@ struct ViewOptions {
 
   bool phase_panels = true;
   std::vector<std::string> phase_joints;  // empty: the first four hinge/slide joints
+
+  // The interaction force (a push, a guiding hand) as an arrow ending at the point it acts on,
+  // from the tail at p - s·f to p: (T x 3) N, world frame, one row per trajectory sample;
+  // empty: no arrow. The point is `force_site`'s position, else `force_body`'s origin.
+  std::vector<double> force;
+  std::string force_site;
+  std::string force_body;
+  // s, m per N; 0: the 1-2-5 value that makes the largest force 30 % of the model's extent
+  double force_scale = 0;
+  float force_rgba[4] = {0.85f, 0.15f, 0.75f, 1.0f};  // magenta: apart from links, trace, floor
 };
 
 class RenderView {
@@ -51,13 +61,18 @@ class RenderView {
   const ViewOptions& Options() const { return options_; }
   const std::vector<PhaseJoint>& Joints() const { return joints_; }
   size_t Sample() const { return sample_; }
+  // The force arrow's scale (m per N; 0 without an arrow) and the force at the current sample (N).
+  double ForceScale() const { return force_.empty() ? 0 : force_scale_; }
+  const double* Force() const { return force_.empty() ? nullptr : &force_[3 * sample_]; }
   double StartTime() const { return traj_.time.front(); }
   double EndTime() const { return traj_.time.back(); }
   mjvScene& Scene() { return scn_; }
   const mjvScene& Scene() const { return scn_; }
 
  private:
+  void SetupForce();
   void AddTrace();
+  void AddForceArrow();
 
   const mjModel* m_;
   mjData* d_ = nullptr;
@@ -65,6 +80,9 @@ class RenderView {
   ViewOptions options_;
   std::vector<PhaseJoint> joints_;
   std::vector<double> trace_path_;  // (T x 3) site positions, m; empty without a trace
+  std::vector<double> force_;       // (T x 3) N; empty without a force arrow
+  int force_site_ = -1, force_body_ = -1;
+  double force_scale_ = 0;          // m per N
   size_t sample_ = 0;
   mjvOption opt_;
   mjvCamera cam_;
