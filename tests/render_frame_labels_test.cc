@@ -109,6 +109,24 @@ TEST(FrameLabels, TextScalesWithTheFrameHeight) {
   EXPECT_EQ(TickLabel(-0.25, 2), "-0.25");
 }
 
+// Issue 15's "0.000000001": a velocity of ±2·10⁻⁹ rad/s is labelled -2, 0, 2 under a unit
+// of ×10⁻⁹ rad/s, at both sizes.
+TEST(FrameLabels, TinyRangesAreLabelledInUnitsOfAPowerOfTen) {
+  const StateTrajectory traj = Orbits(kIssueRanges, 400);
+  const std::vector<PhaseJoint> joints = {JointsOf(traj, 4)[1]};
+  for (const auto& [width, height] : {std::pair{640, 480}, std::pair{1280, 720}}) {
+    Image image(width, height);
+    std::vector<PlacedLabel> placed;
+    PaintOverlay(OverlayOf(joints, traj, width, height), image, &placed);
+    bool unit = false;
+    for (const PlacedLabel& l : placed) {
+      unit = unit || l.text.find("[×10⁻⁹ rad/s]") != std::string::npos;
+      EXPECT_EQ(l.text.find("0.0000"), std::string::npos) << "'" << l.text << "' at " << width << "x" << height;
+    }
+    EXPECT_TRUE(unit) << width << "x" << height << ": the factor is not stated";
+  }
+}
+
 TEST(FrameLabels, TheSameOverlayPaintsTheSameBytesOnAnyThread) {
   const StateTrajectory traj = Orbits(kIssueRanges, 400);
   const std::vector<PhaseJoint> joints = JointsOf(traj, 3);

@@ -25,6 +25,36 @@ struct Writer {
   }
 };
 
+// The power of ten e (a multiple of 3) in which an axis' labels are written: 0 for values
+// from 10⁻³ to 10⁵, so only very small or large ranges get a factor.
+int PowerOf(const Axis& a) {
+  const double amax = std::max(std::fabs(a.lo), std::fabs(a.hi));
+  if (!(amax > 0) || (amax >= 1e-3 && amax < 1e5)) return 0;
+  return 3 * static_cast<int>(std::floor(std::log10(amax) / 3));
+}
+
+// "×10⁻⁹ rad/s" for e = -9; the unit alone for e = 0.
+std::string UnitText(int e, const std::string& unit) {
+  if (e == 0) return unit;
+  static const char* const kDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string power = e < 0 ? "⁻" : "";
+  for (char c : std::to_string(std::abs(e))) power += kDigits[c - '0'];
+  return "×10" + power + " " + unit;
+}
+
+// Label of tick i of `a` in units of 10^e, with the digits that tell the ticks apart.
+std::string ScaledTick(const Axis& a, int i, int e) {
+  const double step = (a.hi - a.lo) / (a.ticks - 1);
+  const double v = (a.lo + i * step) / std::pow(10.0, e);
+  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step / std::pow(10.0, e)) + 1e-9)), 0, 12);
+  return TickLabel(v, decimals);
+}
+
+// Pixel of tick i of `ticks` evenly from `from` to `to`.
+int TickAt(int from, int to, int i, int ticks) {
+  return from + static_cast<int>(std::lround(static_cast<double>(i) * (to - from) / (ticks - 1)));
+}
+
 // A tick label centred on `centre` along one axis, kept inside [lo, hi].
 int Centred(int centre, int width, int lo, int hi) { return std::clamp(centre - width / 2, lo, std::max(lo, hi - width)); }
 
@@ -40,10 +70,16 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   FillBox(w.image, {b.x0, b.y0, b.x0 + 1, b.y1}, kSeparator);
 
   const int kline = w.font.Measure("", kpx).Height();
-  // title: the joint, and the vertical axis' quantity; the name alone if both do not fit
-  const std::string rate_unit = j.angular ? "rad/s" : "m/s", unit = j.angular ? "rad" : "m";
-  std::string title = j.name + "   dq/dt [" + rate_unit + "]";
-  if (w.font.Measure(title, tpx).Width() > b.Width() - 2 * m) title = j.name;
+  // values below 10⁻³ or from 10⁵ up are labelled in units of 10^e, stated with the unit
+  const int eq = PowerOf(j.q_axis), eqd = PowerOf(j.qdot_axis);
+  const std::string rate_unit = UnitText(eqd, j.angular ? "rad/s" : "m/s"), unit = UnitText(eq, j.angular ? "rad" : "m");
+  // title: the joint and the vertical axis' quantity, shortened until it fits
+  std::string title;
+  for (const std::string& t : {j.name + "   dq/dt [" + rate_unit + "]", j.name + " dq/dt [" + rate_unit + "]",
+                               j.name + " [" + rate_unit + "]", j.name}) {
+    title = t;
+    if (w.font.Measure(t, tpx).Width() <= b.Width() - 2 * m) break;
+  }
   const PixelBox title_box = w.Put(title, tpx, b.x0 + m, b.y0 + m, kBlack);
   // the horizontal axis' quantity, bottom right
   const std::string xlabel = "q [" + unit + "]";
@@ -56,12 +92,15 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   const int bottom = xtick_y - kline / 2 - 1;
   if (bottom - top < 2 * kline) return;  // too small a panel to hold a plot (tiny frames)
 
+  // the axis ends sit `pad` pixels inside the plot's frame, so an orbit at its extreme (and
+  // the current-point cross there) is not cut by the frame
+  const int pad = static_cast<int>(std::max(4.0, tpx / 2.5)) + 1;
   // vertical axis: ticks at least two label lines apart
-  const Axis ya = NiceAxis(j.qdot_axis.lo, j.qdot_axis.hi, std::clamp((bottom - top) / (2 * kline) + 1, 3, 6));
+  const Axis ya = NiceAxis(j.qdot_axis.lo, j.qdot_axis.hi, std::clamp((bottom - top - 2 * pad) / (2 * kline) + 1, 3, 6));
   std::vector<std::string> ylabels;
   int yw = 0;
   for (int i = 0; i < ya.ticks; ++i) {
-    ylabels.push_back(TickLabel(ya.lo + i * (ya.hi - ya.lo) / (ya.ticks - 1), ya.decimals));
+    ylabels.push_back(ScaledTick(ya, i, eqd));
     yw = std::max(yw, w.font.Measure(ylabels.back(), kpx).Width());
   }
   const int left = b.x0 + m + yw + m / 2;
@@ -76,34 +115,36 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
     xa = NiceAxis(j.q_axis.lo, j.q_axis.hi, k);
     xlabels.clear();
     xboxes.clear();
-    const std::string last = TickLabel(xa.hi, xa.decimals);
+    const std::string last = ScaledTick(xa, xa.ticks - 1, eq);
     right = b.x1 - m - w.font.Measure(last, kpx).Width() / 2;
-    bool fits = right - left > 2 * kline;
+    bool fits = right - left - 2 * pad > 2 * kline;
     for (int i = 0; i < xa.ticks && fits; ++i) {
-      xlabels.push_back(TickLabel(xa.lo + i * (xa.hi - xa.lo) / (xa.ticks - 1), xa.decimals));
+      xlabels.push_back(ScaledTick(xa, i, eq));
       const int lw = w.font.Measure(xlabels.back(), kpx).Width();
-      const int cx = left + static_cast<int>(std::lround(static_cast<double>(i) * (right - left) / (xa.ticks - 1)));
+      const int cx = TickAt(left + pad, right - pad, i, xa.ticks);
       const int x0 = Centred(cx, lw, b.x0 + m, b.x1 - m);
       xboxes.push_back({x0, xtick_y, x0 + lw, xtick_y + kline});
       if (i > 0 && xboxes[i - 1].x1 + gap > x0) fits = false;
     }
     if (fits) break;
     if (k == 3) {  // keep only the end labels when even three do not fit
-      xlabels = {xlabels.front(), TickLabel(xa.hi, xa.decimals)};
+      xlabels = {ScaledTick(xa, 0, eq), ScaledTick(xa, xa.ticks - 1, eq)};
       xboxes.clear();
     }
   }
-  if (right - left <= 2 * kline) return;
-  auto px_x = [&](double q) { return left + (q - xa.lo) / (xa.hi - xa.lo) * (right - left); };
-  auto px_y = [&](double v) { return bottom - (v - ya.lo) / (ya.hi - ya.lo) * (bottom - top); };
+  if (right - left - 2 * pad <= 2 * kline) return;
+  // data area inside the frame: [x0, x1] x [y1, y0] pixels (y down)
+  const int x0 = left + pad, x1 = right - pad, y0 = bottom - pad, y1 = top + pad;
+  auto px_x = [&](double q) { return x0 + (q - xa.lo) / (xa.hi - xa.lo) * (x1 - x0); };
+  auto px_y = [&](double v) { return y0 - (v - ya.lo) / (ya.hi - ya.lo) * (y0 - y1); };
 
   // grid and frame of the plot area
   for (int i = 0; i < xa.ticks; ++i) {
-    const int x = left + static_cast<int>(std::lround(static_cast<double>(i) * (right - left) / (xa.ticks - 1)));
+    const int x = TickAt(x0, x1, i, xa.ticks);
     FillBox(w.image, {x, top, x + 1, bottom}, kGrid);
   }
   for (int i = 0; i < ya.ticks; ++i) {
-    const int y = bottom - static_cast<int>(std::lround(static_cast<double>(i) * (bottom - top) / (ya.ticks - 1)));
+    const int y = TickAt(y0, y1, i, ya.ticks);
     FillBox(w.image, {left, y, right, y + 1}, kGrid);
   }
   FillBox(w.image, {left, top, right + 1, top + 1}, kFrameLine);
@@ -112,11 +153,11 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   FillBox(w.image, {right, top, right + 1, bottom + 1}, kFrameLine);
 
   // tick labels: y right-aligned left of the plot, every other one if the lines crowd
-  const double ystep = static_cast<double>(bottom - top) / (ya.ticks - 1);
+  const double ystep = static_cast<double>(y0 - y1) / (ya.ticks - 1);
   const int yevery = ystep >= kline + 2 ? 1 : ya.ticks - 1;
   for (int i = 0; i < ya.ticks; i += yevery) {
     const int lw = w.font.Measure(ylabels[i], kpx).Width();
-    const int cy = bottom - static_cast<int>(std::lround(i * ystep));
+    const int cy = TickAt(y0, y1, i, ya.ticks);
     w.Put(ylabels[i], kpx, left - m / 2 - lw, cy - kline / 2, kBlack);
   }
   if (xboxes.size() == xlabels.size()) {
