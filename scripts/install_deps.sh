@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # the paper-layout figures: PLplot and its cairo drivers (svgcairo, pdfcairo, pngcairo)
   libplplot-dev plplot-driver-cairo
+  # the text of video frames, painted on the CPU (render/frame_font.cc): FreeType, DejaVu Sans
+  libfreetype-dev fonts-dejavu-core
   # the cluster path's CI stage (scripts/slurm_check.sh): a one-node Slurm and GNU parallel
   slurm-wlm munge parallel
   # xstiff view: GLFW; its test under a virtual X server (Xvfb) with Mesa's software GL
