@@ -4,6 +4,7 @@
 // axis ranges that used to run tick labels together; and the same bytes on any thread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <thread>
@@ -40,6 +41,18 @@ StateTrajectory Orbits(const Swings& s, size_t samples) {
   return traj;
 }
 
+// Column j's extremes of a (T x n) row-major array.
+double ColumnMin(const std::vector<double>& v, int j, int n) {
+  double lo = v[j];
+  for (size_t k = j; k < v.size(); k += n) lo = std::min(lo, v[k]);
+  return lo;
+}
+double ColumnMax(const std::vector<double>& v, int j, int n) {
+  double hi = v[j];
+  for (size_t k = j; k < v.size(); k += n) hi = std::max(hi, v[k]);
+  return hi;
+}
+
 std::vector<PhaseJoint> JointsOf(const StateTrajectory& traj, int n) {
   std::vector<PhaseJoint> joints;
   for (int j = 0; j < n; ++j) {
@@ -48,6 +61,10 @@ std::vector<PhaseJoint> JointsOf(const StateTrajectory& traj, int n) {
     pj.qposadr = pj.dofadr = j;
     pj.q_axis = AxisOf(traj.qpos.data() + j, traj.Size(), traj.nq, 5);
     pj.qdot_axis = AxisOf(traj.qvel.data() + j, traj.Size(), traj.nv, 5);
+    pj.q_min = ColumnMin(traj.qpos, j, traj.nq);
+    pj.q_max = ColumnMax(traj.qpos, j, traj.nq);
+    pj.qdot_min = ColumnMin(traj.qvel, j, traj.nv);
+    pj.qdot_max = ColumnMax(traj.qvel, j, traj.nv);
     joints.push_back(pj);
   }
   return joints;

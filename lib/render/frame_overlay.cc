@@ -71,7 +71,7 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
 
   const int kline = w.font.Measure("", kpx).Height();
   // values below 10⁻³ or from 10⁵ up are labelled in units of 10^e, stated with the unit
-  const int eq = PowerOf(j.q_axis), eqd = PowerOf(j.qdot_axis);
+  const int eq = PowerOf(NiceAxis(j.q_min, j.q_max)), eqd = PowerOf(NiceAxis(j.qdot_min, j.qdot_max));
   const std::string rate_unit = UnitText(eqd, j.angular ? "rad/s" : "m/s"), unit = UnitText(eq, j.angular ? "rad" : "m");
   // title: the joint and the vertical axis' quantity, shortened until it fits
   std::string title;
@@ -95,8 +95,8 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   // the axis ends sit `pad` pixels inside the plot's frame, so an orbit at its extreme (and
   // the current-point cross there) is not cut by the frame
   const int pad = static_cast<int>(std::max(4.0, tpx / 2.5)) + 1;
-  // vertical axis: ticks at least two label lines apart
-  const Axis ya = NiceAxis(j.qdot_axis.lo, j.qdot_axis.hi, std::clamp((bottom - top - 2 * pad) / (2 * kline) + 1, 3, 6));
+  // vertical axis: ticks at least 1.5 label lines apart
+  const Axis ya = NiceAxis(j.qdot_min, j.qdot_max, std::clamp(2 * (bottom - top - 2 * pad) / (3 * kline) + 1, 3, 6));
   std::vector<std::string> ylabels;
   int yw = 0;
   for (int i = 0; i < ya.ticks; ++i) {
@@ -112,7 +112,7 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   std::vector<std::string> xlabels;
   int right = b.x1 - m;
   for (int k = 6; k >= 3; --k) {
-    xa = NiceAxis(j.q_axis.lo, j.q_axis.hi, k);
+    xa = NiceAxis(j.q_min, j.q_max, k);
     xlabels.clear();
     xboxes.clear();
     const std::string last = ScaledTick(xa, xa.ticks - 1, eq);

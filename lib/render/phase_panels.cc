@@ -9,6 +9,19 @@
 namespace xstiff {
 namespace {
 
+// Smallest and largest Plottable value of v[0], v[stride], ... (n values); 0, 0 if none.
+void Range(const double* v, size_t n, size_t stride, double& lo, double& hi) {
+  bool seen = false;
+  lo = hi = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double x = v[k * stride];
+    if (!Plottable(x)) continue;
+    lo = seen ? std::min(lo, x) : x;
+    hi = seen ? std::max(hi, x) : x;
+    seen = true;
+  }
+}
+
 PhaseJoint MakeJoint(const mjModel* m, const StateTrajectory& traj, int id) {
   PhaseJoint j;
   const char* name = mj_id2name(m, mjOBJ_JOINT, id);
@@ -18,6 +31,8 @@ PhaseJoint MakeJoint(const mjModel* m, const StateTrajectory& traj, int id) {
   j.angular = m->jnt_type[id] == mjJNT_HINGE;
   j.q_axis = AxisOf(traj.qpos.data() + j.qposadr, traj.Size(), traj.nq, 5);
   j.qdot_axis = AxisOf(traj.qvel.data() + j.dofadr, traj.Size(), traj.nv, 5);
+  Range(traj.qpos.data() + j.qposadr, traj.Size(), traj.nq, j.q_min, j.q_max);
+  Range(traj.qvel.data() + j.dofadr, traj.Size(), traj.nv, j.qdot_min, j.qdot_max);
   return j;
 }
 

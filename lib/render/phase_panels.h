@@ -20,6 +20,9 @@ struct PhaseJoint {
   bool angular = true;  // hinge: rad, rad/s; slide: m, m/s
   Axis q_axis;
   Axis qdot_axis;
+  // the Plottable values' range over the whole trajectory, before rounding to ticks (the
+  // frames' panels choose their own tick count from it)
+  double q_min = 0, q_max = 0, qdot_min = 0, qdot_max = 0;
 };
 
 // The joints to plot: those named (throws on an unknown or multi-dof joint), or, if `names`
