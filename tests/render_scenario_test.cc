@@ -203,6 +203,30 @@ TEST(RenderBatch, FiguresAndCompareFramesAreByteIdenticalWhateverTheJobs) {
   }
 }
 
+// The single layout's frames (scene, panels and caption painted by the PNG workers) are the
+// same bytes with 1 or 2 jobs.
+TEST(RenderBatch, SingleFramesAreByteIdenticalWhateverTheJobs) {
+  const ScenarioFile file = LoadText("single", TwoVariants(kSmallRender));
+  auto run = [&](const std::string& name, int jobs) {
+    const fs::path out = test::TempDir("render_single_" + name);
+    BatchOptions options;
+    options.out_dir = out.string();
+    options.jobs = jobs;
+    options.render_frames = true;
+    const BatchResult result = RunBatch({file}, AllRuns({file}), options);
+    EXPECT_EQ(result.Failed(), 0) << result.rows[0].detail << result.rows[1].detail;
+    return Tree(out);
+  };
+  const auto one = run("a", 1), two = run("b", 2);
+  size_t frames = 0;
+  for (const auto& [path, bytes] : one) {
+    if (path.find("/frames/frame_") == std::string::npos) continue;
+    ++frames;
+    EXPECT_TRUE(two.count(path) && two.at(path) == bytes) << path << " differs between --jobs 1 and 2";
+  }
+  EXPECT_EQ(frames, 12u) << "6 frames (0.5 s at 10 fps) for each of the two variants";
+}
+
 TEST(RenderCli, RenderWritesFramesAndVideoIsMadeOrExplained) {
   const fs::path dir = test::TempDir("render_cli");
   test::WriteText(dir / "one.yaml", TwoVariants(kSmallRender));
