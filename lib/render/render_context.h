@@ -23,7 +23,9 @@ struct RenderSettings {
   int samples = 0;
   // Shadow map side; MuJoCo's default 4096 makes shadows dominate software rendering.
   int shadow_size = 2048;
-  int font_scale = mjFONTSCALE_150;  // mjtFontScale; 150 reads well at 1280x720
+  // mjtFontScale of MuJoCo's own text (mjr_figure, mjr_overlay: the still figures); video frames
+  // write theirs with FreeType, scaled to the frame height (render/frame_overlay.h)
+  int font_scale = mjFONTSCALE_150;
 };
 
 class RenderContext {

@@ -1,7 +1,8 @@
 // The `render:` key of a scenario (docs/scenarios.md, docs/rendering.md): frame rate, size,
-// camera, trace site, shadows, phase panels, layout. Strict like the rest of the loader:
-// unknown keys and bad values fail with file:line:col; camera, site and compare variants are
-// checked against the model and the file now, not when the frames are drawn.
+// camera, trace site, shadows, phase panels and the joints that get one, layout. Strict like
+// the rest of the loader: unknown keys and bad values fail with file:line:col; camera, site,
+// panel joints and compare variants are checked against the model and the file now, not when
+// the frames are drawn.
 #pragma once
 
 #include <mujoco/mujoco.h>
