@@ -117,6 +117,24 @@ TEST(RenderSection, BadValuesFailWithLocationAndHowToFix) {
   ExpectLoadError("lonely", TwoVariants("render: {compare: [coupled, uncoupled]}\n"), R"(layout: compare)");
 }
 
+// render.panels: the joints that get a panel, kept as given and written back so the resolved
+// scenario loads to the same spec; without the key the resolved text has none (unchanged).
+TEST(RenderSection, PanelsNameTheJointsAndRoundTrip) {
+  const ScenarioFile file = LoadText("panels", TwoVariants("render: {panels: [joint2]}\n"));
+  EXPECT_EQ(file.variants[0].render->panels, (std::vector<std::string>{"joint2"}));
+  const std::string resolved = ResolvedScenarioYaml(file.variants[0]);
+  EXPECT_NE(resolved.find("panels: [joint2]"), std::string::npos) << resolved;
+  const ScenarioFile again = LoadText("panels_again", resolved);
+  EXPECT_EQ(again.variants[0].render->panels, (std::vector<std::string>{"joint2"}));
+  EXPECT_EQ(ResolvedScenarioYaml(again.variants[0]), resolved);
+
+  const ScenarioFile plain = LoadText("no_panels", TwoVariants("render: {fps: 10}\n"));
+  EXPECT_TRUE(plain.variants[0].render->panels.empty());
+  EXPECT_FALSE(std::regex_search(ResolvedScenarioYaml(plain.variants[0]), std::regex(R"(\spanels:)")));
+  ExpectLoadError("panels_unknown", TwoVariants("render: {panels: [joint3]}\n"),
+                  R"(render\.panels \(variant coupled\): unknown joint 'joint3'; expected one of: joint1, joint2)");
+}
+
 TEST(RenderAdapter, RecordingColumnsBecomeTheModelsState) {
   const ModelPtr m = LoadModel(test::SourcePath("models/double_pendulum.xml"));
   Recording rec({"time", "q:joint1", "q:joint2", "qd:joint1", "qd:joint2", "E:kin"});
@@ -183,6 +201,30 @@ TEST(RenderBatch, FiguresAndCompareFramesAreByteIdenticalWhateverTheJobs) {
     EXPECT_TRUE(tb.count(path) && tb.at(path) == bytes) << path << " differs between --jobs 1 and 2";
     EXPECT_TRUE(tc.count(path) && tc.at(path) == bytes) << path << " differs between two runs";
   }
+}
+
+// The single layout's frames (scene, panels and caption painted by the PNG workers) are the
+// same bytes with 1 or 2 jobs.
+TEST(RenderBatch, SingleFramesAreByteIdenticalWhateverTheJobs) {
+  const ScenarioFile file = LoadText("single", TwoVariants(kSmallRender));
+  auto run = [&](const std::string& name, int jobs) {
+    const fs::path out = test::TempDir("render_single_" + name);
+    BatchOptions options;
+    options.out_dir = out.string();
+    options.jobs = jobs;
+    options.render_frames = true;
+    const BatchResult result = RunBatch({file}, AllRuns({file}), options);
+    EXPECT_EQ(result.Failed(), 0) << result.rows[0].detail << result.rows[1].detail;
+    return Tree(out);
+  };
+  const auto one = run("a", 1), two = run("b", 2);
+  size_t frames = 0;
+  for (const auto& [path, bytes] : one) {
+    if (path.find("/frames/frame_") == std::string::npos) continue;
+    ++frames;
+    EXPECT_TRUE(two.count(path) && two.at(path) == bytes) << path << " differs between --jobs 1 and 2";
+  }
+  EXPECT_EQ(frames, 12u) << "6 frames (0.5 s at 10 fps) for each of the two variants";
 }
 
 TEST(RenderCli, RenderWritesFramesAndVideoIsMadeOrExplained) {

@@ -20,6 +20,9 @@ struct PhaseJoint {
   bool angular = true;  // hinge: rad, rad/s; slide: m, m/s
   Axis q_axis;
   Axis qdot_axis;
+  // the Plottable values' range over the whole trajectory, before rounding to ticks (the
+  // frames' panels choose their own tick count from it)
+  double q_min = 0, q_max = 0, qdot_min = 0, qdot_max = 0;
 };
 
 // The joints to plot: those named (throws on an unknown or multi-dof joint), or, if `names`
@@ -32,13 +35,14 @@ std::vector<PhaseJoint> PhaseJoints(const mjModel* m, const StateTrajectory& tra
 void FillPhaseFigure(const PhaseJoint& j, const StateTrajectory& traj, size_t upto, const float rgb[3],
                      bool in_frame, mjvFigure& fig);
 
-// Where a view's scene and its panels go inside `viewport`, without overlap so no panel
-// hides the motion. A wide viewport gets a panel column on the right (up to three panels
-// per column); a narrow one (a half of the compare layout) gets a panel row at the bottom.
+// Where a view's scene and its panels go inside `viewport` (GL coordinates, rows from the
+// bottom): scene and panels tile the viewport, no overlap (no panel hides the motion) and no
+// empty area. A wide viewport gets panel columns on the right (up to three panels per
+// column, each column the full height); a narrow one (a half of the compare layout) panel
+// rows at the bottom (each row the full width).
 struct ViewLayout {
   mjrRect scene;
   std::vector<mjrRect> panels;
-  std::vector<mjrRect> blank;  // the rest of the viewport, covered by neither
 };
 ViewLayout LayoutView(const mjrRect& viewport, int n_panels);
 
