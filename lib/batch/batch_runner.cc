@@ -61,12 +61,14 @@ struct BatchTask {
 // one per worker keeps every worker on the run's starts, and the other runs balance the rest.
 int StartTasks(int starts, int jobs) { return std::max(1, std::min(starts, jobs)); }
 
-// Whether a run's starts become tasks of their own: when the run alone is at least one job's
+// Whether a run's starts become tasks of their own: when the run alone is more than one job's
 // share of the batch's solver work (RunKind::cost summed over the solver runs, over the jobs),
-// so that as one task it would set the batch's wall time; a smaller run is balanced by the
-// others at no cost in worker processes. A single throw is always split, the paper batch's
-// are not (its biggest, a shoulder variant, is a seventh of the throws' work).
-bool WorthSplitting(double run_cost, double solver_work, int jobs) { return run_cost * jobs >= solver_work; }
+// so that as one task it would set the batch's wall time; smaller runs are balanced by the
+// others at no cost in worker processes. A single throw is split; two equal throws on two jobs
+// are not (measured: fig12_13's two shoulder variants took 21 s as two tasks, 27 s with each
+// split in two, the halves of a run being unequal); nor are the paper batch's throws (the
+// biggest, a shoulder variant, is a seventh of their work).
+bool WorthSplitting(double run_cost, double solver_work, int jobs) { return run_cost * jobs > solver_work; }
 
 // A split run's state, shared by its start tasks: each writes only its own start's slots.
 struct SplitRun {
