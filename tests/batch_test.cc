@@ -19,6 +19,11 @@ namespace fs = std::filesystem;
 
 // A scenario file with `count` short variants (diagonal springs of growing k), one of which
 // diverges when `with_divergence` (explicit Euler at ωh ≫ 1).
+// A double-pendulum throw scenario: the model and the initial state, then `rest`.
+std::string DoublePendulumThrow(const std::string& rest) {
+  return "model: " + test::SourcePath("models/double_pendulum.xml") + "\ninitial: {q: [0, 0]}\n" + rest;
+}
+
 std::string ManyVariants(int count, double duration, bool with_divergence) {
   std::string yaml = "model: " + test::SourcePath("models/double_pendulum.xml") + "\nduration: " +
                      std::to_string(duration) + "\ninitial: {qd: [1, -1]}\nvariants:\n";
@@ -61,15 +66,13 @@ TEST(Batch, OutputsDoNotDependOnTheNumberOfJobs) {
 // one in the batch's own threads: the outputs must be the same bytes either way.
 TEST(Batch, OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess) {
   const fs::path dir = test::TempDir("batch_workers");
-  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
-initial: {q: [0, 0]}
-optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 2, guess: random, seed: 3}
+  test::WriteText(dir / "throw.yaml", DoublePendulumThrow(R"(optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 2, guess: random, seed: 3}
 variants:
   c: {stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}}
   u: {stiffness: {law: diagonal, k: 10}}
 sweep:
   lambda: {values: [10, 40], set: {c: stiffness.lambda, u: stiffness.k}}
-)");
+)"));
   const std::string file = (dir / "throw.yaml").string();
   fs::create_directories(dir / "tmp");
   struct TmpDirFor {  // the workers' scratch folders go here, checked below
@@ -109,11 +112,9 @@ std::vector<pid_t> ChildrenRunning(pid_t parent, const std::string& word) {
 // its own run only: the batch reports it as an error with the signal and runs the rest.
 TEST(Batch, AKilledWorkerProcessFailsItsRunAloneWithTheSignal) {
   const fs::path dir = test::TempDir("batch_killed_worker");
-  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
-initial: {q: [0, 0]}
-stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
+  test::WriteText(dir / "throw.yaml", DoublePendulumThrow(R"(stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
 optimal_control: {T: 1.0, N: 100, theta_dot_max: 2, multistart: 40, guess: random, seed: 1}
-)");
+)"));
   test::WriteText(dir / "many.yaml", ManyVariants(3, 1, false));
   const std::string command = std::string(XSTIFF_CLI) + " batch " + (dir / "throw.yaml").string() + " " +
                               (dir / "many.yaml").string() + " --jobs 2 --out " + (dir / "out").string();
@@ -172,13 +173,11 @@ TEST(Batch, MergedShardsEqualASingleMachineRun) {
 // the single machine's, byte for byte. A missing shard is named by the start it owed.
 TEST(Batch, ThrowStartsSpreadOverShardsMergeToASingleMachineRun) {
   const fs::path dir = test::TempDir("batch_shard_starts");
-  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
-initial: {q: [0, 0]}
-optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 3, guess: random, seed: 3}
+  test::WriteText(dir / "throw.yaml", DoublePendulumThrow(R"(optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 3, guess: random, seed: 3}
 variants:
   c: {stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}}
   u: {stiffness: {law: diagonal, k: 10}}
-)");
+)"));
   const std::string file = (dir / "throw.yaml").string();
   auto shard = [&](const std::string& which, const std::string& extra) {
     const std::string folder = (dir / ("s" + which.substr(0, 1))).string();
@@ -212,11 +211,9 @@ variants:
 // solves none again; without --reuse-starts it solves them all.
 TEST(Batch, AResumedWorkerTakesTheStartsAlreadySolved) {
   const fs::path dir = test::TempDir("batch_reuse_starts");
-  test::WriteText(dir / "throw.yaml", "model: " + test::SourcePath("models/double_pendulum.xml") + R"(
-initial: {q: [0, 0]}
-stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
+  test::WriteText(dir / "throw.yaml", DoublePendulumThrow(R"(stiffness: {law: scaled_inertia, lambda: 10, mode: fixed}
 optimal_control: {T: 0.4, N: 20, theta_dot_max: 2, multistart: 2, guess: random, seed: 3}
-)");
+)"));
   const std::string worker = "worker " + (dir / "throw.yaml").string() + " --variant default --no-figures --out " +
                              (dir / "run").string();
   const test::CliResult first = test::RunCli(worker);

@@ -158,20 +158,24 @@ TEST(RenderAdapter, RecordingColumnsBecomeTheModelsState) {
   EXPECT_THROW(TrajectoryFromRecording(m.get(), other), InputError);
 }
 
+// The file's two runs batched with frames into a fresh folder `name` with `jobs` workers; both
+// must pass.
+fs::path RenderBatch(const ScenarioFile& file, const std::string& name, int jobs) {
+  const fs::path out = test::TempDir(name);
+  BatchOptions options;
+  options.out_dir = out.string();
+  options.jobs = jobs;
+  options.render_frames = true;
+  const BatchResult result = RunBatch({file}, AllRuns({file}), options);
+  EXPECT_EQ(result.Failed(), 0) << result.rows[0].detail << result.rows[1].detail;
+  return out;
+}
+
 // Figures for every run, the compare layout's frames, and the same bytes with 1 or 2 jobs and
 // run after run.
 TEST(RenderBatch, FiguresAndCompareFramesAreByteIdenticalWhateverTheJobs) {
   const ScenarioFile file = LoadText("cmp", TwoVariants(std::string(kSmallRender).insert(9, "layout: compare, ")));
-  auto run = [&](const std::string& name, int jobs) {
-    const fs::path out = test::TempDir("render_batch_" + name);
-    BatchOptions options;
-    options.out_dir = out.string();
-    options.jobs = jobs;
-    options.render_frames = true;
-    const BatchResult result = RunBatch({file}, AllRuns({file}), options);
-    EXPECT_EQ(result.Failed(), 0) << result.rows[0].detail << result.rows[1].detail;
-    return out;
-  };
+  auto run = [&](const std::string& name, int jobs) { return RenderBatch(file, "render_batch_" + name, jobs); };
   const fs::path a = run("a", 1), b = run("b", 2), c = run("c", 1);
   const fs::path scenario = a / "cmp";
   for (const char* variant : {"coupled", "uncoupled"}) {
@@ -207,16 +211,7 @@ TEST(RenderBatch, FiguresAndCompareFramesAreByteIdenticalWhateverTheJobs) {
 // same bytes with 1 or 2 jobs.
 TEST(RenderBatch, SingleFramesAreByteIdenticalWhateverTheJobs) {
   const ScenarioFile file = LoadText("single", TwoVariants(kSmallRender));
-  auto run = [&](const std::string& name, int jobs) {
-    const fs::path out = test::TempDir("render_single_" + name);
-    BatchOptions options;
-    options.out_dir = out.string();
-    options.jobs = jobs;
-    options.render_frames = true;
-    const BatchResult result = RunBatch({file}, AllRuns({file}), options);
-    EXPECT_EQ(result.Failed(), 0) << result.rows[0].detail << result.rows[1].detail;
-    return Tree(out);
-  };
+  auto run = [&](const std::string& name, int jobs) { return Tree(RenderBatch(file, "render_single_" + name, jobs)); };
   const auto one = run("a", 1), two = run("b", 2);
   size_t frames = 0;
   for (const auto& [path, bytes] : one) {

@@ -102,7 +102,7 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
   // to finish picks the best (ties by start index), whatever the split (solve_throw.h)
   double solver_work = 0;
   for (size_t i = 0; i < runs.size(); ++i) {
-    const Scenario& s = files[runs[i].file].variants[runs[i].variant];
+    const Scenario& s = scenario(i);
     if (KindOf(s).child_process) solver_work += KindOf(s).cost(s) / (runs[i].start >= 0 ? KindOf(s).starts(s) : 1);
   }
   auto split = [&](const Scenario& s) {
@@ -310,10 +310,9 @@ namespace {
 
 // Why a run has no merged outputs: the shard its unit belongs to (run_list.h ShardUnits), or
 // for a run whose starts the shards solved apart, the shard of its first missing start.
-std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vector<ShardMarker>& markers,
-                          const std::string& out_dir, const RunRef& r) {
+std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& units,
+                          const std::vector<ShardMarker>& markers, const std::string& out_dir, const RunRef& r) {
   const Scenario& s = files[r.file].variants[r.variant];
-  const std::vector<RunRef> units = ShardUnits(files);
   const VariantFolder merged = OutputLayout(out_dir).VariantDir(s);
   for (size_t u = 0; u < units.size(); ++u) {
     const RunRef& unit = units[u];
@@ -335,12 +334,13 @@ BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector
   BatchResult result;
   result.files.resize(files.size());
   const std::vector<RunRef> runs = AllRuns(files);
+  const std::vector<RunRef> units = ShardUnits(files);  // what the shards were cut from
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunRef& r = runs[i];
     const Scenario& s = files[r.file].variants[r.variant];
     std::optional<VariantOutcome>& recorded = merged.outcomes[r.file][r.variant];
     if (!recorded) {
-      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, MissingDetail(files, markers, out_dir, r)});
+      result.rows.push_back({s.name, s.variant, RunStatus::kNotRun, 0, MissingDetail(files, units, markers, out_dir, r)});
       continue;
     }
     result.rows.push_back({s.name, s.variant, StatusOf(*recorded), 0, ""});

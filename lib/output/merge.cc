@@ -29,13 +29,19 @@ void CopyFromFirstShard(const std::vector<std::string>& shard_dirs, const Scenar
 // Each start of `s` from the first shard with a valid file of it, into `target`; true when
 // `target` then has every start.
 bool GatherStarts(const std::vector<std::string>& shard_dirs, const Scenario& s, const VariantFolder& target) {
+  // one store per folder: each computes the run's provenance hashes once, not per start
+  const StartStore in_target = StartFileStore(target, s, true);
+  std::vector<std::pair<VariantFolder, StartStore>> in_shards;
+  for (const std::string& shard : shard_dirs) {
+    const VariantFolder source = OutputLayout(shard).VariantDir(s);
+    in_shards.emplace_back(source, StartFileStore(source, s, true));
+  }
   bool all = true;
   for (int k = 0; k < KindOf(s).starts(s); ++k) {
-    if (ReadStartFile(target, s, k)) continue;
+    if (in_target.load(k)) continue;
     bool found = false;
-    for (const std::string& shard : shard_dirs) {
-      const VariantFolder source = OutputLayout(shard).VariantDir(s);
-      if (!ReadStartFile(source, s, k)) continue;
+    for (const auto& [source, store] : in_shards) {
+      if (!store.load(k)) continue;
       fs::create_directories(target.Starts());
       fs::copy_file(StartFile(source, k), StartFile(target, k), fs::copy_options::overwrite_existing);
       found = true;
