@@ -21,7 +21,7 @@ TEST(JointSelection, TheLawActsOnTheChosenJointsAndOnlyTheyAreMeasured) {
   EXPECT_EQ(s.joints, (std::vector<std::string>{"joint2"}));
   EXPECT_EQ(s.stiffness.joints, (std::vector<std::string>{"joint2"}));
   const VariantOutcome o = RunVariant(s);
-  ASSERT_FALSE(o.run.diverged) << o.run.reason;
+  ASSERT_FALSE(o.run.diverged()) << o.run.reason;
   EXPECT_TRUE(o.metrics.count("fit:joint2"));
   EXPECT_FALSE(o.metrics.count("fit:joint1"));
   EXPECT_FALSE(o.metrics.count("omega:joint1"));

@@ -1,28 +1,16 @@
-// lib/model/model_files: the files an MJCF model is read from (what `batch --resume` hashes).
-#include "model/model_files.h"
-
+// The files an MJCF model is compiled from (model/mjcf_files.h ReadMjcfFiles, the one include
+// walker) are what `batch --resume` hashes (output/provenance.h InputsHash): the same bytes.
 #include <gtest/gtest.h>
 
+#include "model/mjcf_files.h"
 #include "model/model.h"
+#include "output/provenance.h"
 #include "test_support.h"
 
 namespace xstiff {
 namespace {
 
 namespace fs = std::filesystem;
-
-TEST(ModelFiles, FindsIncludesInDocumentOrderAndSkipsComments) {
-  const std::string xml = R"(<?xml version="1.0"?>
-<mujoco>
-  <!-- <include file="commented.xml"/> -->
-  <include file="a.xml"/>
-  <includes file="not_an_include.xml"/>
-  <worldbody><include  file = 'b &amp; c.xml' /></worldbody>
-  <include
-     file="d.xml"></include>
-</mujoco>)";
-  EXPECT_EQ(IncludedFileNames(xml), (std::vector<std::string>{"a.xml", "b & c.xml", "d.xml"}));
-}
 
 // The main file's folder anchors every include, also one inside an included file: MuJoCo
 // itself loads the model, so a different reading of the paths would fail here.
@@ -37,30 +25,34 @@ TEST(ModelFiles, ReadsTheMainFileThenEveryIncludeRecursively) {
   test::WriteText(dir / "parts" / "defaults.xml", R"(<mujoco><default><geom size="0.05"/></default></mujoco>)");
   test::WriteText(dir / "parts" / "body.xml",
                   R"(<mujoco><body name="b"><joint name="j" type="hinge"/><geom type="sphere" mass="1"/></body></mujoco>)");
-  const ModelPtr m = LoadModel((dir / "main.xml").string());
-  EXPECT_DOUBLE_EQ(m->opt.timestep, 0.002);
-
-  const std::vector<ModelFile> files = ReadModelFiles((dir / "main.xml").string());
-  ASSERT_EQ(files.size(), 4u);
-  EXPECT_EQ(files[0].name, "main.xml");
-  EXPECT_EQ(files[1].name, "parts/options.xml");
-  EXPECT_EQ(files[2].name, "parts/defaults.xml");  // depth first: before the main file's next include
-  EXPECT_EQ(files[3].name, "parts/body.xml");
-  for (const ModelFile& f : files) {
-    EXPECT_TRUE(f.found) << f.path;
-    EXPECT_EQ(f.bytes, test::ReadText(f.path));
-  }
+  const CompiledModel c = CompileModelFile((dir / "main.xml").string());
+  EXPECT_DOUBLE_EQ(c.model->opt.timestep, 0.002);
+  ASSERT_EQ(c.files.size(), 4u);
+  EXPECT_EQ(c.files[0].path, (dir / "main.xml").string());
+  EXPECT_EQ(c.files[1].path, (dir / "parts/options.xml").string());
+  EXPECT_EQ(c.files[2].path, (dir / "parts/defaults.xml").string());  // depth first: before the main file's next include
+  EXPECT_EQ(c.files[3].path, (dir / "parts/body.xml").string());
+  for (const MjcfFile& f : c.files) EXPECT_EQ(f.bytes, test::ReadText(f.path));
 }
 
-TEST(ModelFiles, ListsAMissingIncludeAndAFileIncludedTwiceOnce) {
-  const fs::path dir = test::TempDir("model_files_missing");
-  test::WriteText(dir / "main.xml", R"(<mujoco><include file="main.xml"/><include file="gone.xml"/><include file="./gone.xml"/></mujoco>)");
-  const std::vector<ModelFile> files = ReadModelFiles((dir / "main.xml").string());
-  ASSERT_EQ(files.size(), 2u);
-  EXPECT_TRUE(files[0].found);
-  EXPECT_EQ(files[1].name, "gone.xml");
-  EXPECT_FALSE(files[1].found);
-  EXPECT_TRUE(files[1].bytes.empty());
+// Every file MuJoCo compiles counts, each by its name from the model's folder, and nothing
+// else: where the tree lies does not change the hash, an edit of any file does.
+TEST(ModelFiles, TheInputsHashCoversEveryCompiledFileAndNotTheFolder) {
+  auto tree = [](const fs::path& dir, const std::string& mesh_text) {
+    fs::create_directories(dir / "assets");
+    test::WriteText(dir / "main.xml", R"(<mujoco><compiler meshdir="assets"/><Include file="part.xml"/>
+  <asset><mesh name="m" file="box.obj"/></asset>
+  <worldbody><body><joint name="j" type="hinge"/><geom type="mesh" mesh="m" mass="1"/></body></worldbody></mujoco>)");
+    test::WriteText(dir / "part.xml", R"(<mujoco><option timestep="0.002"/></mujoco>)");
+    test::WriteText(dir / "assets" / "box.obj", mesh_text);
+    return ReadMjcfFiles((dir / "main.xml").string());
+  };
+  const std::string box = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n";
+  const std::vector<MjcfFile> a = tree(test::TempDir("hash_a"), box);
+  ASSERT_EQ(a.size(), 3u);  // the model, the include (any case: MuJoCo's is), the mesh
+  EXPECT_EQ(InputsHash(a), InputsHash(tree(test::TempDir("hash_b"), box)));
+  EXPECT_NE(InputsHash(a), InputsHash(tree(test::TempDir("hash_c"), box + "v 1 1 1\n")));
+  EXPECT_NE(InputsHash(a), InputsHash(a, "0.0.0-other"));
 }
 
 }  // namespace

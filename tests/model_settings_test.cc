@@ -65,13 +65,13 @@ TEST(ModelSettings, ModelDampingIsOffByDefaultAndKeptWithDampingModel) {
   EXPECT_EQ(clean->dof_damping[clean->jnt_dofadr[shoulder]], 0);
   EXPECT_EQ(clean->dof_frictionloss[clean->jnt_dofadr[shoulder]], 0);
   const VariantOutcome off = RunVariant(s);
-  ASSERT_FALSE(off.run.diverged) << off.run.reason;
+  ASSERT_FALSE(off.run.diverged()) << off.run.reason;
   EXPECT_GT(std::abs(FinalQ(off.run, "shoulder") - 0.3), 0.5);  // coasted about 1 rad/s × 2 s (elbow shares it)
   for (const std::string& line : off.model_settings) EXPECT_EQ(line.find("damping"), std::string::npos) << line;
 
   s.damping_model = true;
   const VariantOutcome kept = RunVariant(s);
-  ASSERT_FALSE(kept.run.diverged) << kept.run.reason;
+  ASSERT_FALSE(kept.run.diverged()) << kept.run.reason;
   EXPECT_LT(std::abs(FinalQ(kept.run, "shoulder") - 0.3), 0.01);
   bool listed = false;
   for (const std::string& line : kept.model_settings) listed = listed || line == "damping (model): shoulder 200 N·m·s/rad";
@@ -83,14 +83,14 @@ TEST(ModelSettings, ModelDampingIsOffByDefaultAndKeptWithDampingModel) {
 TEST(ModelSettings, ModelActuatorsExertNoForceByDefault) {
   Scenario s = ArmScenario("actuators", 0, "elbow");
   const VariantOutcome off = RunVariant(s);
-  ASSERT_FALSE(off.run.diverged) << off.run.reason;
+  ASSERT_FALSE(off.run.diverged()) << off.run.reason;
   EXPECT_NEAR(FinalQ(off.run, "elbow"), 0.2, 1e-12);
   EXPECT_NEAR(FinalQ(off.run, "shoulder"), 0.3, 1e-12);
 
   s.model_actuators = ModelActuators::kKeep;
   s.divergence.energy_growth = 0;  // the servo's work is not in E:total: the growth check would stop the run
   const VariantOutcome kept = RunVariant(s);
-  ASSERT_FALSE(kept.run.diverged) << kept.run.reason;
+  ASSERT_FALSE(kept.run.diverged()) << kept.run.reason;
   // an undamped servo: the elbow swings about 0 between ±0.2, so it passes through q < 0
   EXPECT_LT(kept.run.recording.Column("q:elbow").minCoeff(), -0.1);
   bool listed = false;
@@ -106,7 +106,7 @@ TEST(ModelSettings, ModelJointSpringsAreZeroed) {
   for (int j = 0; j < m->njnt; ++j) EXPECT_EQ(m->jnt_stiffness[j], 0);
   s.damping_model = true;  // keeping damping does not bring the springs back
   const VariantOutcome o = RunVariant(s);
-  ASSERT_FALSE(o.run.diverged) << o.run.reason;
+  ASSERT_FALSE(o.run.diverged()) << o.run.reason;
   EXPECT_NEAR(FinalQ(o.run, "shoulder"), 0.3, 1e-12);
   // armature stays (part of M(q)) and is listed
   bool armature = false;

@@ -63,8 +63,9 @@ class ReplayTest : public ::testing::Test {
   Trajectory traj_;
 };
 
-TEST_F(ReplayTest, WrapperAddsOneZeroForceIntegratorPerJoint) {
-  const ModelPtr m = LoadElasticModel(s_);
+TEST_F(ReplayTest, AThrowsPreparedModelHasOneZeroForceIntegratorPerJoint) {
+  const std::shared_ptr<const PreparedModel> prepared = PreparedModelOf(s_);
+  const mjModel* m = prepared->get();
   EXPECT_EQ(m->nv, 2);
   EXPECT_EQ(m->nu, 2);
   EXPECT_EQ(m->na, 2);
@@ -74,7 +75,7 @@ TEST_F(ReplayTest, WrapperAddsOneZeroForceIntegratorPerJoint) {
   }
   EXPECT_EQ(m->opt.timestep, m_->opt.timestep);
   EXPECT_EQ(m->opt.integrator, m_->opt.integrator);
-  const std::vector<int> adr = MotorActAddresses(m.get(), ScalarJoints(m.get()));
+  const std::vector<int> adr = MotorActAddresses(m, ScalarJoints(m));
   EXPECT_EQ(adr, (std::vector<int>{0, 1}));
 }
 

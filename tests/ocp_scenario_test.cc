@@ -104,7 +104,7 @@ class OcpRun : public ::testing::Test {
 
 TEST_F(OcpRun, RunScenarioSolvesAndReplays) {
   const RunResult r = RunScenario(Small());
-  ASSERT_FALSE(r.diverged) << r.reason;
+  ASSERT_FALSE(r.diverged()) << r.reason;
   EXPECT_EQ(r.extra_metrics.at("ipopt_status"), 0);
   EXPECT_GT(r.extra_metrics.at("ipopt_iterations"), 0);
   EXPECT_LT(r.extra_metrics.at("constraint_violation"), 1e-6);
@@ -131,8 +131,8 @@ TEST_F(OcpRun, SameScenarioGivesBitIdenticalResults) {
 
 TEST_F(OcpRun, FailedSolveIsAFailedRun) {
   const RunResult r = RunScenario(Small("  max_iter: 2\n"));
-  EXPECT_TRUE(r.diverged);
-  EXPECT_TRUE(r.solver_failed);
+  EXPECT_TRUE(r.diverged());
+  EXPECT_EQ(r.ending, RunEnding::kSolverFailed);
   EXPECT_EQ(r.reason.rfind("Ipopt: Maximum_Iterations_Exceeded (best of 1 start(s): 2 iterations, objective ", 0), 0u)
       << r.reason;
   EXPECT_NE(r.reason.find("constraint violation "), std::string::npos) << r.reason;

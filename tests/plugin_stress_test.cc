@@ -134,7 +134,7 @@ class PluginStress : public ::testing::Test {
     runs_ = InterleavedRuns();
     for (const RunRef& r : runs_) {
       const VariantOutcome o = RunVariant(ScenarioOf(files_, r));
-      sequential_ok_.push_back(!o.run.diverged && o.run.recording.rows() > 100);
+      sequential_ok_.push_back(!o.run.diverged() && o.run.recording.rows() > 100);
       sequential_recordings_.push_back(Bytes(o.run.recording));
       sequential_metrics_.push_back(Bytes(o.metrics));
     }

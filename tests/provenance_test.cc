@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenario/scenario_model.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -12,7 +13,8 @@ namespace fs = std::filesystem;
 
 TEST(Provenance, InputsHashFollowsTheToolVersionAndEveryModelFile) {
   const fs::path dir = test::TempDir("inputs_hash");
-  test::WriteText(dir / "main.xml", R"(<mujoco><include file="part.xml"/></mujoco>)");
+  test::WriteText(dir / "main.xml", R"(<mujoco><include file="part.xml"/>
+  <worldbody><body><joint name="j" type="hinge"/><geom size="0.1" mass="1"/></body></worldbody></mujoco>)");
   test::WriteText(dir / "part.xml", R"(<mujoco><option timestep="0.002"/></mujoco>)");
   Scenario s;
   s.model = (dir / "main.xml").string();
@@ -22,14 +24,13 @@ TEST(Provenance, InputsHashFollowsTheToolVersionAndEveryModelFile) {
   EXPECT_EQ(InputsHash(s, XSTIFF_VERSION), first);   // the default is the built tool's version
   EXPECT_NE(InputsHash(s, "0.0.0-other"), first);
 
+  // the hash is of the bytes the run's model was compiled from: a scenario prepared before
+  // the edit keeps its own, one prepared after it sees the edit
+  Scenario loaded = s;
+  loaded.prepared = PrepareRunModel(s);
   test::WriteText(dir / "part.xml", R"(<mujoco><option timestep="0.001"/></mujoco>)");
-  const std::string edited = InputsHash(s);
-  EXPECT_NE(edited, first);
-
-  fs::remove(dir / "part.xml");
-  EXPECT_NE(InputsHash(s), edited);  // missing counts, differently from any content
-  test::WriteText(dir / "part.xml", "");
-  EXPECT_NE(InputsHash(s), edited);
+  EXPECT_EQ(InputsHash(loaded), first);
+  EXPECT_NE(InputsHash(s), first);
 
   // the resolved scenario is the other hash; the inputs hash does not see it
   Scenario other = s;

@@ -45,7 +45,7 @@ TEST(Simulation, CoupledConfigurationModeIsHarmonicAtSqrtLambda) {
   s.timestep = s.duration / std::round(s.duration / 0.001);  // 10 periods in whole 1 ms-ish steps
   s.record.rate = 1 / s.timestep;
   const RunResult r = RunScenario(s);
-  ASSERT_FALSE(r.diverged) << r.reason;
+  ASSERT_FALSE(r.diverged()) << r.reason;
   double worst = 0;
   const Eigen::VectorXd t = r.recording.Column("time");
   for (int j = 0; j < 2; ++j) {
@@ -76,7 +76,7 @@ TEST(Simulation, UncoupledModeFrequenciesMatchModalAnalysis) {
     const double epsilon = 1e-3;  // rad/s: small-amplitude limit, Coriolis terms ~ε²
     s.initial.qd = {epsilon * modes.zeta(0, i), epsilon * modes.zeta(1, i)};
     const RunResult r = RunScenario(s);
-    ASSERT_FALSE(r.diverged);
+    ASSERT_FALSE(r.diverged());
     const double dt = s.timestep;
     for (const char* joint : {"qd:joint1", "qd:joint2"}) {
       const Eigen::VectorXd v = r.recording.Column(joint);
@@ -92,7 +92,7 @@ TEST(Simulation, ConstantStiffnessConservesEnergyWithGravityAndCoriolis) {
   Scenario s = PendulumScenario("scaled_inertia", 50);
   s.gravity = true;
   const RunResult r = RunScenario(s);
-  ASSERT_FALSE(r.diverged);
+  ASSERT_FALSE(r.diverged());
   const Eigen::VectorXd E = r.recording.Column("E:total");
   const Eigen::VectorXd Ek = r.recording.Column("E:kin");
   ModelPtr m = LoadModel(s.model);
@@ -142,7 +142,7 @@ TEST(Simulation, DivergenceIsReported) {
   s.integrator = Integrator::kEuler;
   s.duration = 1;
   const RunResult r = RunScenario(s);
-  EXPECT_TRUE(r.diverged);
+  EXPECT_TRUE(r.diverged());
   EXPECT_FALSE(r.reason.empty());
   EXPECT_LT(r.stop_time, s.duration);
 }
@@ -176,7 +176,7 @@ TEST(Simulation, EnergyBlowUpIsCaughtBeforeTheStateTurnsNonFinite) {
   s.record.rate = 100;
   s.initial.qd = {1, -1};
   const RunResult r = RunScenario(s);
-  ASSERT_TRUE(r.diverged);
+  ASSERT_TRUE(r.diverged());
   EXPECT_EQ(r.reason.rfind("energy blow-up: E_total rose ", 0), 0u) << r.reason;
   EXPECT_NE(r.reason.find("divergence.energy_growth = 10 x the energy scale"), std::string::npos) << r.reason;
   ASSERT_GT(r.recording.rows(), 1u);
@@ -187,7 +187,7 @@ TEST(Simulation, EnergyBlowUpIsCaughtBeforeTheStateTurnsNonFinite) {
 
   s.divergence.energy_growth = 0;  // off
   const RunResult unchecked = RunScenario(s);
-  ASSERT_TRUE(unchecked.diverged);
+  ASSERT_TRUE(unchecked.diverged());
   EXPECT_EQ(unchecked.reason.find("energy"), std::string::npos) << unchecked.reason;
   EXPECT_GT(unchecked.stop_time, r.stop_time);
   std::cerr << "[measured] energy check stops at t = " << r.stop_time << " s (" << r.reason << "); without it: t = "
@@ -202,7 +202,7 @@ TEST(Simulation, PaperScenariosStayFarBelowTheEnergyGrowthLimit) {
   for (const char* file : {"scenarios/fig02_free_oscillation.yaml", "scenarios/fig02_gravity.yaml"}) {
     for (const Scenario& s : LoadScenarioFile(test::SourcePath(file)).variants) {
       const RunResult r = RunScenario(s);
-      ASSERT_FALSE(r.diverged) << s.name << "/" << s.variant << ": " << r.reason;
+      ASSERT_FALSE(r.diverged()) << s.name << "/" << s.variant << ": " << r.reason;
       ModelPtr m = PrepareModel(s);
       const Eigen::VectorXd E = r.recording.Column("E:total");
       Simulation::Energies e0{r.recording.Column("E:kin")[0], r.recording.Column("E:spring")[0],

@@ -36,7 +36,7 @@ TEST(StillJoints, CoupledSpreadNearZeroWithStillJointsLeftOut) {
   p.mode = StiffnessMode::kConfiguration;  // K = 50·M(q): 50·M(q0) at the start
   s.stiffness.params = p;
   const VariantOutcome o = RunVariant(s);
-  ASSERT_FALSE(o.run.diverged) << o.run.reason;
+  ASSERT_FALSE(o.run.diverged()) << o.run.reason;
   for (const char* j : {"joint1", "joint3", "joint5", "joint6", "joint7"}) {
     EXPECT_EQ(o.metrics.count("still:" + std::string(j)), 1u) << j;
     EXPECT_EQ(o.metrics.count("fit:" + std::string(j)), 0u) << j;
@@ -52,7 +52,7 @@ TEST(StillJoints, UncoupledSpreadStaysLarge) {
   s.stiffness.law = "diagonal";
   s.stiffness.params = DiagonalParams{{50}};
   const VariantOutcome o = RunVariant(s);
-  ASSERT_FALSE(o.run.diverged) << o.run.reason;
+  ASSERT_FALSE(o.run.diverged()) << o.run.reason;
   // the inertial coupling moves the other joints at several frequencies: diag(50) modes 3.8-237 rad/s
   EXPECT_GT(o.metrics.at("freq_spread"), 0.5);
 }

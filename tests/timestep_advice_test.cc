@@ -41,7 +41,7 @@ TEST(TimestepAdvice, PredictedRk4EnergyLossMatchesAMujocoRun) {
   s.stiffness.params = DiagonalParams{{omega * omega * 0.01}};
   s.divergence.energy_growth = 0;
   const RunResult r = RunScenario(s);
-  ASSERT_FALSE(r.diverged) << r.reason;
+  ASSERT_FALSE(r.diverged()) << r.reason;
   const Eigen::VectorXd e = r.recording.Column("E:total");
   const double measured = 1 - e[e.size() - 1] / e[0];
   const double predicted = Rk4EnergyLoss(omega, s.timestep, s.duration / s.timestep);

@@ -53,7 +53,7 @@ TEST(VirtualCoupling, OffEquilibriumWithoutInteractionIsHarmonicAtSqrtLambda) {
                                          "stiffness: {law: scaled_inertia, lambda: 10, mode: configuration,\n"
                                          "            joints: [joint1, joint2, joint4], q_ref: [0.1, -0.685, -2.456]}\n");
   const VariantOutcome o = RunOnly(path, "default");
-  ASSERT_FALSE(o.run.diverged) << o.run.reason;
+  ASSERT_FALSE(o.run.diverged()) << o.run.reason;
   ASSERT_EQ(o.run.reason, "");
   const double dt = 0.001, omega = std::sqrt(10.0);
   for (const char* j : {"joint1", "joint2", "joint4"}) {

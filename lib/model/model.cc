@@ -10,6 +10,7 @@
 #include <iterator>
 #include <sstream>
 #include <cstring>
+#include <atomic>
 #include <map>
 #include <mutex>
 
@@ -22,6 +23,8 @@
 
 namespace xstiff {
 namespace {
+
+std::atomic<long> loads{0}, compiles{0};  // ModelLoadCounts()
 
 std::string JoinNames(const mjModel* m, int type, int count) {
   std::string out;
@@ -91,9 +94,12 @@ void CheckObjMaterials(const MjcfFile& f) {
 // case), so a file goes in only if no other file the model uses has the same name. One that
 // shares its name is opened by MuJoCo itself, after ReadMjcfFiles checked it; an OBJ opened so
 // also makes MuJoCo open its mtllib files, which are checked here too.
-ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& files) {
+// `wrapper`: a document beside the model file that includes it and adds elements
+// (CompileModelFile); it is compiled instead of the model file, from the same bytes.
+ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& files, const MjcfFile* wrapper = nullptr) {
   std::map<std::string, std::vector<const MjcfFile*>> by_name;
   for (const MjcfFile& f : files) by_name[Lower(FileNameOf(f.path))].push_back(&f);
+  if (wrapper) by_name[Lower(FileNameOf(wrapper->path))].push_back(wrapper);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   struct VfsDeleter {
@@ -117,8 +123,10 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
   std::array<char, 1000> error{};
   mjModel* m = nullptr;
   MujocoWarningCapture warnings;
+  const std::string& compiled = wrapper ? wrapper->path : path;
+  ++compiles;
   try {
-    m = mj_loadXML(path.c_str(), vfs.get(), error.data(), error.size());
+    m = mj_loadXML(compiled.c_str(), vfs.get(), error.data(), error.size());
   } catch (const RunError& e) {  // mju_error while loading (common/mujoco_handlers.h): the model's fault
     throw InputError("MuJoCo rejected model " + path + ": " + e.what());
   }
@@ -135,14 +143,12 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
 
 }  // namespace
 
-ModelPtr LoadModel(const std::string& path) {
-  // every file the model brings in is read here, checked and handed to MuJoCo in memory
-  const std::vector<MjcfFile> files = ReadMjcfFiles(path);
+ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>& files, const std::string& appended) {
   // A compiled model is kept per content: a sweep of 10,000 points loads its model 10,000
   // times (the loader validates every point), and compiling it each time took minutes
-  // (fuzz/open_findings). The key is every file's path and bytes, read afresh above, so an
+  // (fuzz/open_findings). The key is every file's path and bytes, as read by the caller, so an
   // edited file compiles again; a copy (mj_copyModel) is handed out, never the kept model.
-  std::string key = path;
+  std::string key = path + '\0' + appended;
   for (const MjcfFile& f : files) key += '\0' + f.path + '\0' + std::to_string(f.bytes.size()) + '\0' + f.bytes;
   static std::mutex mutex;
   static std::map<std::string, ModelPtr> compiled;
@@ -151,7 +157,17 @@ ModelPtr LoadModel(const std::string& path) {
     auto it = compiled.find(key);
     if (it != compiled.end()) return ModelPtr(mj_copyModel(nullptr, it->second.get()));
   }
-  ModelPtr m = CompileInMemory(path, files);
+  ModelPtr m;
+  if (appended.empty()) {
+    m = CompileInMemory(path, files);
+  } else {
+    // the wrapper sits (virtually) beside the model file, so the include and the file's own
+    // relative asset paths resolve as if the file were compiled directly
+    const std::string folder = path.substr(0, path.size() - FileNameOf(path).size());
+    const MjcfFile wrapper{folder + "xstiff_wrapper.xml",
+                           "<mujoco><include file=\"" + FileNameOf(path) + "\"/>" + appended + "</mujoco>", true, ""};
+    m = CompileInMemory(path, files, &wrapper);
+  }
   RequireFiniteModel(m.get(), path);
   RequireElasticJoints(m.get(), path);
   const std::lock_guard<std::mutex> lock(mutex);
@@ -159,6 +175,19 @@ ModelPtr LoadModel(const std::string& path) {
   compiled.emplace(key, ModelPtr(mj_copyModel(nullptr, m.get())));
   return m;
 }
+
+CompiledModel CompileModelFile(const std::string& path, const std::string& appended) {
+  ++loads;
+  CompiledModel c;
+  // every file the model brings in is read here, once, checked and handed to MuJoCo in memory
+  c.files = ReadMjcfFiles(path);
+  c.model = CompileModelFiles(path, c.files, appended);
+  return c;
+}
+
+ModelPtr LoadModel(const std::string& path) { return CompileModelFile(path).model; }
+
+ModelLoadCounts CountedModelLoads() { return {loads.load(), compiles.load()}; }
 
 ModelPtr LoadModelFromString(const std::string& xml) {
   // mj_loadXML reads files or a virtual file system; a VFS keeps tests free of temp files

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "model/mjcf_files.h"
+
 namespace xstiff {
 
 struct ModelDeleter {
@@ -19,8 +21,32 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
-// Loads an MJCF file; throws InputError naming the file and MuJoCo's message.
+// A model and the bytes MuJoCo compiled it from: the model file and every file it brings in,
+// read once through common/input_file (mjcf_files.h). What `--resume` hashes is these bytes.
+struct CompiledModel {
+  ModelPtr model;
+  std::vector<MjcfFile> files;
+};
+
+// Reads the model's files once and compiles them; throws InputError naming the file and
+// MuJoCo's message. `appended`: MJCF elements added to the model through a wrapper document
+// that includes it (MuJoCo 2.2.2 cannot add to a compiled model), e.g. a throw's motor
+// actuators; the files are the model's own either way.
+CompiledModel CompileModelFile(const std::string& path, const std::string& appended = "");
+
+// The same from files already read (CompileModelFile's, or ReadMjcfFiles'): no file is read.
+ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>& files, const std::string& appended = "");
+
+// CompileModelFile(path).model
 ModelPtr LoadModel(const std::string& path);
+
+// Since the process started: `loads`, CompileModelFile calls (each reads the model's files);
+// `compiles`, MuJoCo compiles among them (the rest were copies of a model of the same bytes).
+// Tests count them: a run of a batch loads its model once.
+struct ModelLoadCounts {
+  long loads = 0, compiles = 0;
+};
+ModelLoadCounts CountedModelLoads();
 
 // Loads an MJCF document held in memory (tests use inline models).
 ModelPtr LoadModelFromString(const std::string& xml);

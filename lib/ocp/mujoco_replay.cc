@@ -1,9 +1,7 @@
-// MuJoCo replay of a collocated throw: the wrapper model, the stepping loop, the samples.
+// MuJoCo replay of a collocated throw on its prepared model (with the motors): the stepping loop, the samples.
 #include "ocp/mujoco_replay.h"
 
-#include <array>
 #include <cmath>
-#include <filesystem>
 
 #include "common/cancellation.h"
 #include "common/errors.h"
@@ -17,54 +15,11 @@
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff {
-namespace {
-
-std::string MotorName(const ScalarJoint& j) { return "xstiff_motor:" + j.name; }
-
-}  // namespace
-
-ModelPtr LoadElasticModel(const Scenario& s) {
-  namespace fs = std::filesystem;
-  // options and damping exactly as a plain run of the scenario would have them
-  const ModelPtr plain = PrepareModel(s);
-  std::string xml = "<mujoco><include file=\"" + fs::path(s.model).filename().string() + "\"/><actuator>";
-  for (const ScalarJoint& j : ScalarJoints(plain.get())) {
-    xml += "<general name=\"" + MotorName(j) + "\" joint=\"" + j.name +
-           "\" dyntype=\"integrator\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
-  }
-  xml += "</actuator></mujoco>";
-
-  // the wrapper sits (virtually) beside the MJCF, so the include and the file's own relative
-  // asset paths resolve as if the file were loaded directly
-  const std::string wrapper = (fs::path(s.model).parent_path() / "xstiff_elastic_wrapper.xml").string();
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  XSTIFF_CHECK(mj_makeEmptyFileVFS(&vfs, wrapper.c_str(), static_cast<int>(xml.size())) == 0);
-  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[mj_findFileVFS(&vfs, wrapper.c_str())]));
-  std::array<char, 1000> error{};
-  mjModel* raw = mj_loadXML(wrapper.c_str(), &vfs, error.data(), error.size());
-  mj_deleteVFS(&vfs);
-  if (!raw) throw InputError("MuJoCo rejected " + s.model + " with motor actuators added: " + error.data());
-  ModelPtr m(raw);
-  XSTIFF_CHECK(m->nv == plain->nv);
-  m->opt = plain->opt;
-  mju_copy(m->dof_damping, plain->dof_damping, m->nv);
-  mju_copy(m->dof_frictionloss, plain->dof_frictionloss, m->nv);
-  mju_copy(m->jnt_stiffness, plain->jnt_stiffness, m->njnt);
-  // the model's own actuators as PrepareModel left them; the motors added above keep theirs
-  if (s.model_actuators == ModelActuators::kOff) {
-    for (int i = 0; i < m->nu; ++i) {
-      const char* name = mj_id2name(m.get(), mjOBJ_ACTUATOR, i);
-      if (!name || std::string(name).rfind("xstiff_motor:", 0) != 0) SilenceActuator(m.get(), i);
-    }
-  }
-  return m;
-}
 
 std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoint>& joints) {
   std::vector<int> adr;
   for (const ScalarJoint& j : joints) {
-    const int id = mj_name2id(m, mjOBJ_ACTUATOR, MotorName(j).c_str());
+    const int id = mj_name2id(m, mjOBJ_ACTUATOR, MotorActuatorName(j.name).c_str());
     XSTIFF_CHECK(id >= 0 && m->actuator_dyntype[id] == mjDYN_INTEGRATOR);
     // MuJoCo 2.2.2 keeps the stateful actuators last: actuator i owns act[i − (nu − na)]
     adr.push_back(id - (m->nu - m->na));
@@ -91,8 +46,8 @@ std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<Scala
 }
 
 ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj) {
-  const ModelPtr model = LoadElasticModel(s);
-  const mjModel* m = model.get();
+  const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);  // a throw's: with the motors
+  const mjModel* m = model->get();
   const DataPtr data = MakeData(m);
   mjData* d = data.get();
   const std::vector<ScalarJoint> joints = ScalarJoints(m);

@@ -1,8 +1,7 @@
 // The optimal control replayed in MuJoCo through the core stiffness plugin (Eq. (8), θ̇ = u).
 //
-// θ lives in mjData.act: the scenario's MJCF is loaded inside a small wrapper document
-// (`<include>` of the file, so the MJCF stays the one source of truth) that appends one
-// actuator per joint, `dyntype="integrator"` with zero gain and bias: act_dot = ctrl and no
+// θ lives in mjData.act: a throw's prepared model (scenario_model.h PreparedModel) has one
+// motor actuator per joint, `dyntype="integrator"` with zero gain and bias: act_dot = ctrl and no
 // force. MuJoCo's RK4 integrates act with qpos and qvel, so every RK4 stage sees a consistent θ,
 // and the spring τ = −K(q − θ) is the core SpringForce anchored at those act addresses
 // (SpringAnchor::act_adr), bound around each mj_step by ScopedPassiveBinding.
@@ -25,11 +24,7 @@
 
 namespace xstiff {
 
-// The scenario's model (timestep, integrator, gravity as PrepareModel sets them) with the
-// motor actuators "xstiff_motor:<joint>" appended. Throws InputError like LoadModel.
-ModelPtr LoadElasticModel(const Scenario& s);
-
-// act addresses of the motor actuators of LoadElasticModel, one per joint (model order)
+// act addresses of the motor actuators of a throw's prepared model, one per joint (model order)
 std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoint>& joints);
 
 struct ReplayOutcome {

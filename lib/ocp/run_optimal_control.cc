@@ -58,9 +58,9 @@ BuiltStiffness ConstantStiffnessOnEveryJoint(const Scenario& s, const mjModel* m
 }  // namespace
 
 StartSolution SolveOptimalControlStart(const Scenario& s, int start) {
-  const ModelPtr m = PrepareModel(s);
-  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m.get());
-  const StartSolution solution = SolveThrowStart(MakeThrowProblem(s, m.get(), built.K_ref), start);
+  const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);
+  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m->get());
+  const StartSolution solution = SolveThrowStart(MakeThrowProblem(s, m->get(), built.K_ref), start);
   std::fprintf(stderr, "optimal_control %s/%s start %d: %s after %d iterations, ee speed %.4f m/s, Ipopt %.3f s\n",
                s.name.c_str(), s.variant.c_str(), start, solution.stats.status_name.c_str(),
                solution.stats.iterations, solution.stats.ee_speed, solution.stats.wall_time);
@@ -68,9 +68,9 @@ StartSolution SolveOptimalControlStart(const Scenario& s, int start) {
 }
 
 RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
-  const ModelPtr m = PrepareModel(s);
-  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m.get());
-  const ThrowProblem problem = MakeThrowProblem(s, m.get(), built.K_ref);
+  const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);  // the replay's too
+  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m->get());
+  const ThrowProblem problem = MakeThrowProblem(s, m->get(), built.K_ref);
   const ThrowResult result = SolveThrow(problem, starts);
 
   // console only: wall time must never reach the outputs (a start given as solved has none)
@@ -80,7 +80,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
                "Ipopt %.3f s in this process\n", s.name.c_str(), s.variant.c_str(), result.stats.status_name.c_str(),
                result.stats.iterations, result.best_start, result.starts.size(), result.stats.ee_speed, wall);
 
-  const ElasticJointModel model = MakeElasticJointModel(m.get(), problem.K, problem.site);
+  const ElasticJointModel model = MakeElasticJointModel(m->get(), problem.K, problem.site);
   ReplayOutcome replay = ReplayThrow(s, model, result.trajectory);
   std::vector<std::string> joints;
   for (const ScalarJoint& j : built.joints) joints.push_back(j.name);
@@ -88,7 +88,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   RunResult run;
   run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
   run.recording = std::move(replay.recording);
-  run.diverged = replay.diverged;
+  run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;
   run.reason = replay.reason;
   run.stop_time = replay.stop_time;
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
@@ -97,8 +97,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
                            "); Ipopt may stop at 'acceptable' on their noise");
   }
   if (!result.success()) {
-    run.diverged = true;
-    run.solver_failed = true;
+    run.ending = RunEnding::kSolverFailed;
     // the status name first (tests and readers match on it), then the point that was kept
     std::ostringstream reason;
     reason << std::setprecision(4) << "Ipopt: " << result.stats.status_name << " (best of " << result.starts.size()

@@ -118,8 +118,8 @@ std::string ComparisonTable(const ScenarioFile& file, const std::vector<VariantO
   for (const VariantOutcome& o : outcomes) {
     out << "  " << std::left << std::setw(static_cast<int>(width + 2)) << o.scenario.variant
         << (o.passed() ? "PASS" : "FAIL");
-    if (o.run.solver_failed) out << "  solver failed: " << o.run.reason;
-    else if (o.run.diverged) out << "  diverged at t = " << o.run.stop_time << " s: " << o.run.reason;
+    if (o.run.ending == RunEnding::kSolverFailed) out << "  solver failed: " << o.run.reason;
+    else if (o.run.ending == RunEnding::kDiverged) out << "  diverged at t = " << o.run.stop_time << " s: " << o.run.reason;
     out << "  (" << std::fixed << std::setprecision(2) << o.wall_seconds << " s)\n" << std::defaultfloat;
     for (const std::string& w : o.run.warnings) out << "      warning: " << w << "\n";
     for (const ExpectationResult& c : o.checks) {

@@ -1,5 +1,7 @@
 #include "output/metric_order.h"
 
+#include "scenario/scenario_model.h"
+
 #include <algorithm>
 #include <exception>
 #include <set>
@@ -29,7 +31,17 @@ std::vector<std::string> MetricDisplayOrder(const std::vector<const VariantOutco
     for (const auto& item : o->metrics) names.insert(item.first);
   }
   return MetricDisplayOrder(names, outcomes.empty() ? std::vector<std::string>{}
-                                                    : ModelJointOrder(outcomes.front()->scenario.model));
+                                                    : ModelJointOrder(outcomes.front()->scenario));
+}
+
+std::vector<std::string> ModelJointOrder(const Scenario& s) {
+  std::vector<std::string> names;
+  try {
+    for (const ScalarJoint& j : ScalarJoints(PreparedModelOf(s)->get())) names.push_back(j.name);
+  } catch (const std::exception&) {
+    return {};  // the model changed since the run (merge, report): list by name
+  }
+  return names;
 }
 
 std::vector<std::string> ModelJointOrder(const std::string& model_path) {

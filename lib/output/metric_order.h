@@ -21,5 +21,7 @@ std::vector<std::string> MetricDisplayOrder(const std::vector<const VariantOutco
 // The scalar joints of the model, in model order (empty if the model no longer loads, as in a
 // report on an old output folder: the order then falls back to names).
 std::vector<std::string> ModelJointOrder(const std::string& model_path);
+// the same on the scenario's prepared model (scenario_model.h PreparedModelOf)
+std::vector<std::string> ModelJointOrder(const Scenario& s);
 
 }  // namespace xstiff

@@ -2,7 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include "model/model_files.h"
+#include "model/mjcf_files.h"
+#include "scenario/scenario_model.h"
 
 namespace xstiff {
 
@@ -33,9 +34,20 @@ nlohmann::ordered_json Provenance(const Scenario& s) {
 std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
 
 std::string InputsHash(const Scenario& s, const std::string& tool_version) {
+  return InputsHash(PreparedModelOf(s)->files, tool_version);
+}
+
+std::string InputsHash(const std::vector<MjcfFile>& files, const std::string& tool_version) {
   std::string key = "xstiff " + tool_version + "\n";
-  for (const ModelFile& f : ReadModelFiles(s.model)) {
-    key += f.name + "\n" + (f.found ? std::to_string(f.bytes.size()) + "\n" + f.bytes : std::string("missing\n"));
+  const std::string folder = files.empty() ? "" : files.front().path.substr(0, files.front().path.size() -
+                                                                               FileNameOf(files.front().path).size());
+  for (size_t i = 0; i < files.size(); ++i) {
+    // the model file by its name, every other file by its path from the model's folder (as
+    // an include or a mesh names it), so the hash does not depend on where the tree lies
+    const std::string& path = files[i].path;
+    const bool inside = i > 0 && !folder.empty() && path.compare(0, folder.size(), folder) == 0;
+    const std::string name = i == 0 ? FileNameOf(path) : inside ? path.substr(folder.size()) : path;
+    key += name + "\n" + std::to_string(files[i].bytes.size()) + "\n" + files[i].bytes;
   }
   return HashHex(key);
 }

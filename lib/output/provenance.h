@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "model/mjcf_files.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {
@@ -17,9 +18,12 @@ std::string CpuArchitecture();
 std::string ResolvedHash(const Scenario& s);
 
 // provenance.inputs_hash: what a run depends on besides its resolved scenario, the tool's
-// version and the content of the model file and every file it includes (model/model_files.h),
-// each with its name; a missing file counts as missing. HashHex of
-//   "xstiff <version>\n" then per file "<name>\n<size>\n<bytes>" or "<name>\nmissing\n".
+// version and exactly the bytes MuJoCo compiled its model from (scenario_model.h
+// PreparedModel::files: the model file, its includes, meshes, textures, height fields and
+// skins), each with its name. HashHex of
+//   "xstiff <version>\n" then per file "<name>\n<size>\n<bytes>"
+// (the model file by its file name, the others by their path from the model's folder).
 std::string InputsHash(const Scenario& s, const std::string& tool_version = XSTIFF_VERSION);
+std::string InputsHash(const std::vector<MjcfFile>& files, const std::string& tool_version = XSTIFF_VERSION);
 
 }  // namespace xstiff

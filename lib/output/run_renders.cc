@@ -177,7 +177,7 @@ void WriteSequence(const std::string& folder, const std::string& video_path, dou
 
 void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
                        const std::vector<const RenderKeep*>& keeps) {
-  const ModelPtr m = PrepareModel(file.variants.front());
+  const std::shared_ptr<const PreparedModel> m = PreparedModelOf(file.variants.front());
   // the report's variants when it names them (its table's columns), else all; one colour each
   const std::vector<std::string>& chosen = file.report.variants;
   std::vector<NamedTrajectory> variants;
@@ -186,7 +186,7 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
     if (wanted && static_cast<int>(variants.size()) < kPaletteSize) variants.push_back({k->variant, &k->phase});
   }
   if (variants.empty()) return;
-  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m.get(), variants, file.variants.front().joints));
+  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m->get(), variants, file.variants.front().joints));
 }
 
 void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
@@ -198,10 +198,10 @@ void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, 
     if (s.variant == right.variant) rs = &s;
   }
   XSTIFF_CHECK(ls && rs);
-  const ModelPtr lm = PrepareModel(*ls), rm = PrepareModel(*rs);
-  FrameRenderer renderer(lm.get(), SettingsOf(spec));
-  RenderView lv(lm.get(), left.full, ViewOf(spec, *ls, left.force));
-  RenderView rv(rm.get(), right.full, ViewOf(spec, *rs, right.force));
+  const std::shared_ptr<const PreparedModel> lm = PreparedModelOf(*ls), rm = PreparedModelOf(*rs);
+  FrameRenderer renderer(lm->get(), SettingsOf(spec));
+  RenderView lv(lm->get(), left.full, ViewOf(spec, *ls, left.force));
+  RenderView rv(rm->get(), right.full, ViewOf(spec, *rs, right.force));
   WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
                 [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
 }
@@ -218,9 +218,9 @@ std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenari
     keep.source_file = s.source_file;
     keep.scenario = s.name;
     keep.variant = s.variant;
-    const ModelPtr m = PrepareModel(s);
+    const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);
     const Recording rec = ReadRecordingCsv(csv);
-    StateTrajectory traj = TrajectoryFromRecording(m.get(), rec);
+    StateTrajectory traj = TrajectoryFromRecording(m->get(), rec);
     keep.phase = Decimate(traj, kKeptSamples);
     if (SpecOf(s).layout == RenderLayout::kCompare) {  // compare frames (--render)
       keep.full = std::move(traj);
@@ -237,8 +237,8 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
                            const RenderRequest& request) {
   const Scenario& s = outcome.scenario;
   const RenderSpec spec = SpecOf(s);
-  const ModelPtr model = PrepareModel(s);
-  const mjModel* m = model.get();
+  const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);  // the run's own
+  const mjModel* m = model->get();
   StateTrajectory traj = TrajectoryFromRecording(m, outcome.run.recording);
   CheckWritableFolder(folder.dir());
 

@@ -15,14 +15,14 @@ namespace xstiff {
 namespace fs = std::filesystem;
 
 void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
-  const std::string csv = VariantFolder::TimeseriesName(o.run.diverged);
+  const std::string csv = VariantFolder::TimeseriesName(o.run.diverged());
   // an earlier run's metrics.json (the completion marker, written last) and its time series of
   // the other name go first: if a write below fails (full disk), no marker vouches for a mix of
   // old and new files. Failures to remove are left to the writes, which name the reason.
   std::error_code ignored;
   fs::remove(folder.Metrics(), ignored);
-  fs::remove(folder.Timeseries(!o.run.diverged), ignored);
-  WriteFileAtomic(folder.Timeseries(o.run.diverged), RecordingCsv(o.run.recording));
+  fs::remove(folder.Timeseries(!o.run.diverged()), ignored);
+  WriteFileAtomic(folder.Timeseries(o.run.diverged()), RecordingCsv(o.run.recording));
   WriteFileAtomic(folder.ScenarioYaml(), ResolvedScenarioYaml(o.scenario));
 
   Json j;
@@ -65,10 +65,12 @@ std::optional<VariantOutcome> ParseRecordedOutcome(const nlohmann::json& j, cons
   }
   VariantOutcome o;
   o.scenario = s;
-  SetRunEnding(j.value("status", ""), o.run);
+  const std::optional<RunEnding> ending = RunEndingNamed(j.value("status", ""));
+  if (!ending) return std::nullopt;  // not a status this version writes: run again
+  o.run.ending = *ending;
   // the time series this status is written under, and that metrics.json names
-  if (j.value("timeseries", "") != VariantFolder::TimeseriesName(o.run.diverged) ||
-      !fs::exists(folder.Timeseries(o.run.diverged))) {
+  if (j.value("timeseries", "") != VariantFolder::TimeseriesName(o.run.diverged()) ||
+      !fs::exists(folder.Timeseries(o.run.diverged()))) {
     return std::nullopt;
   }
   o.run.reason = j.value("reason", "");

@@ -11,16 +11,30 @@
 
 namespace xstiff {
 
+// How a run ended: the one value metrics.json ("status"), the comparison, the batch summary
+// and the report are written from (run/variant_outcome.h names it).
+enum class RunEnding {
+  kOk,            // "ok": ran to its end
+  kDiverged,      // "diverged": stopped early, no complete trustworthy motion (non-finite state,
+                  // a MuJoCo state reset, energy blow-up)
+  kSolverFailed,  // "solver_failed": the optimiser did not succeed; the replay of its point is kept
+  kAborted,       // "aborted": a violated limit stopped a virtual-coupling run (libfranka's reflex);
+                  // the motion up to then is complete and has metrics
+};
+
 struct RunResult {
   Recording recording;
-  bool diverged = false;      // stopped early: no complete, trustworthy motion
-  bool solver_failed = false; // ... because the optimiser failed (diverged is set too); status "solver_failed"
+  RunEnding ending = RunEnding::kOk;
   double stop_time = 0;      // s, simulated time reached
   std::string reason;        // why the run stopped early
   std::vector<std::string> warnings;
   // metrics only a kind of run can compute (solver status, throw speed, tracking error),
   // merged into the run's metrics and checked by the same expectations
   std::map<std::string, double> extra_metrics;
+
+  // no complete, trustworthy motion: diverged, or the optimiser failed (its CSV is
+  // timeseries.diverged.csv and it has no motion metrics)
+  bool diverged() const { return ending == RunEnding::kDiverged || ending == RunEnding::kSolverFailed; }
 };
 
 }  // namespace xstiff

@@ -9,16 +9,17 @@
 namespace xstiff {
 namespace {
 
-// a virtual-coupling run stopped by a violated limit (virtual_metrics.h, `aborted` = 1)
-bool Aborted(const RunResult& run) {
-  const auto it = run.extra_metrics.find("aborted");
-  return it != run.extra_metrics.end() && it->second == 1;
-}
+constexpr std::pair<RunEnding, const char*> kRunEndingNames[] = {
+    {RunEnding::kOk, "ok"},
+    {RunEnding::kDiverged, "diverged"},
+    {RunEnding::kSolverFailed, "solver_failed"},
+    {RunEnding::kAborted, "aborted"},
+};
 
 }  // namespace
 
 bool VariantOutcome::passed() const {
-  if (run.diverged || Aborted(run)) return false;
+  if (run.ending != RunEnding::kOk) return false;
   for (const ExpectationResult& c : checks) {
     if (!c.pass) return false;
   }
@@ -27,7 +28,11 @@ bool VariantOutcome::passed() const {
 
 VariantOutcome RunVariant(const Scenario& s, const RunInputs& inputs) {
   const auto start = std::chrono::steady_clock::now();
-  VariantOutcome o = OutcomeOfRun(s, RunScenario(s, inputs));
+  // the run's model, prepared once (the loader's, else now): the run, the metrics and the
+  // figures drawn from the outcome all use it (scenario_model.h)
+  Scenario run = s;
+  run.prepared = PreparedModelOf(s);
+  VariantOutcome o = OutcomeOfRun(run, RunScenario(run, inputs));
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
 }
@@ -36,7 +41,7 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   VariantOutcome o;
   o.scenario = s;
   o.run = std::move(run);
-  o.model_settings = ModelSettingsLeftOn(s, PrepareModel(s).get());
+  o.model_settings = ModelSettingsLeftOn(s, PreparedModelOf(s)->get());
   MetricInputs in;
   in.joints = s.joints;  // the joints that take part, else every recorded joint
   if (in.joints.empty()) {
@@ -46,7 +51,7 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   }
   in.omega_nominal = s.metrics.omega_nominal;
   in.skip = s.metrics.skip;
-  if (!o.run.diverged) o.metrics = ComputeMetrics(o.run.recording, in);
+  if (!o.run.diverged()) o.metrics = ComputeMetrics(o.run.recording, in);
   for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
   o.checks = EvaluateExpectations(s.expect, o.metrics);
   return o;
@@ -58,7 +63,7 @@ std::string ModelSettingsNotice(const std::vector<ScenarioFile>& files) {
   for (const ScenarioFile& file : files) {
     for (const Scenario& s : file.variants) {
       std::string lines;
-      for (const std::string& line : ModelSettingsLeftOn(s, PrepareModel(s).get())) lines += "  " + line + "\n";
+      for (const std::string& line : ModelSettingsLeftOn(s, PreparedModelOf(s)->get())) lines += "  " + line + "\n";
       if (lines.empty() || std::find(seen.begin(), seen.end(), s.model + lines) != seen.end()) continue;
       seen.push_back(s.model + lines);
       notice += "model settings left on (" + s.name + "/" + s.variant + ", " + s.model + "):\n" + lines;
@@ -82,9 +87,12 @@ const char* RunStatusName(RunStatus status) {
 }
 
 RunStatus StatusOf(const VariantOutcome& o) {
-  if (o.run.solver_failed) return RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up
-  if (o.run.diverged) return RunStatus::kDiverged;
-  if (Aborted(o.run)) return RunStatus::kAborted;
+  switch (o.run.ending) {
+    case RunEnding::kSolverFailed: return RunStatus::kSolverFailed;  // not a divergence: the optimiser gave up
+    case RunEnding::kDiverged: return RunStatus::kDiverged;
+    case RunEnding::kAborted: return RunStatus::kAborted;
+    case RunEnding::kOk: break;
+  }
   return o.passed() ? RunStatus::kPassed : RunStatus::kFailed;
 }
 
@@ -104,16 +112,22 @@ std::string StatusDetail(const VariantOutcome& o) {
   }
 }
 
-const char* RunStatusText(const RunResult& run) {
-  return run.solver_failed ? "solver_failed" : run.diverged ? "diverged" : Aborted(run) ? "aborted" : "ok";
+const char* RunEndingName(RunEnding ending) {
+  for (const auto& [value, name] : kRunEndingNames) {
+    if (value == ending) return name;
+  }
+  return "?";
 }
 
-bool HasReason(const RunResult& run) { return run.diverged || Aborted(run); }
-
-void SetRunEnding(const std::string& status_text, RunResult& run) {
-  run.solver_failed = status_text == "solver_failed";
-  run.diverged = run.solver_failed || status_text == "diverged";
-  if (status_text == "aborted") run.extra_metrics["aborted"] = 1;
+std::optional<RunEnding> RunEndingNamed(const std::string& name) {
+  for (const auto& [value, text] : kRunEndingNames) {
+    if (name == text) return value;
+  }
+  return std::nullopt;
 }
+
+const char* RunStatusText(const RunResult& run) { return RunEndingName(run.ending); }
+
+bool HasReason(const RunResult& run) { return run.ending != RunEnding::kOk; }
 
 }  // namespace xstiff

@@ -3,6 +3,7 @@
 // an outcome to its status lives here too, for metrics.json, the comparison and the batch summary.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,15 +52,17 @@ RunStatus StatusOf(const VariantOutcome& o);
 // or the failed expectations; "" for a passed run.
 std::string StatusDetail(const VariantOutcome& o);
 
-// metrics.json's "status": how the run itself ended, "ok", "diverged", "solver_failed"
-// (Ipopt did not succeed) or "aborted" (a limit stopped a virtual-coupling run); expectations
-// are reported apart from it.
-const char* RunStatusText(const RunResult& run);
+// metrics.json's "status": how the run itself ended (record/run_result.h RunEnding), "ok",
+// "diverged", "solver_failed" (Ipopt did not succeed) or "aborted" (a limit stopped a
+// virtual-coupling run); expectations are reported apart from it.
+const char* RunEndingName(RunEnding ending);
+const char* RunStatusText(const RunResult& run);  // RunEndingName(run.ending)
 
-// true when the run's reason is part of its outcome (diverged, solver_failed, aborted)
+// The inverse of RunEndingName, for an outcome read back from metrics.json; nothing for any
+// other text (the file is then not one this version wrote).
+std::optional<RunEnding> RunEndingNamed(const std::string& name);
+
+// true when the run's reason is part of its outcome (every ending but ok)
 bool HasReason(const RunResult& run);
-
-// The inverse of RunStatusText, for an outcome read back from metrics.json.
-void SetRunEnding(const std::string& status_text, RunResult& run);
 
 }  // namespace xstiff

@@ -5,6 +5,7 @@
 // touches YAML. Closed sets of choices are enums with one name table each (common/enum_names.h).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -72,6 +73,8 @@ struct Expectation {
   std::string location;        // file:line of the expectation, for reports
 };
 
+struct PreparedModel;  // scenario_model.h
+
 struct Scenario {
   std::string name;            // file stem unless `name:` is given
   std::string variant = "default";
@@ -105,6 +108,11 @@ struct Scenario {
   std::vector<Expectation> expect;
   RunKindSpec kind;  // which run this is (lib/run/run_kinds.h runs it); one section at most
   std::optional<RenderSpec> render;  // render: frames for --render (lib/render); none = defaults
+
+  // The model as the loader prepared it, shared by the variants of a file that prepare it alike
+  // (scenario_model.h PreparedModelOf: used only while the scenario still matches it); not
+  // part of the resolved scenario.
+  std::shared_ptr<const PreparedModel> prepared;
 
   // the kind's section, or nullptr for another kind
   const OptimalControlSpec* optimal_control() const { return std::get_if<OptimalControlSpec>(&kind); }

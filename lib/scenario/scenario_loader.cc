@@ -7,11 +7,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "common/errors.h"
+#include "scenario/scenario_model.h"
+#include "common/input_file.h"
 #include "scenario/report_section.h"
 #include "scenario/scenario.h"
 #include "scenario/sweep_section.h"
@@ -108,20 +111,32 @@ void RejectOversized(const std::string& path, std::uintmax_t size) {
   }
 }
 
+// Each run's model, prepared once here and shared by the variants that prepare it alike (a
+// sweep over λ runs on one model), so no run compiles it again (scenario_model.h). At most
+// kMaxPreparedModels distinct ones are kept per file: past that (a sweep over the timestep
+// with thousands of points) a run prepares its own, once, when it runs.
+void AttachPreparedModels(ScenarioFile& file) {
+  constexpr size_t kMaxPreparedModels = 64;  // the shipped files need at most 8
+  std::map<std::string, std::shared_ptr<const PreparedModel>> prepared;
+  for (Scenario& s : file.variants) {
+    const std::string key = PreparationKey(s);
+    auto it = prepared.find(key);
+    if (it == prepared.end()) {
+      if (prepared.size() >= kMaxPreparedModels) continue;
+      it = prepared.emplace(key, PrepareRunModel(s)).first;
+    }
+    s.prepared = it->second;
+  }
+}
+
+// The scenario file, through the one safe reader (common/input_file.h: no FIFO, device or
+// folder is opened, the limit holds while reading); a size known beforehand is refused in the
+// words of RejectOversized, before any byte is read.
 std::string ReadFile(const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path + ": scenario file not found");
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a scenario YAML file");
-  // never open a FIFO, device or socket: opening one blocks or reads forever
-  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a regular file (a FIFO, device or socket?), expected a scenario YAML file");
-  // checked before reading, so a huge file is never read into memory
-  const std::uintmax_t size = fs::file_size(path, ec);
+  const std::uintmax_t size = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
   if (!ec) RejectOversized(path, size);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the scenario file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  return ReadInputFile({path, "scenario file", kMaxBytes, InputContent::kBinary});  // NULs: CheckScenarioBytes
 }
 
 // A resolved scenario (it has `source_file:`) is one run written out whole by
@@ -261,6 +276,7 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
     }
   }
   if (root["report"]) file.report = ParseReportSection(r, root["report"], file, metric_names);
+  AttachPreparedModels(file);
   return file;
 }
 

@@ -13,6 +13,22 @@ std::string Line(const std::string& what, const std::string& name, double value,
   return out.str();
 }
 
+// MJCF attribute text
+std::string XmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void SilenceActuator(mjModel* m, int i) {
@@ -20,8 +36,10 @@ void SilenceActuator(mjModel* m, int i) {
   mju_zero(m->actuator_biasprm + i * mjNBIAS, mjNBIAS);
 }
 
-ModelPtr PrepareModel(const Scenario& s) {
-  ModelPtr m = LoadModel(s.model);
+namespace {
+
+// The scenario's options and clean start (header) applied to a compiled model.
+void ApplyScenarioSettings(const Scenario& s, mjModel* m) {
   m->opt.timestep = s.timestep;
   switch (s.integrator) {
     case Integrator::kEuler: m->opt.integrator = mjINT_EULER; break;
@@ -32,15 +50,58 @@ ModelPtr PrepareModel(const Scenario& s) {
 
   // start clean (header): the model's own forces off unless the scenario keeps them
   if (s.model_actuators == ModelActuators::kOff) {
-    for (int i = 0; i < m->nu; ++i) SilenceActuator(m.get(), i);
+    for (int i = 0; i < m->nu; ++i) SilenceActuator(m, i);
   }
   mju_zero(m->jnt_stiffness, m->njnt);
   if (!s.damping_model) {
     mju_zero(m->dof_damping, m->nv);
     mju_zero(m->dof_frictionloss, m->nv);
   }
-  ApplyDamping(m.get(), s.damping);
+  ApplyDamping(m, s.damping);
+}
+
+}  // namespace
+
+ModelPtr PrepareModel(const Scenario& s) {
+  ModelPtr m = LoadModel(s.model);
+  ApplyScenarioSettings(s, m.get());
   return m;
+}
+
+std::string MotorActuatorName(const std::string& joint) { return "xstiff_motor:" + joint; }
+
+std::shared_ptr<const PreparedModel> PrepareRunModel(const Scenario& s) {
+  CompiledModel c = CompileModelFile(s.model);
+  auto prepared = std::make_shared<PreparedModel>();
+  prepared->key = PreparationKey(s);
+  if (s.optimal_control()) {
+    // the motors of Eq. (12), one per joint, added to the same bytes (MuJoCo 2.2.2 has no model editing)
+    std::string motors = "<actuator>";
+    for (const ScalarJoint& j : ScalarJoints(c.model.get())) {
+      motors += "<general name=\"" + XmlEscaped(MotorActuatorName(j.name)) + "\" joint=\"" + XmlEscaped(j.name) +
+                "\" dyntype=\"integrator\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
+    }
+    motors += "</actuator>";
+    c.model = CompileModelFiles(s.model, c.files, motors);
+  }
+  ApplyScenarioSettings(s, c.model.get());  // the motors have no gain or bias: silencing them changes nothing
+  prepared->model = std::shared_ptr<const mjModel>(c.model.release(), ModelDeleter());
+  prepared->files = std::move(c.files);
+  return prepared;
+}
+
+std::shared_ptr<const PreparedModel> PreparedModelOf(const Scenario& s) {
+  if (s.prepared && s.prepared->key == PreparationKey(s)) return s.prepared;
+  return PrepareRunModel(s);
+}
+
+std::string PreparationKey(const Scenario& s) {
+  std::ostringstream key;
+  key << std::hexfloat << s.model << '\n' << s.timestep << ' ' << static_cast<int>(s.integrator) << ' ' << s.gravity << ' '
+      << s.damping_model << ' ' << static_cast<int>(s.model_actuators) << ' ' << (s.optimal_control() != nullptr) << " [";
+  for (double d : s.damping) key << ' ' << d;
+  key << " ]";
+  return key.str();
 }
 
 void ApplyDamping(mjModel* m, const std::vector<double>& damping) {

@@ -9,6 +9,7 @@
 // Armature stays: it is part of the inertia M(q) the law is written against.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,36 @@
 
 namespace xstiff {
 
+// The model as the scenario configures it, compiled from `files` (CompileModelFile's) when
+// given, else from its files read now; a copy the caller may change (the loader applies the
+// damping after checking it).
 ModelPtr PrepareModel(const Scenario& s);
+
+// The model of one run, prepared once and read-only from then on (every consumer of the run
+// takes it: the run, a throw's replay, the metrics, the figures), with the bytes it was
+// compiled from (`--resume` hashes exactly these). A throw's model has a motor actuator per
+// joint besides (MotorActuatorName: an integrator, its activation θ with θ̇ = u, Eq. 12;
+// zero gain, so it exerts no force: the springs carry the motor's position to the links).
+struct PreparedModel {
+  std::shared_ptr<const mjModel> model;
+  std::vector<MjcfFile> files;  // the model file first, then every file it brings in
+  std::string key;              // PreparationKey of the scenario it was prepared for
+  const mjModel* get() const { return model.get(); }
+};
+
+// Reads the model's files once and prepares the run's model from them.
+std::shared_ptr<const PreparedModel> PrepareRunModel(const Scenario& s);
+
+// s.prepared (the loader's) when it was prepared for the scenario as it is now, else
+// PrepareRunModel(s): a scenario changed after loading never runs on a stale model.
+std::shared_ptr<const PreparedModel> PreparedModelOf(const Scenario& s);
+
+// What of a scenario its prepared model depends on: the model path, options, damping,
+// actuators, and whether it is a throw (motors); equal keys give equal models from equal files.
+std::string PreparationKey(const Scenario& s);
+
+// "xstiff_motor:<joint>": the motor actuator of a throw's joint (PreparedModel).
+std::string MotorActuatorName(const std::string& joint);
 // Sets dof_damping of every scalar joint: one value for all, or one per joint (else InputError).
 void ApplyDamping(mjModel* m, const std::vector<double>& damping);
 

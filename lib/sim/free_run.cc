@@ -47,13 +47,13 @@ RunResult RunFreeSimulation(const Scenario& s) {
       reason = EnergyGrowthReason(e.total(), e0.total(), scale, s.divergence.energy_growth);
     }
     if (!reason.empty()) {
-      result.diverged = true;
+      result.ending = RunEnding::kDiverged;
       result.reason = reason;
       result.stop_time = step * s.timestep;  // not sim.time(): a bad qacc made MuJoCo reset it
       break;
     }
   }
-  if (!result.diverged) result.stop_time = sim.time();
+  if (!result.diverged()) result.stop_time = sim.time();
   for (int w = 0; w < mjNWARNING; ++w) {
     const int count = sim.data()->warning[w].number;
     if (count > 0) {

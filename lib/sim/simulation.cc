@@ -13,7 +13,10 @@
 
 namespace xstiff {
 
-Simulation::Simulation(const Scenario& s) : m_(PrepareModel(s)) {
+Simulation::Simulation(const Scenario& s) : Simulation(s, PreparedModelOf(s)) {}
+
+Simulation::Simulation(const Scenario& s, std::shared_ptr<const PreparedModel> model)
+    : prepared_(std::move(model)), m_(prepared_->model) {
   d_ = MakeData(m_.get());
   joints_ = ScalarJoints(m_.get());
   XSTIFF_CHECK(static_cast<int>(s.initial.q.size()) == m_->nq && static_cast<int>(s.initial.qd.size()) == m_->nv);

@@ -9,6 +9,7 @@
 
 #include "model/model.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_model.h"
 #include "stiffness/passive_dispatch.h"
 #include "stiffness/spring_force.h"
 #include "sim/recording_row.h"
@@ -17,7 +18,9 @@ namespace xstiff {
 
 class Simulation {
  public:
-  explicit Simulation(const Scenario& s);  // throws InputError like the loader
+  // on the scenario's prepared model (scenario_model.h PreparedModelOf); throws InputError like the loader
+  explicit Simulation(const Scenario& s);
+  Simulation(const Scenario& s, std::shared_ptr<const PreparedModel> model);
 
   void Step();           // one mj_step with this simulation's forces bound
   void Forward();        // mj_forward with the forces bound
@@ -39,7 +42,8 @@ class Simulation {
   std::string DivergenceReason() const;
 
  private:
-  ModelPtr m_;
+  std::shared_ptr<const PreparedModel> prepared_;
+  std::shared_ptr<const mjModel> m_;  // prepared_->model
   DataPtr d_;
   std::vector<ScalarJoint> joints_;
   SpringForce* spring_ = nullptr;  // owned by forces_

@@ -170,7 +170,7 @@ void ViewerSession::EndTrial() {
   loop_.reset();
   // the run of this duration ends where the trial did: at pass k, or, for a divergence (found
   // after the pass's mj_step2, which a run's last pass skips), one pass later
-  trial.duration = (k + (run.diverged ? 1 : 0)) * trial.timestep;
+  trial.duration = (k + (run.diverged() ? 1 : 0)) * trial.timestep;
   if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
   auto& interactions = std::get<VirtualCouplingSpec>(trial.kind).interactions;
   interactions.insert(interactions.end(), added.begin(), added.end());

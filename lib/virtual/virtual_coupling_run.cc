@@ -56,6 +56,8 @@ Eigen::Vector3d MobilityDirection(const mjModel* m, const mjData* d, int site, c
 struct VirtualCouplingLoop::State {
   explicit State(const Scenario& scenario) : s(scenario) {}
   Scenario s;
+  // a copy of the run's prepared model (scenario_model.h), not a compile: the robot interface
+  // adds its joint damping D to it (robot/joint_velocity_interface.h)
   ModelPtr model;
   DataPtr data;
   mjModel* m = nullptr;
@@ -86,7 +88,7 @@ VirtualCouplingLoop::VirtualCouplingLoop(const Scenario& scenario, bool open_end
   XSTIFF_CHECK(s.virtual_coupling() != nullptr);
   const VirtualCouplingSpec& vc = *s.virtual_coupling();
   x.open_ended = open_ended;
-  x.model = PrepareModel(s);
+  x.model = ModelPtr(mj_copyModel(nullptr, PreparedModelOf(s)->get()));
   x.m = x.model.get();
   x.data = MakeData(x.m);
   x.d = x.data.get();
@@ -168,7 +170,7 @@ bool VirtualCouplingLoop::Pass(bool last) {
   if (x.ended) return false;
   const Scenario& s = x.s;
   const VirtualCouplingSpec& vc = *s.virtual_coupling();
-  mjModel* m = x.m;
+  const mjModel* m = x.m;
   mjData* d = x.d;
   const int nv = x.nv, n = x.n;
   const long k = x.k;
@@ -219,6 +221,7 @@ bool VirtualCouplingLoop::Pass(bool last) {
       result.warnings.push_back("limit violation: " + v->Describe());
       if (vc.robot.abort_on_limit) {
         facts.aborted = true;
+        result.ending = RunEnding::kAborted;
         result.reason = "motion aborted (like libfranka's reflex): " + v->Describe();
       }
     }
@@ -249,7 +252,7 @@ bool VirtualCouplingLoop::Pass(bool last) {
 
   result.reason = DivergenceReason(m, d);
   if (!result.reason.empty()) {
-    result.diverged = true;
+    result.ending = RunEnding::kDiverged;
     x.ended = true;
     return false;
   }
@@ -292,7 +295,7 @@ RunResult VirtualCouplingLoop::Finish(const std::vector<InteractionSpec>& added)
     }
   }
   facts.torque_saturations = x.robot->torque_saturations();
-  if (!result.diverged) result.extra_metrics = VirtualCouplingMetrics(result.recording, facts);
+  if (!result.diverged()) result.extra_metrics = VirtualCouplingMetrics(result.recording, facts);
   return std::move(result);
 }
 
