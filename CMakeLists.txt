@@ -89,7 +89,7 @@ xstiff_layer(interaction xstiff_scenario)
 xstiff_layer(virtual xstiff_sim xstiff_robot xstiff_interaction)
 xstiff_layer(ocp xstiff_sim PkgConfig::IPOPT)
 # layer 6
-xstiff_layer(run xstiff_sim xstiff_virtual xstiff_ocp)
+xstiff_layer(run xstiff_sim xstiff_virtual xstiff_ocp nlohmann_json::nlohmann_json)
 # layer 7
 xstiff_layer(output xstiff_run xstiff_render nlohmann_json::nlohmann_json)
 # layer 8

@@ -3,18 +3,19 @@
 // internal, started by `batch` (lib/batch/child_run.h): one run with the outputs and figures a
 // batch worker thread writes for it, into VARIANT_DIR. The status is in metrics.json; the exit
 // code is non-zero only when the run could not be done.
-// With --start S...: only those starts of the run's solver, in order, each into
-// VARIANT_DIR/starts/start_S.json (output/start_files.h); the batch finishes the run once all
-// its starts are there.
+// With --start K...: only those parts of the run (run/run_kinds.h RunParts: a throw's solver
+// starts), in order, each into its file (output/part_files.h, VARIANT_DIR/starts/start_K.json);
+// the batch finishes the run once all its parts are there.
 #include "common/cancellation.h"
 #include "signal_handlers.h"
 #include "commands.h"
 #include "path_checks.h"
 #include "common/errors.h"
-#include "output/run_renders.h"
-#include "output/start_files.h"
+#include <iostream>
+
+#include "output/part_files.h"
+#include "output/run_outputs.h"
 #include "run/run_kinds.h"
-#include "output/variant_outputs.h"
 
 namespace xstiff::cli {
 
@@ -33,23 +34,35 @@ Command AddWorker(CLI::App& app) {
   cmd->add_flag("--no-figures", o->no_figures, "write no still figures");
   cmd->add_flag("--render", o->render, "video frames");
   cmd->add_flag("--video", o->video, "frames and video.mp4");
-  cmd->add_flag("--reuse-starts", o->reuse_starts, "take the solved starts already in OUT/starts/ (a resumed batch)");
-  cmd->add_option("--start", o->starts, "solve only these starts of the run's multistart")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--reuse-starts", o->reuse_starts, "take the solved parts already in OUT (starts/: a resumed batch)");
+  cmd->add_option("--start", o->starts, "solve only these parts of the run (a throw's multistart starts)")->check(CLI::NonNegativeNumber);
   return [o] {
     InstallInterruptHandlers();  // as a worker thread: the run in flight finishes
     const ScenarioFile file = LoadScenarioFiles({o->file}, "").front();
     for (const Scenario& s : file.variants) {
       if (s.variant != o->variant) continue;
       const VariantFolder folder(o->out);
+      const RunKind& kind = KindOf(s);
       if (!o->starts.empty()) {
-        if (!KindOf(s).solve_start) throw InputError(o->file + ": variant '" + o->variant + "' is not made of solver starts");
-        for (int start : o->starts) WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
+        if (kind.PartCount(s) == 0) throw InputError(o->file + ": variant '" + o->variant + "' is not made of parts");
+        for (int part : o->starts) {
+          if (part >= kind.PartCount(s)) {
+            throw InputError(o->file + ": variant '" + o->variant + "' has " + std::to_string(kind.PartCount(s)) + " " +
+                             kind.parts.name + "s; no " + kind.parts.name + " " + std::to_string(part));
+          }
+          const SolvedPart solved = kind.parts.solve(s, part);
+          if (!solved.note.empty()) std::cerr << solved.note << "\n";
+          WritePartFile(folder, s, part, solved.result);
+        }
         return 0;
       }
-      if (!o->reuse_starts) RemoveStartFiles(folder);  // every start solved again, and kept
-      VariantOutcome outcome = RunVariant(s, RunInputs{StartFileStore(folder, s, o->reuse_starts)});
-      WriteVariantOutputs(folder, outcome);
-      if (!o->no_figures) WriteRunRenders(folder, outcome, RenderRequest{o->render || o->video, o->video});
+      RunOutputs where;
+      where.folder = folder;
+      where.figures = !o->no_figures;
+      where.render = RenderRequest{o->render || o->video, o->video};
+      where.reuse_parts = o->reuse_starts;
+      const WrittenRun written = RunWriteDraw(s, where);
+      for (const std::string& note : written.outcome.run.notes) std::cerr << note << "\n";
       ReleaseThreadRenderers();
       return 0;
     }

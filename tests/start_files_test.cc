@@ -1,13 +1,13 @@
-// The solved starts of an optimal-control run kept as files (output/start_files.h): exact round
-// trip, and never used for another scenario or from a broken file.
-#include "output/start_files.h"
+// The solved parts of a run kept as files (output/part_files.h), here a throw's solver starts:
+// exact round trip, no wall time, and never used for another scenario, from a broken file, or
+// when the values are not the problem's (a tampered start).
+#include "output/part_files.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include <filesystem>
 #include <cstring>
-#include <limits>
+#include <filesystem>
 
 #include "scenario/scenario.h"
 #include "test_support.h"
@@ -26,47 +26,27 @@ Scenario ThrowScenario(const fs::path& dir, double lambda) {
   return LoadScenarioFile(file.string()).variants.front();
 }
 
-StartSolution AwkwardSolution() {
-  StartSolution s;
-  s.stats.status = 1;
-  s.stats.status_name = "Solved_To_Acceptable_Level";
-  s.stats.success = true;
-  s.stats.iterations = 17;
-  s.stats.objective = -0.1 - 1e-17;
-  s.stats.ee_speed = 1.0 / 3.0;
-  s.stats.constraint_violation = std::numeric_limits<double>::denorm_min();
-  s.stats.seed = std::numeric_limits<std::uint64_t>::max();
-  s.stats.wall_time = 2.5;  // not kept: files are the same whoever solved them
-  s.z = Eigen::VectorXd::LinSpaced(7, -1, 1) * M_PI;
-  s.z[3] = -0.0;
-  return s;
-}
+// start 1 of the scenario, solved (N = 5: a fraction of a second)
+PartResult Solved(const Scenario& s) { return KindOf(s).parts.solve(s, 1).result; }
 
 TEST(StartFiles, RoundTripIsExactAndHoldsNoWallTime) {
   const fs::path dir = test::TempDir("start_files_round_trip");
   const Scenario s = ThrowScenario(dir, 10);
   const VariantFolder folder((dir / "out").string());
-  const StartSolution written = AwkwardSolution();
-  WriteStartFile(folder, s, 1, written);
-  const std::optional<StartSolution> read = ReadStartFile(folder, s, 1);
+  const PartResult written = Solved(s);
+  EXPECT_FALSE(written.contains("wall_time"));  // files are the same whoever solved them
+  WritePartFile(folder, s, 1, written);
+  EXPECT_EQ(PartFile(folder, s, 1), (dir / "out" / "starts" / "start_1.json").string());
+  const std::optional<PartResult> read = ReadPartFile(folder, s, 1);
   ASSERT_TRUE(read);
-  EXPECT_EQ(read->stats.status_name, written.stats.status_name);
-  EXPECT_EQ(read->stats.iterations, 17);
-  EXPECT_EQ(read->stats.objective, written.stats.objective);
-  EXPECT_EQ(read->stats.ee_speed, written.stats.ee_speed);
-  EXPECT_EQ(read->stats.constraint_violation, written.stats.constraint_violation);
-  EXPECT_EQ(read->stats.seed, written.stats.seed);
-  EXPECT_EQ(read->stats.wall_time, 0);
-  ASSERT_EQ(read->z.size(), written.z.size());
-  for (int i = 0; i < written.z.size(); ++i) {
-    EXPECT_EQ(std::memcmp(&read->z[i], &written.z[i], sizeof(double)), 0) << i;  // -0.0 too
-  }
-  const std::string first = test::ReadText(StartFile(folder, 1));
-  StartSolution slower = written;
-  slower.stats.wall_time = 99;
-  WriteStartFile(folder, s, 1, slower);
-  EXPECT_EQ(test::ReadText(StartFile(folder, 1)), first);
-  EXPECT_FALSE(ReadStartFile(folder, s, 0));  // another start: no file
+  EXPECT_EQ(read->dump(), written.dump());
+  const std::vector<double> a = written.at("z").get<std::vector<double>>(), b = read->at("z").get<std::vector<double>>();
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(std::memcmp(&a[i], &b[i], sizeof(double)), 0) << i;  // bit for bit
+  const std::string first = test::ReadText(PartFile(folder, s, 1));
+  WritePartFile(folder, s, 1, Solved(s));  // solved again: the same bytes
+  EXPECT_EQ(test::ReadText(PartFile(folder, s, 1)), first);
+  EXPECT_FALSE(ReadPartFile(folder, s, 0));  // another start: no file
 }
 
 TEST(StartFiles, AStartOfAnotherScenarioOrABrokenFileIsNotUsed) {
@@ -74,25 +54,52 @@ TEST(StartFiles, AStartOfAnotherScenarioOrABrokenFileIsNotUsed) {
   const Scenario s = ThrowScenario(dir, 10);
   const Scenario other = ThrowScenario(dir, 20);  // another K: another problem
   const VariantFolder folder((dir / "out").string());
-  WriteStartFile(folder, s, 0, AwkwardSolution());
-  EXPECT_TRUE(ReadStartFile(folder, s, 0));
-  EXPECT_FALSE(ReadStartFile(folder, other, 0));
-  fs::copy_file(StartFile(folder, 0), StartFile(folder, 1));  // start 0's file under start 1's name
-  EXPECT_FALSE(ReadStartFile(folder, s, 1));
+  const PartResult solved = Solved(s);
+  WritePartFile(folder, s, 0, solved);
+  EXPECT_TRUE(ReadPartFile(folder, s, 0));
+  EXPECT_FALSE(ReadPartFile(folder, other, 0));
+  fs::copy_file(PartFile(folder, s, 0), PartFile(folder, s, 1));  // start 0's file under start 1's name
+  EXPECT_FALSE(ReadPartFile(folder, s, 1));
 
-  std::string text = test::ReadText(StartFile(folder, 0));
-  test::WriteText(StartFile(folder, 0), text.substr(0, text.size() / 2));  // cut short
-  EXPECT_FALSE(ReadStartFile(folder, s, 0));
-  fs::remove(StartFile(folder, 0));
-  ASSERT_EQ(::mkfifo(StartFile(folder, 0).c_str(), 0600), 0);  // would block a plain open
-  EXPECT_FALSE(ReadStartFile(folder, s, 0));
+  std::string text = test::ReadText(PartFile(folder, s, 0));
+  test::WriteText(PartFile(folder, s, 0), text.substr(0, text.size() / 2));  // cut short
+  EXPECT_FALSE(ReadPartFile(folder, s, 0));
+  fs::remove(PartFile(folder, s, 0));
+  ASSERT_EQ(::mkfifo(PartFile(folder, s, 0).c_str(), 0600), 0);  // would block a plain open
+  EXPECT_FALSE(ReadPartFile(folder, s, 0));
 
   // the store loads only when asked to reuse
-  WriteStartFile(folder, s, 1, AwkwardSolution());
-  EXPECT_FALSE(StartFileStore(folder, s, false).load);
-  EXPECT_TRUE(StartFileStore(folder, s, true).load(1));
-  RemoveStartFiles(folder);
-  EXPECT_FALSE(fs::exists(folder.Starts()));
+  WritePartFile(folder, s, 1, solved);
+  EXPECT_FALSE(PartFileStore(folder, s, false).load);
+  EXPECT_TRUE(PartFileStore(folder, s, true).load(1));
+  RemovePartFiles(folder, s);
+  EXPECT_FALSE(fs::exists(PartFolder(folder, s)));
+}
+
+// Valid hashes, absurd values: the kind's plausibility check (run_kinds.h RunParts::plausible)
+// refuses them, so a tampered file is solved again instead of picked as the best start.
+TEST(StartFiles, AStartWithValidHashesButValuesNotTheProblemsIsNotUsed) {
+  const fs::path dir = test::TempDir("start_files_tampered");
+  const Scenario s = ThrowScenario(dir, 10);
+  const VariantFolder folder((dir / "out").string());
+  const PartResult solved = Solved(s);
+  auto refused = [&](const std::function<void(PartResult&)>& edit) {
+    PartResult j = solved;
+    edit(j);
+    WritePartFile(folder, s, 1, j);
+    return !ReadPartFile(folder, s, 1);
+  };
+  EXPECT_FALSE(refused([](PartResult&) {}));
+  EXPECT_TRUE(refused([](PartResult& j) { j["objective"] = -1e300; }));
+  EXPECT_TRUE(refused([](PartResult& j) { j["ee_speed"] = 1e6; }));
+  EXPECT_TRUE(refused([](PartResult& j) {
+    std::vector<double> z = j["z"].get<std::vector<double>>();
+    for (double& v : z) v *= 1e6;
+    j["z"] = z;
+  }));
+  EXPECT_TRUE(refused([](PartResult& j) { j["z"].erase(0); }));         // another size
+  EXPECT_TRUE(refused([](PartResult& j) { j["z"][0] = nullptr; }));     // a NaN, as JSON writes it
+  EXPECT_TRUE(refused([](PartResult& j) { j.erase("constraint_violation"); }));
 }
 
 }  // namespace

@@ -17,7 +17,9 @@
 #include "batch/shard_marker.h"
 #include "batch/temp_dir.h"
 #include "common/errors.h"
-#include "output/start_files.h"
+#include "batch/batch_plan.h"
+#include "output/part_files.h"
+#include "output/run_outputs.h"
 #include "output/comparison.h"
 #include "output/merge.h"
 #include "run/run_kinds.h"
@@ -42,184 +44,224 @@ int BatchResult::Failed() const {
 
 namespace {
 
-// One task of the batch's pool: a whole run (no starts), or some of the solver starts of a run
-// split into tasks (RunKind::starts); the run itself is then finished by the task that solves
-// its last starts, with every start given from its file (output/start_files.h).
-struct BatchTask {
-  size_t run = 0;
-  std::vector<int> starts;  // the starts this task solves; empty: the whole run
-  bool solver = false;      // a child-process kind (optimal control): scheduled before the rest
-  double cost = 0;          // for longest-first scheduling within solver and other tasks
-  bool share = false;       // a shard's share of a run's starts (RunRef::start): `merge` finishes the run
-};
-
-// How many tasks a run's `starts` go into with `jobs` workers: one per worker (at most one
-// per start). A worker process costs 0.1-0.2 s to start and load its scenario file here
-// (`xstiff worker` of fig10_11, fig12_13 and the λ × T sweep; 0.5-0.7 s with the machine
-// loaded), against 0.2-0.4 s for one start of the double-pendulum throw, so a task per start
-// would spend about as much on processes as on solving;
-// one per worker keeps every worker on the run's starts, and the other runs balance the rest.
-int StartTasks(int starts, int jobs) { return std::max(1, std::min(starts, jobs)); }
-
-// Whether a run's starts become tasks of their own: when the run alone is more than one job's
-// share of the batch's solver work (RunKind::cost summed over the solver runs, over the jobs),
-// so that as one task it would set the batch's wall time; smaller runs are balanced by the
-// others at no cost in worker processes. A single throw is split; two equal throws on two jobs
-// are not (measured: fig12_13's two shoulder variants took 21 s as two tasks, 27 s with each
-// split in two, the halves of a run being unequal); nor are the paper batch's throws (the
-// biggest, a shoulder variant, is a seventh of their work).
-bool WorthSplitting(double run_cost, double solver_work, int jobs) { return run_cost * jobs > solver_work; }
-
-// A split run's state, shared by its start tasks: each writes only its own start's slots.
+// A part-split run's state, shared by its part tasks: each writes only its own parts' slots.
 struct SplitRun {
   std::atomic<int> remaining{0};    // its tasks not yet done
-  std::atomic<bool> failed{false};  // a start failed: the run fails, its other starts are not solved
-  std::vector<std::string> errors;  // per start: the error that task ended with, "" if none
+  std::atomic<bool> failed{false};  // a part failed: the run fails, its other parts are not solved
+  std::vector<std::string> errors;  // per part: the error that task ended with, "" if none
   std::vector<std::chrono::steady_clock::time_point> began;  // per task
 };
 
-}  // namespace
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
-BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
-                     const BatchOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  BatchResult result;
-  result.rows.resize(runs.size());
-  std::vector<std::optional<VariantOutcome>> outcomes(runs.size());
-  std::vector<RenderKeep> kept(runs.size());  // what the pictures drawn after all runs need
-  const RenderRequest render{options.render_frames || options.video, options.video};
-  auto scenario = [&](size_t i) -> const Scenario& { return files[runs[i].file].variants[runs[i].variant]; };
-  for (size_t i = 0; i < runs.size(); ++i) result.rows[i] = {scenario(i).name, scenario(i).variant, RunStatus::kNotRun, 0, ""};
-
-  const std::optional<OutputLayout> out =
-      options.out_dir ? std::optional<OutputLayout>(OutputLayout(*options.out_dir)) : std::nullopt;
-  if (out && options.shards > 0) WriteShardMarker(*out, options.shard, options.shards);  // before any run
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  auto in_child = [&](const Scenario& s) {
-    return KindOf(s).child_process && jobs > 1 && !options.worker_executable.empty();
-  };
-  // the starts of a multistart solve as tasks of their own, in worker processes: the last one
-  // to finish picks the best (ties by start index), whatever the split (solve_throw.h)
-  double solver_work = 0;
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const Scenario& s = scenario(i);
-    if (KindOf(s).child_process) solver_work += KindOf(s).cost(s) / (runs[i].start >= 0 ? KindOf(s).starts(s) : 1);
+// One batch from plan to summary. Each task (batch_plan.h) is a whole run, in this process or
+// a worker process, or some parts of a run; the run list's rows, outcomes and pictures are
+// filled in by the task that finishes each run. No method throws: an error is its run's row.
+class BatchExecution {
+ public:
+  BatchExecution(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options)
+      : files_(files), runs_(runs), options_(options), outcomes_(runs.size()), kept_(runs.size()), splits_(runs.size()),
+        progress_(runs.size(), options.live_progress) {
+    result_.rows.resize(runs.size());
+    for (size_t i = 0; i < runs.size(); ++i) result_.rows[i] = {S(i).name, S(i).variant, RunStatus::kNotRun, 0, ""};
+    if (options.out_dir) out_.emplace(*options.out_dir);
+    if (out_ && options.shards > 0) WriteShardMarker(*out_, options.shard, options.shards);  // before any run
+    jobs_ = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   }
-  auto split = [&](const Scenario& s) {
-    return in_child(s) && KindOf(s).starts(s) > 1 && WorthSplitting(KindOf(s).cost(s), solver_work, jobs);
-  };
-  // where the starts are kept: the run's folder, or when nothing is written a scratch folder
-  // for the worker processes of split runs (in process, nothing is kept then)
-  std::optional<TempDir> scratch;
-  for (size_t i = 0; i < runs.size() && !out && !scratch; ++i) {
-    if (split(scenario(i))) scratch.emplace("xstiff_starts_");
-  }
-  const OutputLayout starts_layout(out ? out->root() : scratch ? scratch->path().string() : std::string());
 
-  Progress progress(runs.size(), options.live_progress);
-  auto report = [&](size_t i) {
-    const Scenario& s = scenario(i);
-    const BatchRow& row = result.rows[i];
+  int jobs() const { return jobs_; }
+
+  std::vector<BatchTask> Plan() {
+    std::vector<PlannedRun> planned;
+    for (size_t i = 0; i < runs_.size(); ++i) {
+      const RunKind& kind = KindOf(S(i));
+      planned.push_back({kind.cost(S(i)), kind.child_process, kind.PartCount(S(i)), InWorker(i), runs_[i].part});
+    }
+    split_ = SplitRuns(planned, jobs_);
+    // where parts are kept: the run's folder, or when nothing is written a scratch folder for
+    // the worker processes of split runs (in process, nothing is kept then)
+    if (!out_ && std::find(split_.begin(), split_.end(), true) != split_.end()) scratch_.emplace("xstiff_starts_");
+    parts_layout_.emplace(out_ ? out_->root() : scratch_ ? scratch_->path().string() : std::string());
+    std::vector<bool> skip(runs_.size(), false);
+    for (size_t i = 0; i < runs_.size(); ++i) {
+      if (!split_[i] || runs_[i].part >= 0) continue;
+      skip[i] = Resumed(i);
+      if (skip[i]) continue;
+      if (!options_.resume) RemovePartFiles(PartsDir(i), S(i));  // every part solved again
+      const int parts = planned[i].parts, chunks = PartTasks(parts, jobs_);
+      splits_[i].remaining = chunks;
+      splits_[i].errors.resize(parts);
+      splits_[i].began.resize(chunks);
+    }
+    return PlanTasks(planned, split_, skip, jobs_);
+  }
+
+  void Run(const BatchTask& task) {
+    if (task.share) {
+      SolveShare(task.run, task.parts.front());
+    } else if (!task.parts.empty()) {
+      SolveSplitParts(task);
+    } else {
+      RunWhole(task.run);
+    }
+  }
+
+  BatchResult Finish() {
+    progress_.Close();
+    result_.interrupted = Interrupted();
+    result_.files.resize(files_.size());
+    for (size_t i = 0; i < runs_.size(); ++i) {
+      if (outcomes_[i]) result_.files[runs_[i].file].push_back(std::move(*outcomes_[i]));
+    }
+    if (out_ && options_.comparisons && !result_.interrupted) {
+      for (size_t f = 0; f < files_.size(); ++f) {
+        if (result_.files[f].empty()) continue;
+        WriteComparison(out_->ScenarioDir(files_[f].name), files_[f], result_.files[f]);
+        WriteSweepPlots(out_->ScenarioDir(files_[f].name), files_[f], result_.files[f]);
+      }
+      ReleaseThreadRenderers();  // the sweep plots' GL context on this thread
+      WriteScenarioRenders(*out_, files_, kept_, Render(), jobs_);  // phase_compare.png, compare frames
+    }
+    return std::move(result_);
+  }
+
+ private:
+  const Scenario& S(size_t i) const { return files_[runs_[i].file].variants[runs_[i].variant]; }
+  RenderRequest Render() const { return {options_.render_frames || options_.video, options_.video}; }
+  bool InWorker(size_t i) const {
+    return KindOf(S(i)).child_process && jobs_ > 1 && !options_.worker_executable.empty();
+  }
+  VariantFolder PartsDir(size_t i) const { return parts_layout_->VariantDir(S(i)); }
+  std::string PartNamed(size_t i, int part) const { return std::string(KindOf(S(i)).parts.name) + " " + std::to_string(part); }
+
+  void Report(size_t i) {
+    const BatchRow& row = result_.rows[i];
     std::ostringstream line;
-    line << s.name << "/" << s.variant << " " << RunStatusName(row.status) << " (" << std::fixed << std::setprecision(2)
-         << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
-    progress.Finished(line.str(), row.status == RunStatus::kPassed);
-  };
-  auto resumed = [&](size_t i) {
-    if (!options.resume || !out) return false;
-    const Scenario& s = scenario(i);
-    std::optional<VariantOutcome> recorded = LoadRecordedOutcome(out->VariantDir(s), s);
+    line << S(i).name << "/" << S(i).variant << " " << RunStatusName(row.status) << " (" << std::fixed
+         << std::setprecision(2) << row.wall_seconds << " s)" << (row.detail.empty() ? "" : ": " + row.detail);
+    progress_.Finished(line.str(), row.status == RunStatus::kPassed);
+  }
+
+  void Done(size_t i, VariantOutcome o, double seconds) {
+    for (const std::string& note : o.run.notes) progress_.Note(note);
+    result_.rows[i] = RowFor(o, seconds);
+    outcomes_[i] = std::move(o);
+  }
+
+  void Failed(size_t i, const std::string& detail) {
+    result_.rows[i].status = RunStatus::kError;
+    result_.rows[i].detail = detail;
+  }
+
+  // run i with complete, not stale outputs already there (--resume): its row says so
+  bool Resumed(size_t i) {
+    if (!options_.resume || !out_) return false;
+    std::optional<VariantOutcome> recorded = LoadRecordedOutcome(out_->VariantDir(S(i)), S(i));
     if (!recorded) return false;
-    BatchRow& row = result.rows[i];
+    BatchRow& row = result_.rows[i];
     row = RowFor(*recorded, 0);
     row.status = RunStatus::kSkipped;
     row.detail = "complete outputs exist";
-    outcomes[i] = std::move(recorded);
-    progress.Finished(s.name + "/" + s.variant + " (resumed)", true);
+    outcomes_[i] = std::move(recorded);
+    progress_.Finished(S(i).name + "/" + S(i).variant + " (resumed)", true);
     return true;
-  };
-  // the run itself, given the starts kept in its folder (loaded when `reuse_starts`)
-  auto run_variant = [&](size_t i, bool reuse_starts) {
-    const Scenario& s = scenario(i);
-    const bool keep = out.has_value() || scratch.has_value();
-    VariantOutcome o = RunVariant(s, keep ? RunInputs{StartFileStore(starts_layout.VariantDir(s), s, reuse_starts)} : RunInputs{});
-    if (out) {
-      WriteVariantOutputs(out->VariantDir(s), o);
-      kept[i] = WriteRunRenders(out->VariantDir(s), o, render);
-    }
-    o.run.recording = Recording();  // the comparison needs metrics only: memory stays flat
-    return o;
-  };
-
-  // the task list; longest first (RunKind::cost, per start for a split run), so no worker starts
-  // a long solve while the others run dry; rows stay in run-list order
-  std::vector<BatchTask> tasks;
-  std::vector<SplitRun> splits(runs.size());
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const Scenario& s = scenario(i);
-    const double cost = KindOf(s).cost(s);
-    const bool solver = KindOf(s).child_process;
-    if (runs[i].start >= 0) {
-      tasks.push_back({i, {runs[i].start}, solver, cost / std::max(1, KindOf(s).starts(s)), true});
-      continue;
-    }
-    if (!split(s)) {
-      tasks.push_back({i, {}, solver, cost, false});
-      continue;
-    }
-    if (resumed(i)) continue;
-    if (!options.resume) RemoveStartFiles(starts_layout.VariantDir(s));  // every start solved again
-    const int starts = KindOf(s).starts(s);
-    const int chunks = StartTasks(starts, jobs);
-    splits[i].remaining = chunks;
-    splits[i].errors.resize(starts);
-    splits[i].began.resize(chunks);
-    // start k in task k mod chunks: the expensive and cheap starts of a seed range mix
-    std::vector<BatchTask> run_tasks(chunks, BatchTask{i, {}, solver, cost / chunks, false});
-    for (int k = 0; k < starts; ++k) run_tasks[k % chunks].starts.push_back(k);
-    tasks.insert(tasks.end(), run_tasks.begin(), run_tasks.end());
   }
-  std::stable_sort(tasks.begin(), tasks.end(), [](const BatchTask& a, const BatchTask& b) {
-    return a.solver != b.solver ? a.solver : a.cost > b.cost;
-  });
 
-  // a split run, once its last start is solved (by the task that solved it)
-  auto finish_split = [&](size_t i) {
-    SplitRun& sr = splits[i];
-    BatchRow& row = result.rows[i];
+  // The run in this process, through output/run_outputs.h; its parts from its folder's files
+  // when `reuse_parts`.
+  VariantOutcome RunHere(size_t i, bool reuse_parts) {
+    RunOutputs where;
+    if (out_) where.folder = out_->VariantDir(S(i));
+    if (scratch_) where.parts = PartsDir(i);
+    where.render = Render();
+    where.reuse_parts = reuse_parts;
+    WrittenRun written = RunWriteDraw(S(i), where);
+    kept_[i] = std::move(written.keep);
+    return std::move(written.outcome);
+  }
+
+  void RunWhole(size_t i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      if (Resumed(i)) return;
+      VariantOutcome o;
+      if (InWorker(i)) {
+        // its figures are written by the worker; the scenario's pictures read its CSV back
+        o = RunInChildProcess(options_.worker_executable, S(i), out_ ? out_->VariantDir(S(i)).dir() : "",
+                              out_.has_value(), Render(), options_.resume);
+      } else {
+        o = RunHere(i, options_.resume);
+      }
+      const double seconds = SecondsSince(t0);
+      // a worker's outcome is read back from its files, which hold no wall time: the parent's
+      // measure of the worker (start to read-back) is the run's, else the table says "(0.00 s)"
+      if (InWorker(i)) o.wall_seconds = seconds;
+      Done(i, std::move(o), seconds);
+    } catch (const std::exception& e) {
+      Failed(i, e.what());
+    }
+    Report(i);
+  }
+
+  // Some parts of a split run, in one worker process; the task that finishes last finishes the run.
+  void SolveSplitParts(const BatchTask& task) {
+    const size_t i = task.run;
+    SplitRun& sr = splits_[i];
+    sr.began[task.parts.front()] = std::chrono::steady_clock::now();  // task c holds parts c, c + chunks, ...
+    std::vector<int> to_solve;
+    for (int part : task.parts) {
+      if (!(options_.resume && ReadPartFile(PartsDir(i), S(i), part))) to_solve.push_back(part);
+    }
+    try {
+      if (!sr.failed && !Interrupted() && !to_solve.empty()) {
+        SolvePartsInChildProcess(options_.worker_executable, S(i), PartsDir(i).dir(), to_solve);
+      }
+    } catch (const std::exception& e) {
+      sr.errors[to_solve.front()] = e.what();
+      sr.failed = true;
+    }
+    // the last part's task sees every other part's slots (acquire-release on the count)
+    if (sr.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) FinishSplit(i);
+  }
+
+  void FinishSplit(size_t i) {
     if (Interrupted()) return;  // not run, as a run the pool did not start
+    const SplitRun& sr = splits_[i];
     const auto t0 = *std::min_element(sr.began.begin(), sr.began.end());
     try {
       for (size_t k = 0; k < sr.errors.size(); ++k) {
-        if (!sr.errors[k].empty()) throw RunError("start " + std::to_string(k) + ": " + sr.errors[k]);
+        if (!sr.errors[k].empty()) throw RunError(PartNamed(i, static_cast<int>(k)) + ": " + sr.errors[k]);
       }
-      VariantOutcome o = run_variant(i, true);
-      o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      row = RowFor(o, o.wall_seconds);
-      outcomes[i] = std::move(o);
+      VariantOutcome o = RunHere(i, true);
+      const double seconds = SecondsSince(t0);
+      o.wall_seconds = seconds;
+      Done(i, std::move(o), seconds);
     } catch (const std::exception& e) {
-      row.status = RunStatus::kError;
-      row.detail = e.what();
+      Failed(i, e.what());
     }
-    report(i);
-  };
+    Report(i);
+  }
 
-  // one start of a run whose other starts other shards solve: its file only
-  auto solve_share = [&](size_t i, int start) {
-    const Scenario& s = scenario(i);
-    const VariantFolder folder = starts_layout.VariantDir(s);
-    const std::string what = "start " + std::to_string(start) + " of " + std::to_string(KindOf(s).starts(s));
+  // One part of a run whose other parts other shards solve: its file only.
+  void SolveShare(size_t i, int part) {
+    const Scenario& s = S(i);
+    const VariantFolder folder = PartsDir(i);
+    const std::string what = PartNamed(i, part) + " of " + std::to_string(KindOf(s).PartCount(s));
     const auto t0 = std::chrono::steady_clock::now();
-    BatchRow& row = result.rows[i];
+    BatchRow& row = result_.rows[i];
     try {
-      if (options.resume && (LoadRecordedOutcome(folder, s) || ReadStartFile(folder, s, start))) {
+      if (options_.resume && (LoadRecordedOutcome(folder, s) || ReadPartFile(folder, s, part))) {
         row.status = RunStatus::kSkipped;
         row.detail = what + ": kept from an earlier run";
       } else {
-        if (in_child(s)) {
-          SolveStartsInChildProcess(options.worker_executable, s, folder.dir(), {start});
+        if (InWorker(i)) {
+          SolvePartsInChildProcess(options_.worker_executable, s, folder.dir(), {part});
         } else {
-          WriteStartFile(folder, s, start, KindOf(s).solve_start(s, start));
+          const SolvedPart solved = KindOf(s).parts.solve(s, part);
+          progress_.Note(solved.note);
+          WritePartFile(folder, s, part, solved.result);
         }
         row.status = RunStatus::kPassed;
         row.detail = what + " solved; `merge` finishes the run";
@@ -228,81 +270,34 @@ BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<R
       row.status = RunStatus::kError;
       row.detail = what + ": " + e.what();
     }
-    row.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    report(i);
-  };
-
-  auto run_task = [&](size_t k) {
-    const BatchTask& task = tasks[k];
-    const size_t i = task.run;
-    const Scenario& s = scenario(i);
-    if (task.share) {
-      solve_share(i, task.starts.front());
-      return;
-    }
-    if (!task.starts.empty()) {
-      SplitRun& sr = splits[i];
-      sr.began[task.starts.front()] = std::chrono::steady_clock::now();  // task c holds starts c, c + chunks, ...
-      const VariantFolder folder = starts_layout.VariantDir(s);
-      std::vector<int> to_solve;
-      for (int start : task.starts) {
-        if (!(options.resume && ReadStartFile(folder, s, start))) to_solve.push_back(start);
-      }
-      try {
-        if (!sr.failed && !Interrupted() && !to_solve.empty()) {
-          SolveStartsInChildProcess(options.worker_executable, s, folder.dir(), to_solve);
-        }
-      } catch (const std::exception& e) {
-        sr.errors[to_solve.front()] = e.what();
-        sr.failed = true;
-      }
-      // the last start's task sees every other start's slots (acquire-release on the count)
-      if (sr.remaining.fetch_sub(1, std::memory_order_acq_rel) == 1) finish_split(i);
-      return;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    BatchRow& row = result.rows[i];
-    try {
-      if (resumed(i)) return;
-      VariantOutcome o;
-      if (in_child(s)) {
-        // its figures are written by the child; the scenario's pictures read its CSV back
-        o = RunInChildProcess(options.worker_executable, s, out ? out->VariantDir(s).dir() : "", out.has_value(), render,
-                              options.resume);
-      } else {
-        if (out && !options.resume) RemoveStartFiles(out->VariantDir(s));  // every start solved again
-        o = run_variant(i, options.resume);
-      }
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      // a child's outcome is read back from its files, which hold no wall time: the parent's
-      // measure of the child (start to read-back) is the run's, else the table says "(0.00 s)"
-      if (in_child(s)) o.wall_seconds = seconds;
-      row = RowFor(o, seconds);
-      outcomes[i] = std::move(o);
-    } catch (const std::exception& e) {
-      row.status = RunStatus::kError;
-      row.detail = e.what();
-    }
-    report(i);
-  };
-  RunTasks(tasks.size(), jobs, run_task);  // no task throws: an error is its run's row
-  progress.Close();
-  result.interrupted = Interrupted();
-
-  result.files.resize(files.size());
-  for (size_t i = 0; i < runs.size(); ++i) {
-    if (outcomes[i]) result.files[runs[i].file].push_back(std::move(*outcomes[i]));
+    row.wall_seconds = SecondsSince(t0);
+    Report(i);
   }
-  if (out && options.comparisons && !result.interrupted) {
-    for (size_t f = 0; f < files.size(); ++f) {
-      if (result.files[f].empty()) continue;
-      WriteComparison(out->ScenarioDir(files[f].name), files[f], result.files[f]);
-      WriteSweepPlots(out->ScenarioDir(files[f].name), files[f], result.files[f]);
-    }
-    ReleaseThreadRenderers();  // the sweep plots' GL context on this thread
-    WriteScenarioRenders(*out, files, kept, render, jobs);  // phase_compare.png, compare frames
-  }
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::vector<ScenarioFile>& files_;
+  const std::vector<RunRef>& runs_;
+  const BatchOptions& options_;
+  BatchResult result_;
+  std::vector<std::optional<VariantOutcome>> outcomes_;
+  std::vector<RenderKeep> kept_;  // what the pictures drawn after all runs need
+  std::vector<SplitRun> splits_;
+  std::vector<bool> split_;
+  std::optional<OutputLayout> out_, parts_layout_;
+  std::optional<TempDir> scratch_;
+  Progress progress_;
+  int jobs_ = 1;
+};
+
+}  // namespace
+
+BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
+                     const BatchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  BatchExecution batch(files, runs, options);
+  const std::vector<BatchTask> tasks = batch.Plan();
+  RunTasks(tasks.size(), batch.jobs(), [&](size_t k) { batch.Run(tasks[k]); });
+  BatchResult result = batch.Finish();
+  result.wall_seconds = SecondsSince(start);
   return result;
 }
 
@@ -317,12 +312,12 @@ std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vec
   for (size_t u = 0; u < units.size(); ++u) {
     const RunRef& unit = units[u];
     if (unit.file != r.file || unit.variant != r.variant) continue;
-    if (unit.start < 0) return MissingRunDetail(markers, u);
-    if (!ReadStartFile(merged, s, unit.start)) {
-      return "start " + std::to_string(unit.start) + ": " + MissingRunDetail(markers, u);
+    if (unit.part < 0) return MissingRunDetail(markers, u);
+    if (!ReadPartFile(merged, s, unit.part)) {
+      return std::string(KindOf(s).parts.name) + " " + std::to_string(unit.part) + ": " + MissingRunDetail(markers, u);
     }
   }
-  return "every start is solved, but the run could not be finished from them";
+  return "every " + std::string(KindOf(s).parts.name) + " is solved, but the run could not be finished from them";
 }
 
 }  // namespace

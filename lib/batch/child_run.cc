@@ -17,7 +17,7 @@
 #include "batch/temp_dir.h"
 #include "common/cancellation.h"
 #include "common/errors.h"
-#include "output/start_files.h"
+#include "output/part_files.h"
 
 namespace xstiff {
 namespace {
@@ -90,8 +90,8 @@ void RunWorkerProcess(std::vector<std::string> args, const std::string& log, con
 
 }  // namespace
 
-void SolveStartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                               const std::vector<int>& starts) {
+void SolvePartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                              const std::vector<int>& starts) {
   const TempDir scratch("xstiff_worker_");
   std::vector<std::string> args = {executable, "worker", s.source_file, "--variant", s.variant, "--out", variant_dir,
                                    "--start"};
@@ -100,11 +100,11 @@ void SolveStartsInChildProcess(const std::string& executable, const Scenario& s,
     args.push_back(std::to_string(start));
     named += (named.empty() ? "" : ",") + std::to_string(start);
   }
-  const std::string who = "worker process for " + s.name + "/" + s.variant + " start " + named;
+  const std::string who = "worker process for " + s.name + "/" + s.variant + " " + KindOf(s).parts.name + " " + named;
   RunWorkerProcess(args, (scratch.path() / "worker.log").string(), who);
   for (int start : starts) {
-    if (!ReadStartFile(VariantFolder(variant_dir), s, start)) {
-      throw RunError(who + " left no valid " + StartFile(VariantFolder(variant_dir), start));
+    if (!ReadPartFile(VariantFolder(variant_dir), s, start)) {
+      throw RunError(who + " left no valid " + PartFile(VariantFolder(variant_dir), s, start));
     }
   }
 }

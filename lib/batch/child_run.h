@@ -13,18 +13,18 @@
 
 namespace xstiff {
 
-// The starts `starts` of scenario `s`'s solver (run_kinds.h RunKind::starts), in order, in one
-// child process of `executable` (`xstiff worker FILE --variant V --out VARIANT_DIR --start S...`),
-// which writes VARIANT_DIR/starts/start_S.json for each (output/start_files.h) and nothing else.
-// Throws RunError as RunInChildProcess does, and when the child left a start file missing.
-void SolveStartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
-                               const std::vector<int>& starts);
+// The parts `parts` of scenario `s`'s run (run_kinds.h RunParts), in order, in one child
+// process of `executable` (`xstiff worker FILE --variant V --out VARIANT_DIR --start K...`),
+// which writes each part's file (output/part_files.h, starts/start_K.json) and nothing else.
+// Throws RunError as RunInChildProcess does, and when the child left a part's file missing.
+void SolvePartsInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
+                              const std::vector<int>& parts);
 
 // Runs scenario `s` (loaded from s.source_file) in a child process of `executable`, which
 // writes DIR's outputs (figures when `figures`), and returns the outcome read back from them
 // (metrics, expectations, status; no recording). With `variant_dir` empty the outputs go to a
 // temporary folder that is removed. With `reuse_starts` (a resumed batch) the child takes the
-// solved starts already in DIR/starts/ (output/start_files.h). Throws RunError when the child
+// solved parts already in DIR (output/part_files.h). Throws RunError when the child
 // fails, is killed, or its outputs are not those of the same resolved scenario and inputs.
 VariantOutcome RunInChildProcess(const std::string& executable, const Scenario& s, const std::string& variant_dir,
                                  bool figures, const RenderRequest& request, bool reuse_starts = false);

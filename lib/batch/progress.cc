@@ -31,6 +31,12 @@ void Progress::Finished(const std::string& line, bool ok) {
   std::fflush(stderr);
 }
 
+void Progress::Note(const std::string& line) {
+  if (line.empty()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::fprintf(stderr, live_ ? "\r\033[K%s\n" : "%s\n", line.c_str());  // live: the bar is drawn again at the next run
+}
+
 void Progress::Close() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (live_) std::fprintf(stderr, "\n");

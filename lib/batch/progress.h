@@ -13,6 +13,8 @@ class Progress {
   Progress(size_t total, bool live);
   // Thread-safe; `line` describes the finished run.
   void Finished(const std::string& line, bool ok);
+  // Thread-safe; a line a run left for the console (RunResult::notes), printed as it is.
+  void Note(const std::string& line);
   void Close();
 
   // Live only on a TTY without CI set.

@@ -42,7 +42,7 @@ std::vector<RunRef> ShardUnits(const std::vector<ScenarioFile>& files) {
   std::vector<RunRef> units;
   for (const RunRef& r : AllRuns(files)) {
     const Scenario& s = files[r.file].variants[r.variant];
-    const int starts = KindOf(s).starts(s);
+    const int starts = KindOf(s).PartCount(s);
     if (starts <= 1) {
       units.push_back(r);
       continue;
@@ -58,16 +58,16 @@ std::vector<RunRef> Shard(const std::vector<RunRef>& units, int k, int n) {
   std::vector<RunRef> slice;
   for (size_t i = 0; i < units.size(); ++i) {
     const Run run{units[i].file, units[i].variant};
-    if (units[i].start >= 0) ++starts_in_all[run];
+    if (units[i].part >= 0) ++starts_in_all[run];
     if (static_cast<int>(i % n) != k - 1) continue;
     slice.push_back(units[i]);
-    if (units[i].start >= 0) ++starts_in_slice[run];
+    if (units[i].part >= 0) ++starts_in_slice[run];
   }
   std::vector<RunRef> whole;
   std::set<Run> given;
   for (const RunRef& u : slice) {
     const Run run{u.file, u.variant};
-    if (u.start < 0 || starts_in_slice[run] < starts_in_all[run]) {
+    if (u.part < 0 || starts_in_slice[run] < starts_in_all[run]) {
       whole.push_back(u);
     } else if (given.insert(run).second) {
       whole.push_back({u.file, u.variant, -1});

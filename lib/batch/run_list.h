@@ -13,7 +13,7 @@ namespace xstiff {
 struct RunRef {
   size_t file = 0;     // index into the loaded files
   size_t variant = 0;  // index into that file's variants
-  int start = -1;      // ≥ 0: only this start of the run's solver (a shard's share; `merge` finishes the run)
+  int part = -1;       // ≥ 0: only this part of the run (a shard's share; `merge` finishes the run)
 };
 
 // Files and directories → scenario file paths (InputError for a path that does not exist or a
@@ -22,13 +22,13 @@ std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& pat
 
 std::vector<RunRef> AllRuns(const std::vector<ScenarioFile>& files);
 
-// What a batch is sharded by: every run, in run-list order, with a run made of several solver
-// starts (RunKind::starts, a multistart throw) as one unit per start, so that its starts spread
-// over the shards as they spread over the jobs.
+// What a batch is sharded by: every run, in run-list order, with a run made of several parts
+// (run_kinds.h RunParts: a multistart throw's starts) as one unit per part, so that its parts
+// spread over the shards as they spread over the jobs.
 std::vector<RunRef> ShardUnits(const std::vector<ScenarioFile>& files);
 
 // The k-th (1-based) of n deterministic slices of the units: units i with i % n == k − 1. A
-// run whose starts all fall in the slice is given back whole, where its first start was.
+// run whose parts all fall in the slice is given back whole, where its first part was.
 std::vector<RunRef> Shard(const std::vector<RunRef>& units, int k, int n);
 
 // "K/N" → {K, N}; InputError unless 1 ≤ K ≤ N.

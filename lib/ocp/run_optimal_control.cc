@@ -46,6 +46,14 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
 
 namespace {
 
+// printf into a string, for a console note
+template <class... Args>
+std::string Printed(const char* format, Args... args) {
+  char line[512];
+  std::snprintf(line, sizeof line, format, args...);
+  return line;
+}
+
 // the transcription's model: gravity as the scenario sets it; K from the core builder
 BuiltStiffness ConstantStiffnessOnEveryJoint(const Scenario& s, const mjModel* m) {
   BuiltStiffness built = BuildStiffness(m, s.stiffness, s.initial.q);
@@ -57,14 +65,22 @@ BuiltStiffness ConstantStiffnessOnEveryJoint(const Scenario& s, const mjModel* m
 
 }  // namespace
 
-StartSolution SolveOptimalControlStart(const Scenario& s, int start) {
+StartSolution SolveOptimalControlStart(const Scenario& s, int start, std::string* note) {
   const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);
   const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m->get());
   const StartSolution solution = SolveThrowStart(MakeThrowProblem(s, m->get(), built.K_ref), start);
-  std::fprintf(stderr, "optimal_control %s/%s start %d: %s after %d iterations, ee speed %.4f m/s, Ipopt %.3f s\n",
-               s.name.c_str(), s.variant.c_str(), start, solution.stats.status_name.c_str(),
-               solution.stats.iterations, solution.stats.ee_speed, solution.stats.wall_time);
+  if (note) {
+    *note = Printed("optimal_control %s/%s start %d: %s after %d iterations, ee speed %.4f m/s, Ipopt %.3f s",
+                    s.name.c_str(), s.variant.c_str(), start, solution.stats.status_name.c_str(),
+                    solution.stats.iterations, solution.stats.ee_speed, solution.stats.wall_time);
+  }
   return solution;
+}
+
+bool StartLooksSolved(const Scenario& s, const StartSolution& start) {
+  const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);
+  const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m->get());
+  return StartMatchesProblem(MakeThrowProblem(s, m->get(), built.K_ref), start);
 }
 
 RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
@@ -76,9 +92,10 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   // console only: wall time must never reach the outputs (a start given as solved has none)
   double wall = 0;
   for (const SolveStats& st : result.starts) wall += st.wall_time;
-  std::fprintf(stderr, "optimal_control %s/%s: %s after %d iterations (start %d of %zu), ee speed %.4f m/s, "
-               "Ipopt %.3f s in this process\n", s.name.c_str(), s.variant.c_str(), result.stats.status_name.c_str(),
-               result.stats.iterations, result.best_start, result.starts.size(), result.stats.ee_speed, wall);
+  const std::string note = Printed("optimal_control %s/%s: %s after %d iterations (start %d of %zu), ee speed %.4f m/s, "
+                                   "Ipopt %.3f s in this process", s.name.c_str(), s.variant.c_str(),
+                                   result.stats.status_name.c_str(), result.stats.iterations, result.best_start,
+                                   result.starts.size(), result.stats.ee_speed, wall);
 
   const ElasticJointModel model = MakeElasticJointModel(m->get(), problem.K, problem.site);
   ReplayOutcome replay = ReplayThrow(s, model, result.trajectory);
@@ -86,6 +103,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   for (const ScalarJoint& j : built.joints) joints.push_back(j.name);
 
   RunResult run;
+  run.notes.push_back(note);
   run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
   run.recording = std::move(replay.recording);
   run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;

@@ -5,8 +5,8 @@
 //
 // A failed solve is a failed run: RunResult.diverged = true with reason "Ipopt: <status> (...)"
 // naming the kept point's iterations, objective and constraint violation,
-// and the recording is the replay of the point Ipopt returned. Ipopt's wall time goes to
-// stderr only, so outputs stay byte-identical from run to run.
+// and the recording is the replay of the point Ipopt returned. Ipopt's wall time goes to the
+// run's console notes only, so outputs stay byte-identical from run to run.
 #pragma once
 
 #include "ocp/solve_throw.h"
@@ -24,7 +24,10 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
 RunResult RunOptimalControl(const Scenario& s, const StartStore& starts = {});
 
 // Start `start` of the scenario's multistart alone (a batch task, lib/batch); InputError when
-// there is no such start.
-StartSolution SolveOptimalControlStart(const Scenario& s, int start);
+// there is no such start. `note`: a console line on how it went (its Ipopt wall time).
+StartSolution SolveOptimalControlStart(const Scenario& s, int start, std::string* note = nullptr);
+
+// solve_throw.h StartMatchesProblem for the scenario's problem: a kept start it may be given
+bool StartLooksSolved(const Scenario& s, const StartSolution& start);
 
 }  // namespace xstiff

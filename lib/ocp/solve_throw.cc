@@ -125,6 +125,28 @@ StartSolution SolveStart(const ThrowProblem& problem, ThrowTranscription& transc
 
 }  // namespace
 
+bool StartMatchesProblem(const ThrowProblem& problem, const StartSolution& start) {
+  const ElasticJointModel model = ModelFor(problem);
+  ThrowTranscription transcription(problem, model);
+  const int n = transcription.layout().NumVariables();
+  if (start.z.size() != n || !start.z.allFinite()) return false;
+  std::vector<double> lower(n), upper(n);
+  transcription.Bounds(lower.data(), upper.data());
+  for (int i = 0; i < n; ++i) {
+    // Ipopt relaxes each bound by 1e-8 relative (bound_relax_factor); 1e-6 leaves margin
+    const double margin = 1e-6 * (1 + std::max(std::abs(lower[i]), std::abs(upper[i])));
+    if (std::isfinite(lower[i]) && start.z[i] < lower[i] - margin) return false;
+    if (std::isfinite(upper[i]) && start.z[i] > upper[i] + margin) return false;
+  }
+  // the same code on the same point gives the same doubles; 1e-12 relative allows for nothing else
+  auto same = [](double kept, double computed) {
+    return std::isfinite(kept) && std::abs(kept - computed) <= 1e-12 * (1 + std::abs(computed));
+  };
+  return same(start.stats.objective, transcription.Objective(start.z.data())) &&
+         same(start.stats.ee_speed, transcription.EeSpeed(start.z.data())) &&
+         same(start.stats.constraint_violation, transcription.MaxDefect(start.z.data()));
+}
+
 ThrowResult PickBestStart(const ThrowTranscription& transcription, std::vector<StartSolution> starts) {
   ThrowResult result;
   result.exact_derivatives = transcription.model().exact_derivatives;

@@ -41,6 +41,13 @@ ThrowResult SolveThrow(const ThrowProblem& problem, const StartStore& store = {}
 // start s (0 ≤ s < problem.multistart) alone, as SolveThrow solves it
 StartSolution SolveThrowStart(const ThrowProblem& problem, int s);
 
+// Whether a start kept in a file can be given to SolveThrow as solved: its point has the
+// transcription's size, is finite and within the variable bounds (Ipopt's own relaxation of
+// them, 1e-8 relative, allowed with margin), and its objective, speed and constraint
+// violation are what the transcription computes at that point. A tampered or corrupt start
+// (z scaled, objective −1e300) fails and is solved again.
+bool StartMatchesProblem(const ThrowProblem& problem, const StartSolution& start);
+
 // The result of a multistart from its starts' solutions, in start order (the rule above).
 ThrowResult PickBestStart(const ThrowTranscription& transcription, std::vector<StartSolution> starts);
 

@@ -4,7 +4,8 @@
 
 #include "output/comparison.h"
 #include "output/run_renders.h"
-#include "output/start_files.h"
+#include "output/part_files.h"
+#include "output/run_outputs.h"
 #include "output/sweep_plots.h"
 #include "output/variant_outputs.h"
 
@@ -26,24 +27,24 @@ void CopyFromFirstShard(const std::vector<std::string>& shard_dirs, const Scenar
   }
 }
 
-// Each start of `s` from the first shard with a valid file of it, into `target`; true when
-// `target` then has every start.
-bool GatherStarts(const std::vector<std::string>& shard_dirs, const Scenario& s, const VariantFolder& target) {
-  // one store per folder: each computes the run's provenance hashes once, not per start
-  const StartStore in_target = StartFileStore(target, s, true);
-  std::vector<std::pair<VariantFolder, StartStore>> in_shards;
+// Each part of `s` from the first shard with a valid file of it, into `target`; true when
+// `target` then has every part.
+bool GatherParts(const std::vector<std::string>& shard_dirs, const Scenario& s, const VariantFolder& target) {
+  // one store per folder: each computes the run's provenance hashes once, not per part
+  const PartStore in_target = PartFileStore(target, s, true);
+  std::vector<std::pair<VariantFolder, PartStore>> in_shards;
   for (const std::string& shard : shard_dirs) {
     const VariantFolder source = OutputLayout(shard).VariantDir(s);
-    in_shards.emplace_back(source, StartFileStore(source, s, true));
+    in_shards.emplace_back(source, PartFileStore(source, s, true));
   }
   bool all = true;
-  for (int k = 0; k < KindOf(s).starts(s); ++k) {
+  for (int k = 0; k < KindOf(s).PartCount(s); ++k) {
     if (in_target.load(k)) continue;
     bool found = false;
     for (const auto& [source, store] : in_shards) {
       if (!store.load(k)) continue;
-      fs::create_directories(target.Starts());
-      fs::copy_file(StartFile(source, k), StartFile(target, k), fs::copy_options::overwrite_existing);
+      fs::create_directories(PartFolder(target, s));
+      fs::copy_file(PartFile(source, s, k), PartFile(target, s, k), fs::copy_options::overwrite_existing);
       found = true;
       break;
     }
@@ -52,11 +53,12 @@ bool GatherStarts(const std::vector<std::string>& shard_dirs, const Scenario& s,
   return all;
 }
 
-// The run of `s` given every start from `target`'s files, written there as a batch writes it.
-void FinishFromStarts(const Scenario& s, const VariantFolder& target) {
-  VariantOutcome o = RunVariant(s, RunInputs{StartFileStore(target, s, true)});
-  WriteVariantOutputs(target, o);
-  WriteRunRenders(target, o, RenderRequest{});
+// The run of `s` given every part from `target`'s files, written there as a batch writes it.
+void FinishFromParts(const Scenario& s, const VariantFolder& target) {
+  RunOutputs where;
+  where.folder = target;
+  where.reuse_parts = true;
+  RunWriteDraw(s, where);
   ReleaseThreadRenderers();
 }
 
@@ -71,8 +73,8 @@ MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::
     for (const Scenario& s : files[f].variants) {
       const VariantFolder target = out.VariantDir(s);
       CopyFromFirstShard(shard_dirs, s, target);
-      if (KindOf(s).starts(s) > 1 && !LoadRecordedOutcome(target, s) && GatherStarts(shard_dirs, s, target)) {
-        FinishFromStarts(s, target);
+      if (KindOf(s).PartCount(s) > 1 && !LoadRecordedOutcome(target, s) && GatherParts(shard_dirs, s, target)) {
+        FinishFromParts(s, target);
       }
       merged.outcomes[f].push_back(LoadRecordedOutcome(target, s));
       if (merged.outcomes[f].back()) known.push_back(*merged.outcomes[f].back());

@@ -2,9 +2,10 @@
 // the same bytes a single batch writes. A run's complete outputs (LoadRecordedOutcome: same
 // resolved scenario and inputs) come from the first shard folder that has them and are copied
 // into the merged folder, unless that shard folder is the merged folder itself (a shared file
-// system: nothing to copy). A run whose solver starts the shards solved apart (run_list.h
-// ShardUnits) is finished here: each start's file from the first shard with a valid one
-// (start_files.h), then the run given all of them (its replay, outputs and figures; no Ipopt).
+// system: nothing to copy). A run whose parts the shards solved apart (run_list.h ShardUnits;
+// a throw's solver starts) is finished here: each part's file from the first shard with a
+// valid one (part_files.h), then the run given all of them (run_outputs.h: for a throw its
+// replay, outputs and figures; no Ipopt).
 // Then the scenario-level outputs a shard leaves out: comparison.*,
 // sweep_<metric>.png and phase_compare.png, drawn from the merged outputs alone.
 #pragma once

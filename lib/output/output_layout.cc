@@ -21,7 +21,7 @@ std::string VariantFolder::EePath() const { return File("ee_path.png"); }
 std::string VariantFolder::TimeseriesFigure() const { return File("timeseries.png"); }
 std::string VariantFolder::Frames() const { return File("frames"); }
 std::string VariantFolder::Video() const { return File("video.mp4"); }
-std::string VariantFolder::Starts() const { return File("starts"); }
+std::string VariantFolder::Parts(const std::string& part) const { return File((part + "s").c_str()); }
 
 std::string ScenarioFolder::ComparisonJson() const { return (fs::path(dir_) / "comparison.json").string(); }
 std::string ScenarioFolder::ComparisonMd() const { return (fs::path(dir_) / "comparison.md").string(); }

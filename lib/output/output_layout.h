@@ -7,7 +7,7 @@
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
 //                                                 scenario.yaml, the figures, frames/, video.mp4,
-//                                                 starts/ (optimal control: start_files.h)
+//                                                 starts/ (a throw's solver starts: part_files.h)
 // A variant folder may also stand alone (the folder `xstiff worker --out` is given).
 //
 // Scenario, variant and metric names become path components. They are checked in one place
@@ -39,7 +39,8 @@ class VariantFolder {
   std::string TimeseriesFigure() const;  // timeseries.png
   std::string Frames() const;        // frames/ (--render)
   std::string Video() const;         // video.mp4 (--video)
-  std::string Starts() const;        // starts/: an optimal-control run's solved starts (start_files.h)
+  // <part>s/: a run's solved parts (part_files.h; "start": starts/, a throw's solver starts)
+  std::string Parts(const std::string& part) const;
 
  private:
   std::string File(const char* name) const;

@@ -28,6 +28,9 @@ struct RunResult {
   double stop_time = 0;      // s, simulated time reached
   std::string reason;        // why the run stopped early
   std::vector<std::string> warnings;
+  // lines for the console only (the solver's wall time, ...), never written: the library prints
+  // nothing itself, its callers do
+  std::vector<std::string> notes;
   // metrics only a kind of run can compute (solver status, throw speed, tracking error),
   // merged into the run's metrics and checked by the same expectations
   std::map<std::string, double> extra_metrics;

@@ -26,13 +26,13 @@ bool VariantOutcome::passed() const {
   return true;
 }
 
-VariantOutcome RunVariant(const Scenario& s, const RunInputs& inputs) {
+VariantOutcome RunVariant(const Scenario& s, const PartStore& parts) {
   const auto start = std::chrono::steady_clock::now();
   // the run's model, prepared once (the loader's, else now): the run, the metrics and the
   // figures drawn from the outcome all use it (scenario_model.h)
   Scenario run = s;
   run.prepared = PreparedModelOf(s);
-  VariantOutcome o = OutcomeOfRun(run, RunScenario(run, inputs));
+  VariantOutcome o = OutcomeOfRun(run, RunScenario(run, parts));
   o.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
 }

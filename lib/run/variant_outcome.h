@@ -27,8 +27,8 @@ struct VariantOutcome {
   bool passed() const;
 };
 
-// `inputs`: what the run is given besides its scenario (run_kinds.h RunInputs)
-VariantOutcome RunVariant(const Scenario& s, const RunInputs& inputs = {});
+// `parts`: the run's parts already solved, and where those it solves are kept (run_kinds.h)
+VariantOutcome RunVariant(const Scenario& s, const PartStore& parts = {});
 
 // The outcome of a run already made (RunVariant's second half): metrics, model settings,
 // expectations. `xstiff view --record` writes a hand-guided trial through it.
