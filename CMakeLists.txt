@@ -79,10 +79,9 @@ xstiff_layer(metrics xstiff_record)
 xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT Freetype::Freetype)
 xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 # layer 3
-xstiff_layer(analysis xstiff_common)
 xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
 # layer 4
-xstiff_layer(sim xstiff_scenario xstiff_analysis xstiff_record)
+xstiff_layer(sim xstiff_scenario xstiff_record)
 xstiff_layer(robot xstiff_scenario)
 xstiff_layer(interaction xstiff_scenario)
 # layer 5
@@ -100,7 +99,7 @@ xstiff_layer(batch xstiff_report)
 
 # the whole library, for the CLI, the tests, the benchmarks and the fuzzer
 add_library(xstiff INTERFACE)
-target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_analysis xstiff_adapt xstiff_viewer)
+target_link_libraries(xstiff INTERFACE xstiff_batch xstiff_adapt xstiff_viewer)
 
 # `cmake --install`: the layers common, model, dynamics and stiffness as the stiffness plugin
 # for other MuJoCo programs (cmake/install_plugin.cmake)

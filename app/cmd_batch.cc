@@ -16,6 +16,7 @@ namespace {
 
 int Finish(const BatchResult& result, const std::string& out_dir) {
   const OutputLayout out(out_dir);
+  for (const std::string& note : result.notes) std::cerr << note << "\n";
   WriteBatchSummary(out, result);
   std::cout << BatchSummaryTable(result, 5) << "summary in " << out.SummaryMd() << "\n";
   if (result.interrupted) {

@@ -1,20 +1,22 @@
 // xstiff modes MODEL --stiffness LAW ... --at q: the eigenmodes of Eq. (3) at a configuration.
 // Every error names the model file and the flag that was wrong.
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analysis/modes.h"
+#include "dynamics/modes.h"
 #include "commands.h"
 #include "common/errors.h"
 #include "common/input_file.h"
 #include "common/join.h"
 #include "model/model.h"
-#include "stiffness/diagonal_law.h"
-#include "stiffness/scaled_inertia_law.h"
+#include "stiffness/law_registry.h"
 #include "stiffness/stiffness_builder.h"
 
 namespace xstiff::cli {
@@ -23,8 +25,15 @@ namespace {
 struct ModesOptions {
   std::string model, law = "scaled_inertia", mode = "fixed", at, k;
   double lambda = 0;
-  bool gravity = false, gravity_aware = false, json = false;
+  bool mode_given = false, gravity = false, gravity_aware = false, json = false;
+  std::vector<std::string> params;  // --param KEY=VALUE
 };
+
+std::string Printed(double v) {
+  std::ostringstream out;
+  out << std::setprecision(17) << v;
+  return out.str();
+}
 
 std::vector<double> ParseList(const std::string& text, const std::string& option) {
   std::vector<double> values;
@@ -42,26 +51,131 @@ std::vector<double> ParseList(const std::string& text, const std::string& option
   return values;
 }
 
-// What each law needs from the command line, checked before the model is even loaded.
-void CheckLawFlags(const ModesOptions& o) {
-  if (o.law != "diagonal" && o.law != "scaled_inertia" && o.law != "none") {
-    throw InputError("--stiffness: expected diagonal | scaled_inertia | none, got '" + o.law + "'");
+// The law's parameters from the command line, by the same field walk every reader of
+// parameters uses (stiffness/law_params.h VisitFields): `--param KEY=VALUE` for any field of
+// any registered law, and --lambda, --k, --mode, --gravity-aware for the fields of those names.
+// Numbers and flags as written ("50", "true"), per-joint values and matrices comma-separated
+// ("50,20"; rows by ';': "10,2;2,5"), choices by name. Every given key must be the law's.
+class FlagParams : public ParamVisitor {
+ public:
+  FlagParams(std::string law, std::map<std::string, std::string> given) : law_(std::move(law)), given_(std::move(given)) {}
+
+  void Number(const char* key, double& value, const FieldInfo& info) override {
+    const std::string* text = Take(key, info);
+    if (!text) return;
+    const std::vector<double> v = ParseList(*text, Flag(key));
+    if (v.size() != 1) throw InputError(Flag(key) + ": expected one number, got '" + *text + "'");
+    if (info.positive && !(v[0] > 0)) throw InputError(Flag(key) + ": expected a number > 0 (" + info.unit + "), got '" + *text + "'");
+    value = v[0];
   }
-  if (o.law == "diagonal" && o.k.empty()) {
-    throw InputError("--k: the diagonal law needs a stiffness: --k 50 (every joint) or --k 50,20 (one per joint), N·m/rad");
+  void Flag(const char* key, bool& value, const FieldInfo& info) override {
+    const std::string* text = Take(key, info);
+    if (!text) return;
+    if (*text != "true" && *text != "false") throw InputError(Flag(key) + ": expected true or false, got '" + *text + "'");
+    value = *text == "true";
   }
-  if (o.law == "scaled_inertia" && !(o.lambda > 0)) {
-    throw InputError("--lambda: the scaled_inertia law needs λ_s > 0, e.g. --lambda 50 (1/s²)");
+  void JointValues(const char* key, std::vector<double>& values, const FieldInfo& info) override {
+    const std::string* text = Take(key, info);
+    if (text) values = ParseList(*text, Flag(key));
   }
+  void Matrix(const char* key, std::vector<std::vector<double>>& rows, const FieldInfo& info) override {
+    const std::string* text = Take(key, info);
+    if (!text) return;
+    rows.clear();
+    std::stringstream in(*text);
+    for (std::string row; std::getline(in, row, ';');) rows.push_back(ParseList(row, Flag(key)));
+  }
+  void ChoiceIndex(const char* key, std::size_t& index, const std::vector<std::string>& names,
+                   const FieldInfo& info) override {
+    const std::string* text = Take(key, info, names);
+    if (!text) return;
+    const auto it = std::find(names.begin(), names.end(), *text);
+    if (it == names.end()) throw InputError(Flag(key) + ": expected " + Join(names, " | ") + ", got '" + *text + "'");
+    index = static_cast<std::size_t>(it - names.begin());
+  }
+
+  // after the walk: a key given that the law does not have
+  void RejectUnused(const LawEntry& law) const {
+    for (const auto& [key, value] : given_) {
+      if (used_.count(key)) continue;
+      const std::vector<std::string> keys = law.keys();
+      throw InputError(Flag(key.c_str()) + ": the " + law.name + " law has no parameter '" + key + "'; its parameters: " +
+                       (keys.empty() ? std::string("none") : Join(keys, ", ")));
+    }
+  }
+
+ private:
+  // the named flag of a field that has one, else --param KEY
+  static std::string Flag(const char* key) {
+    for (const char* named : {"lambda", "k", "mode"}) {
+      if (std::strcmp(key, named) == 0) return std::string("--") + key;
+    }
+    return std::strcmp(key, "gravity_aware") == 0 ? "--gravity-aware" : std::string("--param ") + key;
+  }
+  // the value given for `key`, or nullptr; InputError for a required field not given, with an
+  // example value (`example`: a choice's names, else a number)
+  const std::string* Take(const char* key, const FieldInfo& info, const std::vector<std::string>& choices = {}) {
+    const auto it = given_.find(key);
+    if (it == given_.end()) {
+      if (info.required) {
+        const std::string flag = Flag(key), unit = *info.unit ? std::string(" (") + info.unit + ")" : "";
+        const std::string wanted = choices.empty() ? std::string(key) + (info.positive ? " > 0" : "") : Join(choices, " | ");
+        throw InputError(flag + ": the " + law_ + " law needs " + wanted + unit + ", e.g. " + flag +
+                         (flag.compare(0, 7, "--param") == 0 ? "=" : " ") + (choices.empty() ? "50" : choices.front()));
+      }
+      return nullptr;
+    }
+    used_.insert(key);
+    return &it->second;
+  }
+  std::string law_;
+  std::map<std::string, std::string> given_;
+  std::set<std::string> used_;
+};
+
+// The law and its parameters from the flags, checked before the model is even loaded.
+StiffnessSpec SpecFromFlags(const ModesOptions& o) {
+  const LawEntry* law = FindLaw(o.law);
+  if (!law) throw InputError("--stiffness: expected " + LawNames() + ", got '" + o.law + "'");
+  std::map<std::string, std::string> given;
+  for (const std::string& item : o.params) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--param: expected KEY=VALUE, got '" + item + "'");
+    if (!given.emplace(item.substr(0, eq), item.substr(eq + 1)).second) {
+      throw InputError("--param " + item.substr(0, eq) + ": given twice");
+    }
+  }
+  // the named flags are the fields of those names (the paper's laws)
+  auto named = [&](const char* key, const std::string& value) {
+    if (!value.empty() && !given.emplace(key, value).second) throw InputError(std::string("--") + key + " and --param " + key + ": give it once");
+  };
+  if (o.lambda != 0) named("lambda", Printed(o.lambda));
+  named("k", o.k);
+  if (o.mode_given) named("mode", o.mode);
+  if (o.gravity_aware) named("gravity_aware", "true");
+  StiffnessSpec spec;
+  spec.law = o.law;
+  spec.allow_indefinite = o.gravity_aware;
+  LawParams params = law->defaults;
+  FlagParams reader(law->name, given);
+  params.VisitFields(reader);
+  reader.RejectUnused(*law);
+  spec.params = std::move(params);
+  return spec;
 }
 
 // A stiffness-law message ("k: expected ...") in the words of this command's flags.
-std::string InFlags(const std::string& message) {
+std::string InFlags(const std::string& message, const std::string& law) {
   static const std::pair<const char*, const char*> kFlags[] = {
       {"k:", "--k:"}, {"lambda:", "--lambda:"}, {"mode:", "--mode:"}, {"law:", "--stiffness:"},
       {"gravity_aware:", "--gravity-aware:"}};
   for (const auto& [key, flag] : kFlags) {
     if (message.compare(0, std::strlen(key), key) == 0) return flag + message.substr(std::strlen(key));
+  }
+  if (const LawEntry* entry = FindLaw(law)) {
+    for (const std::string& key : entry->keys()) {
+      if (message.compare(0, key.size() + 1, key + ":") == 0) return "--param " + message;
+    }
   }
   return message;
 }
@@ -74,22 +188,7 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
       throw InputError("--at: expected " + std::to_string(m->nq) + " values, got " + std::to_string(q.size()));
     }
   }
-  StiffnessSpec spec;
-  spec.law = o.law;
-  spec.allow_indefinite = o.gravity_aware;
-  if (spec.law == "scaled_inertia") {
-    ScaledInertiaParams p;
-    p.lambda = o.lambda;
-    if (!FromName(kStiffnessModeNames, o.mode, p.mode)) {
-      throw InputError("--mode: expected " + Join(NamesOf(kStiffnessModeNames), " | ") + ", got '" + o.mode + "'");
-    }
-    p.gravity_aware = o.gravity_aware;
-    spec.params = p;
-  } else if (spec.law == "diagonal") {
-    DiagonalParams p;
-    if (!o.k.empty()) p.k = ParseList(o.k, "--k");
-    spec.params = p;
-  }
+  const StiffnessSpec spec = SpecFromFlags(o);
   const BuiltStiffness built = BuildStiffness(m, spec, q);
   const Eigen::MatrixXd K_total = o.gravity ? Eigen::MatrixXd(built.K_ref + built.G_ref) : built.K_ref;
   const Modes modes = SolveModes(K_total, built.M_ref);
@@ -134,10 +233,11 @@ Command AddModes(CLI::App& app) {
   auto* cmd = app.add_subcommand("modes", "eigenmodes λ_i M ζ_i = K ζ_i (Eq. 3) of a stiffness law at a configuration");
   auto o = std::make_shared<ModesOptions>();
   cmd->add_option("model", o->model, "MJCF model file")->required();
-  cmd->add_option("--stiffness", o->law, "law: diagonal | scaled_inertia | none");
+  cmd->add_option("--stiffness", o->law, "law: " + LawNames());
+  cmd->add_option("--param", o->params, "a parameter of the law, KEY=VALUE (any registered law; repeat it)");
   cmd->add_option("--lambda", o->lambda, "λ_s for scaled_inertia, 1/s²");
   cmd->add_option("--k", o->k, "diagonal stiffness, one value or comma-separated per joint, N·m/rad");
-  cmd->add_option("--mode", o->mode, "scaled_inertia: fixed | configuration");
+  cmd->add_option("--mode", o->mode, "scaled_inertia: fixed | configuration")->each([o](const std::string&) { o->mode_given = true; });
   cmd->add_option("--at", o->at, "configuration q, comma-separated rad (default: the model's qpos0)");
   cmd->add_flag("--gravity", o->gravity, "include the gravity stiffness G = ∂g/∂q in the linearisation");
   cmd->add_flag("--gravity-aware", o->gravity_aware, "scaled_inertia: K = λ·M(q) − G(q)");
@@ -145,7 +245,7 @@ Command AddModes(CLI::App& app) {
   return [o] {
     CheckInputPath(o->model, "model file");
     try {
-      CheckLawFlags(*o);
+      SpecFromFlags(*o);
     } catch (const InputError& e) {
       throw InputError("modes " + o->model + ": " + e.what());
     }
@@ -153,7 +253,7 @@ Command AddModes(CLI::App& app) {
     try {
       return PrintModes(*o, m.get());
     } catch (const InputError& e) {
-      throw InputError("modes " + o->model + ": " + InFlags(e.what()));
+      throw InputError("modes " + o->model + ": " + InFlags(e.what(), o->law));
     }
   };
 }

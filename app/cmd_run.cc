@@ -14,30 +14,6 @@
 
 namespace xstiff::cli {
 
-std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant) {
-  std::vector<ScenarioFile> loaded;
-  for (const std::string& path : ExpandScenarioPaths(paths)) loaded.push_back(LoadScenarioFile(path));
-  // one output folder per scenario name: two files of one name would overwrite each other
-  for (size_t a = 0; a < loaded.size(); ++a) {
-    for (size_t b = 0; b < a; ++b) {
-      if (loaded[a].name != loaded[b].name) continue;
-      throw InputError(loaded[b].path + " and " + loaded[a].path + " both name their scenario '" + loaded[a].name +
-                       "' (`name:` or the file stem): their outputs would overwrite each other in " +
-                       "OUT/" + loaded[a].name + "/; give one a different `name:`, or the file once");
-    }
-  }
-  if (only_variant.empty()) return loaded;
-  for (ScenarioFile& file : loaded) {
-    std::vector<Scenario> kept;
-    for (const Scenario& s : file.variants) {
-      if (s.variant == only_variant || s.base_variant == only_variant) kept.push_back(s);  // a sweep: all its points
-    }
-    if (kept.empty()) throw InputError(file.path + ": no variant named '" + only_variant + "'");
-    file.variants = kept;
-  }
-  return loaded;
-}
-
 BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions options) {
   options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
   // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); the command

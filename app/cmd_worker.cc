@@ -63,6 +63,7 @@ Command AddWorker(CLI::App& app) {
       where.reuse_parts = o->reuse_starts;
       const WrittenRun written = RunWriteDraw(s, where);
       for (const std::string& note : written.outcome.run.notes) std::cerr << note << "\n";
+      for (const std::string& note : written.keep.notes) std::cerr << note << "\n";
       ReleaseThreadRenderers();
       return 0;
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "batch/run_list.h"
 #include "scenario/scenario.h"
 
 namespace xstiff::cli {
@@ -31,7 +32,7 @@ Command AddView(CLI::App& app);
 
 // Every file (folders expanded) loaded before anything runs: a bad file fails with nothing
 // written. With only_variant, the other variants are dropped (InputError if a file lacks it).
-std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant);
+using ::xstiff::LoadScenarioFiles;  // batch/run_list.h
 
 // Integer ranges for options. CLI::NonNegativeNumber and CLI::PositiveNumber are double ranges
 // and print DBL_MAX in full (309 digits) when a value is out of range; these print

@@ -16,7 +16,7 @@
 #include <fstream>
 #include <string>
 
-#include "analysis/modes.h"
+#include "dynamics/modes.h"
 #include "common/errors.h"
 #include "common/mujoco_handlers.h"
 #include "model/model.h"

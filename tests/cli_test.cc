@@ -1,6 +1,8 @@
 // The xstiff binary end to end: outputs, exit codes, and nothing written for bad input.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <regex>
 
@@ -91,6 +93,27 @@ TEST(Cli, ShippedPaperScenariosPassCheck) {
   const test::CliResult r = test::RunCli("check" + files);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(" 0 failed"), std::string::npos) << r.output;
+}
+
+// `modes` takes any registered law, its parameters by the same field walk as the loader's:
+// an explicit matrix diag(50, 50) has the modes of the diagonal law k = 50.
+TEST(Cli, ModesTakesAnyRegisteredLawByItsParameters) {
+  const std::string model = test::SourcePath("models/double_pendulum.xml");
+  const test::CliResult diagonal = test::RunCli("modes " + model + " --stiffness diagonal --k 50 --at 0.3,-0.2 --json");
+  const test::CliResult matrix =
+      test::RunCli("modes " + model + " --stiffness matrix --param 'K=50,0;0,50' --at 0.3,-0.2 --json");
+  ASSERT_EQ(diagonal.exit_code, 0) << diagonal.output;
+  ASSERT_EQ(matrix.exit_code, 0) << matrix.output;
+  const auto modes = [](const std::string& json) {
+    return nlohmann::json::parse(json.substr(json.find('{')))["modes"].dump();
+  };
+  EXPECT_EQ(modes(diagonal.output), modes(matrix.output));
+  const test::CliResult twin =
+      test::RunCli("modes " + model + " --stiffness uncoupled_twin --param lambda=50 --param match=diagonal --json");
+  EXPECT_EQ(twin.exit_code, 0) << twin.output;
+  const test::CliResult unknown = test::RunCli("modes " + model + " --stiffness matrix --param 'K=1,0;0,1' --param k=3");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("--k: the matrix law has no parameter 'k'"), std::string::npos) << unknown.output;
 }
 
 TEST(Cli, ModesShowsOneResonanceForScaledInertiaAndTwoForDiagonal) {

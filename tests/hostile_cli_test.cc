@@ -4,6 +4,7 @@
 // under RunCliBounded: if a fix regressed into a hang, the case fails with exit code 124.
 #include <gtest/gtest.h>
 
+#include "stiffness/law_registry.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -105,13 +106,13 @@ TEST(HostileCli, ModesNamesTheModelFileAndTheFlag) {
                   "error: " + (dir / "none.xml").string() + ": the model has no hinge or slide joint");
   }
   ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness diagonal"),
-                "error: modes " + pendulum + ": --k: the diagonal law needs a stiffness");
+                "error: modes " + pendulum + ": --k: the diagonal law needs k (N·m/rad)");
   ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness diagonal --k 1,2,3"),
                 "error: modes " + pendulum + ": --k: expected one value or one per joint (2), got 3");
   ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness scaled_inertia"),
-                "error: modes " + pendulum + ": --lambda: the scaled_inertia law needs λ_s > 0");
+                "error: modes " + pendulum + ": --lambda: the scaled_inertia law needs lambda > 0 (1/s²)");
   ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness springy"),
-                "error: modes " + pendulum + ": --stiffness: expected diagonal | scaled_inertia | none, got 'springy'");
+                "error: modes " + pendulum + ": --stiffness: expected " + LawNames() + ", got 'springy'");
   ExpectRefused(test::RunCliBounded("modes " + pendulum + " --stiffness scaled_inertia --lambda 50 --at 1"),
                 "error: modes " + pendulum + ": --at: expected 2 values, got 1");
 }

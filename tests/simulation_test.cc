@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "run/run_kinds.h"
-#include "analysis/modes.h"
+#include "dynamics/modes.h"
 #include "dynamics/rigid_body.h"
 #include "metrics/single_frequency.h"
 #include "scenario/scenario_model.h"

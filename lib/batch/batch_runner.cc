@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <numeric>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -115,14 +116,23 @@ class BatchExecution {
     for (size_t i = 0; i < runs_.size(); ++i) {
       if (outcomes_[i]) result_.files[runs_[i].file].push_back(std::move(*outcomes_[i]));
     }
+    std::vector<std::string> notes;
+    for (const RenderKeep& k : kept_) notes.insert(notes.end(), k.notes.begin(), k.notes.end());
     if (out_ && options_.comparisons && !result_.interrupted) {
       for (size_t f = 0; f < files_.size(); ++f) {
         if (result_.files[f].empty()) continue;
         WriteComparison(out_->ScenarioDir(files_[f].name), files_[f], result_.files[f]);
-        WriteSweepPlots(out_->ScenarioDir(files_[f].name), files_[f], result_.files[f]);
+        const std::vector<std::string> plotted = WriteSweepPlots(out_->ScenarioDir(files_[f].name), files_[f], result_.files[f]);
+        notes.insert(notes.end(), plotted.begin(), plotted.end());
       }
       ReleaseThreadRenderers();  // the sweep plots' GL context on this thread
-      WriteScenarioRenders(*out_, files_, kept_, Render(), jobs_);  // phase_compare.png, compare frames
+      // phase_compare.png, the paper-layout figures, compare frames
+      const std::vector<std::string> drawn = WriteScenarioRenders(*out_, files_, kept_, Render(), jobs_);
+      notes.insert(notes.end(), drawn.begin(), drawn.end());
+    }
+    std::set<std::string> printed;  // each note once (a video ffmpeg could not make: not once per run)
+    for (const std::string& note : notes) {
+      if (printed.insert(note).second) progress_.Note(note);
     }
     return std::move(result_);
   }
@@ -327,6 +337,7 @@ BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector
   MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
   const std::vector<ShardMarker> markers = ReadShardMarkers(shard_dirs);
   BatchResult result;
+  result.notes = merged.notes;
   result.files.resize(files.size());
   const std::vector<RunRef> runs = AllRuns(files);
   const std::vector<RunRef> units = ShardUnits(files);  // what the shards were cut from

@@ -40,6 +40,7 @@ struct BatchResult {
   std::vector<std::vector<VariantOutcome>> files;  // per file, the outcomes known (run or resumed)
   double wall_seconds = 0;
   bool interrupted = false;
+  std::vector<std::string> notes;                  // `merge`: lines for the console (RunBatch prints its own as it goes)
   int Failed() const;                              // failed, diverged, error or not run
 };
 

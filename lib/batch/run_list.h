@@ -20,6 +20,11 @@ struct RunRef {
 // directory without scenarios).
 std::vector<std::string> ExpandScenarioPaths(const std::vector<std::string>& paths);
 
+// The files the paths name (ExpandScenarioPaths), each loaded; with `only_variant`, only the
+// runs of that variant (a sweep: all its points). InputError for two files of one scenario
+// name (their outputs would overwrite each other) or a variant no file has.
+std::vector<ScenarioFile> LoadScenarioFiles(const std::vector<std::string>& paths, const std::string& only_variant);
+
 std::vector<RunRef> AllRuns(const std::vector<ScenarioFile>& files);
 
 // What a batch is sharded by: every run, in run-list order, with a run made of several parts

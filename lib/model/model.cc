@@ -124,7 +124,6 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
   mjModel* m = nullptr;
   MujocoWarningCapture warnings;
   const std::string& compiled = wrapper ? wrapper->path : path;
-  ++compiles;
   try {
     m = mj_loadXML(compiled.c_str(), vfs.get(), error.data(), error.size());
   } catch (const RunError& e) {  // mju_error while loading (common/mujoco_handlers.h): the model's fault
@@ -158,6 +157,7 @@ ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>&
     if (it != compiled.end()) return ModelPtr(mj_copyModel(nullptr, it->second.get()));
   }
   ModelPtr m;
+  ++compiles;
   if (appended.empty()) {
     m = CompileInMemory(path, files);
   } else {

@@ -41,7 +41,8 @@ ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>&
 ModelPtr LoadModel(const std::string& path);
 
 // Since the process started: `loads`, CompileModelFile calls (each reads the model's files);
-// `compiles`, MuJoCo compiles among them (the rest were copies of a model of the same bytes).
+// `compiles`, MuJoCo compiles of model files (CompileModelFiles; the rest were copies of a
+// model of the same bytes). LoadModelFromString (tests, the figures' empty GL model) is not counted.
 // Tests count them: a run of a batch loads its model once.
 struct ModelLoadCounts {
   long loads = 0, compiles = 0;

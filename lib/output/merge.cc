@@ -81,9 +81,11 @@ MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::
     }
     if (known.empty()) continue;
     WriteComparison(out.ScenarioDir(files[f].name), files[f], known);
-    WriteSweepPlots(out.ScenarioDir(files[f].name), files[f], known);
+    const std::vector<std::string> plotted = WriteSweepPlots(out.ScenarioDir(files[f].name), files[f], known);
+    merged.notes.insert(merged.notes.end(), plotted.begin(), plotted.end());
   }
-  WriteScenarioRendersFromOutputs(out, files, 0);  // phase_compare.png, as a single batch draws it
+  const std::vector<std::string> drawn = WriteScenarioRendersFromOutputs(out, files, 0);  // phase_compare.png, as a single batch draws it
+  merged.notes.insert(merged.notes.end(), drawn.begin(), drawn.end());
   return merged;
 }
 

@@ -24,6 +24,7 @@ namespace xstiff {
 // nullopt when no shard has complete outputs of it.
 struct MergedOutputs {
   std::vector<std::vector<std::optional<VariantOutcome>>> outcomes;
+  std::vector<std::string> notes;  // for the console; the library prints nothing
 };
 
 MergedOutputs MergeShardOutputs(const OutputLayout& out, const std::vector<std::string>& shard_dirs,

@@ -41,7 +41,8 @@ std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const 
   return runs;
 }
 
-std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file) {
+std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file,
+                                           std::vector<std::string>* notes) {
   const PaperFigureSpec* spec = PaperFigureFor(file);
   if (!spec) return {};
   RecordingsByRun runs;
@@ -63,7 +64,7 @@ std::vector<std::string> WritePaperFigures(const OutputLayout& out, const Scenar
   // the layout is checked on synthetic recordings by tests/paper_figures_test.cc; a real one
   // that still crowds its labels is reported, not hidden
   for (const std::string& problem : LayoutProblems(LayOutPaperFigure(figure))) {
-    std::cerr << "note: " << folder.PaperFigure(spec->stem, "svg") << ": " << problem << "\n";
+    if (notes) notes->push_back("note: " + folder.PaperFigure(spec->stem, "svg") + ": " + problem);
   }
   for (const auto& [extension, format] : {std::pair{"svg", FigureFormat::kSvg}, std::pair{"pdf", FigureFormat::kPdf},
                                           std::pair{"png", FigureFormat::kPng}}) {

@@ -50,6 +50,8 @@ PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& fil
 
 // Writes the file's figure in all three formats when it has one and all its runs' CSVs are in
 // `out`; returns the stems' paths written (empty: none).
-std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file);
+// `notes`: where a figure whose labels still crowd is reported, for the console
+std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file,
+                                           std::vector<std::string>* notes = nullptr);
 
 }  // namespace xstiff

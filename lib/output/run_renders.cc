@@ -159,20 +159,18 @@ std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec, con
 
 // Frames into `folder` (emptied first: a shorter run must not leave the old tail behind),
 // then the video where asked for and possible.
-void WriteSequence(const std::string& folder, const std::string& video_path, double fps, const RenderRequest& request,
-                   const std::function<size_t(const SequenceOptions&)>& render) {
+// Returns a note for the console when the video could not be made ("" otherwise).
+std::string WriteSequence(const std::string& folder, const std::string& video_path, double fps, const RenderRequest& request,
+                          const std::function<size_t(const SequenceOptions&)>& render) {
   std::error_code ignored;
   fs::remove_all(folder, ignored);
   SequenceOptions options;
   options.folder = folder;
   options.fps = fps;
   render(options);
-  if (!request.video) return;
+  if (!request.video) return "";
   const VideoResult video = EncodeVideo(folder, fps, video_path);
-  if (!video.made) {
-    static std::once_flag noted;  // one note per process, not one per run
-    std::call_once(noted, [&] { std::cerr << "note: " << video.note << "\n"; });
-  }
+  return video.made ? "" : "note: " + video.note;
 }
 
 void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
@@ -189,8 +187,8 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
   WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m->get(), variants, file.variants.front().joints));
 }
 
-void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
-                        const RenderKeep& left, const RenderKeep& right, const RenderRequest& request) {
+std::string WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
+                               const RenderKeep& left, const RenderKeep& right, const RenderRequest& request) {
   const Scenario* ls = nullptr;
   const Scenario* rs = nullptr;
   for (const Scenario& s : file.variants) {
@@ -202,7 +200,7 @@ void WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, 
   FrameRenderer renderer(lm->get(), SettingsOf(spec));
   RenderView lv(lm->get(), left.full, ViewOf(spec, *ls, left.force));
   RenderView rv(rm->get(), right.full, ViewOf(spec, *rs, right.force));
-  WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
+  return WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
                 [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
 }
 
@@ -235,6 +233,7 @@ std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenari
 
 RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
                            const RenderRequest& request) {
+  std::string video_note;
   const Scenario& s = outcome.scenario;
   const RenderSpec spec = SpecOf(s);
   const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);  // the run's own
@@ -252,8 +251,8 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
     RenderView view(m, traj, ViewOf(spec, s, ForceOf(outcome.run.recording)));
-    WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
-                  [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
+    video_note = WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
+                               [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
   }
 
   RenderKeep keep;
@@ -268,12 +267,14 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
     keep.full = std::move(traj);
     keep.force = ForceOf(outcome.run.recording);
   }
+  if (!video_note.empty()) keep.notes.push_back(video_note);
   return keep;
 }
 
-void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
-                          const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs) {
-  std::vector<std::function<void()>> tasks;
+std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
+                                              const std::vector<RenderKeep>& kept, const RenderRequest& request,
+                                              int jobs) {
+  std::vector<std::function<std::vector<std::string>()>> tasks;
   std::deque<RenderKeep> from_disk;  // stable addresses for the tasks
   for (const ScenarioFile& file : files) {
     // this file's runs in file order; the figure needs every variant
@@ -291,9 +292,20 @@ void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFil
     if (keeps.size() != file.variants.size() || keeps.empty()) continue;
     const ScenarioFolder folder = out.ScenarioDir(file.name);
     // a sweep's runs differ by their parameters, not as coupled vs uncoupled: sweep_*.png
-    if (file.sweep.empty()) tasks.push_back([=, &file] { WritePhaseCompare(folder, file, keeps); });
+    if (file.sweep.empty()) {
+      tasks.push_back([=, &file] {
+        WritePhaseCompare(folder, file, keeps);
+        return std::vector<std::string>{};
+      });
+    }
     // the paper-layout figure, from the CSVs on disk (the same bytes whoever ran the variants)
-    if (PaperFigureFor(file)) tasks.push_back([&out, &file] { WritePaperFigures(out, file); });
+    if (PaperFigureFor(file)) {
+      tasks.push_back([&out, &file] {
+        std::vector<std::string> notes;
+        WritePaperFigures(out, file, &notes);
+        return notes;
+      });
+    }
 
     if (!request.frames && !request.video) continue;
     for (const Scenario& s : file.variants) {
@@ -307,7 +319,10 @@ void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFil
         if (k->variant == spec.compare[1]) right = k;
       }
       if (left && right && left->full.Size() > 0 && right->full.Size() > 0) {
-        tasks.push_back([=, &file] { WriteCompareFrames(folder, file, spec, *left, *right, request); });
+        tasks.push_back([=, &file] {
+          const std::string note = WriteCompareFrames(folder, file, spec, *left, *right, request);
+          return note.empty() ? std::vector<std::string>{} : std::vector<std::string>{note};
+        });
       }
       break;
     }
@@ -315,12 +330,17 @@ void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFil
 
   // the pool's own threads, each with its GL context, dropped after its last task whatever
   // thread called; the first failed task's error is thrown, and a signal stops the drawing
-  const size_t started = RunTasks(tasks.size(), jobs, [&](size_t i) { tasks[i](); }, ReleaseThreadRenderers);
+  std::vector<std::vector<std::string>> task_notes(tasks.size());  // each task its own slot: no lock
+  const size_t started = RunTasks(tasks.size(), jobs, [&](size_t i) { task_notes[i] = tasks[i](); }, ReleaseThreadRenderers);
   if (started < tasks.size()) ThrowIfInterrupted(" while drawing the scenario pictures");
+  std::vector<std::string> notes;
+  for (const std::vector<std::string>& n : task_notes) notes.insert(notes.end(), n.begin(), n.end());
+  return notes;
 }
 
-void WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files, int jobs) {
-  WriteScenarioRenders(out, files, {}, RenderRequest{}, jobs);
+std::vector<std::string> WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files,
+                                                         int jobs) {
+  return WriteScenarioRenders(out, files, {}, RenderRequest{}, jobs);
 }
 
 void ReleaseThreadRenderers() {

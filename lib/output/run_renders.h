@@ -34,6 +34,7 @@ struct RenderKeep {
   StateTrajectory phase;  // decimated to kKeptSamples: phase_compare.png
   StateTrajectory full;   // whole run, only for a variant of a compare layout with --render
   std::vector<double> force;  // (T x 3) N, f_ext at each sample of `full`; empty: none recorded
+  std::vector<std::string> notes;  // for the console (a video ffmpeg could not make); the library prints nothing
 };
 
 // Writes the run's still figures (always) and frames (request.frames, layout single), and
@@ -46,13 +47,16 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
 // with its own GL context. A variant without a RenderKeep (resumed, another shard's) is read
 // back from its CSV in `out`; a file with a variant in neither place is skipped. The threads
 // are those of common/work_pool.h. Throws the error of the first failed picture (file order),
-// or RunError when a signal stopped the drawing.
-void WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
-                          const std::vector<RenderKeep>& kept, const RenderRequest& request, int jobs);
+// or RunError when a signal stopped the drawing. Returns notes for the console (a figure whose
+// labels crowd, a video not made).
+std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,
+                                              const std::vector<RenderKeep>& kept, const RenderRequest& request,
+                                              int jobs);
 
 // After `merge`: phase_compare.png from the variants' CSVs alone, the same bytes a single
 // batch draws from memory.
-void WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files, int jobs);
+std::vector<std::string> WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files,
+                                                         int jobs);
 
 // Destroys the calling thread's cached figure renderer and drops its GL context now (they
 // otherwise go when the thread ends).

@@ -55,22 +55,24 @@ std::vector<XYLine> Lines(const SweepTable& t, size_t x_axis, const SweepAxis& x
 
 }  // namespace
 
-void WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
-                     const std::vector<VariantOutcome>& outcomes) {
-  if (file.sweep.empty()) return;
+std::vector<std::string> WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
+                                         const std::vector<VariantOutcome>& outcomes) {
+  std::vector<std::string> notes;
+  if (file.sweep.empty()) return notes;
   const size_t x_axis = XAxis(file);
   FigureRenderer figures(kFigureWidth, kFigureHeight);
   for (const std::string& metric : SweepMetrics(file, outcomes)) {
     const std::vector<XYLine> lines = Lines(MakeSweepTable(file, outcomes, metric), x_axis, file.sweep[x_axis]);
     if (lines.empty()) continue;
     if (static_cast<int>(lines.size()) > kPaletteSize) {
-      std::cerr << file.name << ": sweep plot of " << metric << " not drawn: " << lines.size()
-                << " lines exceed the " << kPaletteSize << " colours (the numbers are in comparison.md)\n";
+      notes.push_back(file.name + ": sweep plot of " + metric + " not drawn: " + std::to_string(lines.size()) +
+                      " lines exceed the " + std::to_string(kPaletteSize) + " colours (the numbers are in comparison.md)");
       continue;
     }
     const Image image = figures.LinePlot(metric + " over the sweep", file.sweep[x_axis].name, lines);
     WritePng(folder.SweepPlot(metric), image, PngOptions::Figures());
   }
+  return notes;
 }
 
 }  // namespace xstiff

@@ -14,7 +14,8 @@ namespace xstiff {
 // Writes one plot per SweepMetrics(file) on the calling thread's GL context; a metric without
 // a value anywhere is left out, and a grid needing more lines than colours writes none (a
 // note on stderr says so: the tables in comparison.md hold the numbers).
-void WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
-                     const std::vector<VariantOutcome>& outcomes);
+// Returns notes for the console (a metric with more lines than colours is not drawn).
+std::vector<std::string> WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
+                                         const std::vector<VariantOutcome>& outcomes);
 
 }  // namespace xstiff

@@ -7,11 +7,10 @@
 #include "common/errors.h"
 #include "common/join.h"
 #include "scenario/expectations_section.h"
-#include "scenario/optimal_control_section.h"
 #include "scenario/render_section.h"
+#include "scenario/run_kind_sections.h"
 #include "scenario/scenario_model.h"
 #include "scenario/stiffness_section.h"
-#include "scenario/virtual_coupling_section.h"
 
 namespace xstiff {
 namespace {
@@ -165,14 +164,8 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   const bool law_on_joints = !s.joints.empty() && !doc["optimal_control"];
   ParseStiffness(r, doc["stiffness"], label, m.get(), names, c.resolved, law_on_joints ? s.joints : names, s);
   if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
-  // the run kind: at most one section naming it
-  if (doc["optimal_control"] && doc["virtual"]) {
-    r.Fail(r.KeyOf(doc, "virtual"), "virtual" + label,
-           "a scenario runs one kind of run: optimal_control (a throw) or virtual (the coupled robot), not both; "
-           "put them in separate scenario files");
-  }
-  if (doc["optimal_control"]) ParseOptimalControl(r, doc["optimal_control"], label, m.get(), names, s);
-  ParseVirtualCoupling(r, doc, label, m.get(), names, c.dir, s);  // robot:, virtual:, interactions:
+  // the run kind: at most one section naming it (run_kind_sections.h)
+  ParseRunKindSection({r, doc, label, m.get(), names, c.dir}, s);
   if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known

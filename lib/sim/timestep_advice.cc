@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/modes.h"
+#include "dynamics/modes.h"
 
 namespace xstiff {
 

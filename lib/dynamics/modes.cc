@@ -1,4 +1,4 @@
-#include "analysis/modes.h"
+#include "dynamics/modes.h"
 
 #include <cmath>
 #include <limits>
