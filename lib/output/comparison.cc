@@ -123,7 +123,7 @@ std::string ComparisonTable(const ScenarioFile& file, const std::vector<VariantO
     out << "  (" << std::fixed << std::setprecision(2) << o.wall_seconds << " s)\n" << std::defaultfloat;
     for (const std::string& w : o.run.warnings) out << "      warning: " << w << "\n";
     for (const ExpectationResult& c : o.checks) {
-      out << "      " << (c.pass ? "ok   " : "FAIL ") << DescribeBound(c.expectation) << "   value "
+      out << "      " << (c.pass ? "ok   " : c.decidable ? "FAIL " : "NOT DECIDABLE ") << DescribeBound(c.expectation) << "   value "
           << (c.has_value ? FormatDouble(c.value) : std::string("missing")) << "\n";
     }
   }

@@ -17,6 +17,7 @@ Json ChecksJson(const std::vector<ExpectationResult>& checks) {
     if (c.expectation.max) e["max"] = *c.expectation.max;
     e["value"] = c.has_value ? Json(c.value) : Json(nullptr);
     e["pass"] = c.pass;
+    if (!c.decidable) e["decidable"] = false;  // only when not: metrics.json of a resolved run is unchanged
     e["defined_at"] = c.expectation.location;
     list.push_back(e);
   }

@@ -36,6 +36,7 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   j["warnings"] = o.run.warnings;
   j["model_settings"] = o.model_settings;
   j["metrics"] = MetricsJson(o.metrics);
+  if (!o.undecidable.empty()) j["undecidable_metrics"] = o.undecidable;
   j["expectations"] = ChecksJson(o.checks);
   j["provenance"] = Provenance(o.scenario);
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
@@ -79,7 +80,8 @@ std::optional<VariantOutcome> ParseRecordedOutcome(const nlohmann::json& j, cons
   for (const auto& [name, value] : j["metrics"].items()) {
     o.metrics[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
   }
-  o.checks = EvaluateExpectations(s.expect, o.metrics);
+  if (j.contains("undecidable_metrics")) o.undecidable = j["undecidable_metrics"].get<std::vector<std::string>>();
+  o.checks = EvaluateExpectations(s.expect, o.metrics, o.undecidable);
   return o;
 }
 

@@ -1,11 +1,13 @@
 #include "run/expectations.h"
 
+#include <algorithm>
+
 #include "record/csv_writer.h"
 
 namespace xstiff {
 
-std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectation>& expect,
-                                                    const MetricValues& values) {
+std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectation>& expect, const MetricValues& values,
+                                                    const std::vector<std::string>& undecidable) {
   std::vector<ExpectationResult> results;
   for (const Expectation& e : expect) {
     ExpectationResult r{e};
@@ -14,6 +16,10 @@ std::vector<ExpectationResult> EvaluateExpectations(const std::vector<Expectatio
       r.has_value = true;
       r.value = it->second;
       r.pass = (!e.min || r.value >= *e.min) && (!e.max || r.value <= *e.max);  // NaN fails both
+    }
+    if (std::find(undecidable.begin(), undecidable.end(), e.metric) != undecidable.end()) {
+      r.decidable = false;
+      r.pass = false;
     }
     results.push_back(r);
   }

@@ -4,7 +4,10 @@
 #include <chrono>
 
 #include "run/run_kinds.h"
+#include "metrics/frequency_resolution.h"
 #include "scenario/scenario_model.h"
+#include "sim/timestep_advice.h"
+#include "stiffness/stiffness_builder.h"
 
 namespace xstiff {
 namespace {
@@ -15,6 +18,16 @@ constexpr std::pair<RunEnding, const char*> kRunEndingNames[] = {
     {RunEnding::kSolverFailed, "solver_failed"},
     {RunEnding::kAborted, "aborted"},
 };
+
+// ω_max of the scenario's law at its start (Eq. 3 linearised, sim/timestep_advice.h), 0 when
+// the law has no real mode or cannot be built here
+double StiffestMode(const Scenario& s) {
+  try {
+    return HighestModeFrequency(BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q, s.initial.qd));
+  } catch (const std::exception&) {
+    return 0;  // the run itself reports a law that cannot be built
+  }
+}
 
 }  // namespace
 
@@ -53,7 +66,17 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   in.skip = s.metrics.skip;
   if (!o.run.diverged()) o.metrics = ComputeMetrics(o.run.recording, in);
   for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
-  o.checks = EvaluateExpectations(s.expect, o.metrics);
+  // what the recording cannot resolve is not evidence (metrics/frequency_resolution.h)
+  if (o.run.recording.rows() >= 2) {
+    const double dt = o.run.recording.at(1, 0) - o.run.recording.at(0, 0);
+    const FrequencyResolution resolution = CheckFrequencyResolution(o.metrics, dt, StiffestMode(s));
+    o.undecidable = resolution.undecidable;
+    if (!resolution.warning.empty()) {
+      o.run.warnings.push_back(resolution.warning);
+      o.run.notes.push_back(s.name + "/" + s.variant + ": " + resolution.warning);
+    }
+  }
+  o.checks = EvaluateExpectations(s.expect, o.metrics, o.undecidable);
   return o;
 }
 
@@ -104,7 +127,8 @@ std::string StatusDetail(const VariantOutcome& o) {
     case RunStatus::kFailed: {
       std::string detail;
       for (const ExpectationResult& c : o.checks) {
-        if (!c.pass) detail += (detail.empty() ? "" : "; ") + DescribeBound(c.expectation);
+        if (c.pass) continue;
+        detail += (detail.empty() ? "" : "; ") + std::string(c.decidable ? "" : "not decidable: ") + DescribeBound(c.expectation);
       }
       return detail;
     }

@@ -22,6 +22,9 @@ struct VariantOutcome {
   // what of the model's own settings stays on (scenario_model.h ModelSettingsLeftOn), metrics.json "model_settings"
   std::vector<std::string> model_settings;
   std::vector<ExpectationResult> checks;
+  // metrics the run cannot vouch for (metrics/frequency_resolution.h), metrics.json
+  // "undecidable_metrics"; an expectation on one does not pass
+  std::vector<std::string> undecidable;
   double wall_seconds = 0;  // console only: never written, outputs stay byte-identical
 
   bool passed() const;

@@ -58,7 +58,7 @@ class CoreKeys {
   // One value for all joints or one per joint; `damping: []` only as a resolved scenario's
   // default written out. Checked here, at the key, once the model's joints are known.
   void CheckDamping(const YAML::Node& doc, const std::vector<std::string>& names, bool resolved, Scenario& s) const {
-    if (!doc["damping"]) return;
+    if (!doc["damping"] || s.damping_model) return;  // `damping: model`: the model's own, no count
     const size_t n = s.damping.size();
     if ((n == 0 && !resolved) || (n > 1 && n != names.size())) {
       r_.Fail(doc["damping"], Path("damping"), "expected one value or one per joint (" + std::to_string(names.size()) +

@@ -1,0 +1,51 @@
+// Numbers that cannot be wrong without saying so, end to end: a frequency the recording does
+// not resolve fails `check` as not decidable; `damping: model` keeps the model's damping.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario.h"
+#include "scenario/scenario_model.h"
+#include "test_support.h"
+
+namespace xstiff {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Trust, AFrequencyTheRecordingCannotResolveIsNotAPass) {
+  const fs::path dir = test::TempDir("trust_alias");
+  // joint1's spring sets a mode near 240 rad/s; 100 Hz resolves up to 157 rad/s
+  const std::string base = "model: " + test::SourcePath("models/double_pendulum.xml") +
+                           "\nduration: 1\ninitial: {q: [0.3, -0.2]}\nstiffness: {law: diagonal, k: [20000, 50]}\n"
+                           "expect: {freq_spread: {max: 10}}\n";
+  test::WriteText(dir / "slow.yaml", base + "record: {rate: 100}\n");
+  const test::CliResult slow = test::RunCli("check " + (dir / "slow.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(slow.exit_code, 1) << slow.output;
+  EXPECT_NE(slow.output.find("NOT DECIDABLE freq_spread"), std::string::npos) << slow.output;
+  EXPECT_NE(slow.output.find("record.rate >= 160 Hz"), std::string::npos) << slow.output;
+  const nlohmann::json j = nlohmann::json::parse(test::ReadText(dir / "out" / "slow" / "default" / "metrics.json"));
+  EXPECT_EQ(j["undecidable_metrics"].size(), 6u);  // omega:, fit: of both joints, fit_min, freq_spread
+  EXPECT_EQ(j["expectations"][0]["decidable"], false);
+  EXPECT_EQ(j["expectations"][0]["pass"], false);
+
+  test::WriteText(dir / "fast.yaml", base + "record: {rate: 1000}\n");  // resolved: the same bound is decided
+  const test::CliResult fast = test::RunCli("check " + (dir / "fast.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(fast.exit_code, 0) << fast.output;
+  EXPECT_FALSE(nlohmann::json::parse(test::ReadText(dir / "out" / "fast" / "default" / "metrics.json"))
+                   .contains("undecidable_metrics"));
+}
+
+TEST(Trust, DampingModelKeepsTheModelsOwnDamping) {
+  const fs::path dir = test::TempDir("trust_damping_model");
+  test::WriteText(dir / "arm.xml", R"(<mujoco><worldbody><body name="l1"><joint name="j1" type="hinge" axis="0 1 0" damping="0.7"/>
+  <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.02" mass="1"/><site name="ee" pos="0.3 0 0"/></body></worldbody></mujoco>)");
+  test::WriteText(dir / "s.yaml", "model: arm.xml\nduration: 0.2\ndamping: model\ninitial: {q: [0.3]}\n"
+                                  "stiffness: {law: diagonal, k: [10]}\nrecord: {site: ee}\n");
+  const Scenario s = LoadScenarioFile((dir / "s.yaml").string()).variants[0];  // loads (was refused: "got 0")
+  EXPECT_TRUE(s.damping_model);
+  EXPECT_DOUBLE_EQ(PreparedModelOf(s)->get()->dof_damping[0], 0.7);
+}
+
+}  // namespace
+}  // namespace xstiff
