@@ -47,5 +47,31 @@ TEST(Trust, DampingModelKeepsTheModelsOwnDamping) {
   EXPECT_DOUBLE_EQ(PreparedModelOf(s)->get()->dof_damping[0], 0.7);
 }
 
+// A start on or beyond a joint limit is refused, located, unless the scenario says it means it:
+// the limit's constraint force would shape the run from its first step without a word.
+TEST(Trust, AStartOnOrBeyondAJointLimitIsRefusedUnlessAllowed) {
+  const fs::path dir = test::TempDir("trust_limits");
+  test::WriteText(dir / "arm.xml", R"(<mujoco><worldbody><body name="l1">
+  <joint name="j1" type="hinge" axis="0 1 0" limited="true" range="0 90"/>  <!-- degrees, MJCF's default -->
+  <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.02" mass="1"/><site name="ee" pos="0.3 0 0"/></body></worldbody></mujoco>)");
+  const std::string base = "model: arm.xml\nduration: 0.2\nstiffness: {law: diagonal, k: [10]}\nrecord: {site: ee}\n";
+  auto refusal = [&](const std::string& name, const std::string& yaml) {
+    test::WriteText(dir / (name + ".yaml"), yaml);
+    const test::CliResult r = test::RunCli("run " + (dir / (name + ".yaml")).string() + " --out " + (dir / "out").string());
+    return r.exit_code == 2 ? r.output : std::string();
+  };
+  // qpos0 = 0 sits on the lower limit: refused at `model`, saying the start is the model's qpos0
+  const std::string at_qpos0 = refusal("qpos0", base);
+  EXPECT_NE(at_qpos0.find("qpos0.yaml:1:8: model: joint j1 starts at q = 0, on its limit [0, 1.5708]"), std::string::npos)
+      << at_qpos0;
+  EXPECT_NE(at_qpos0.find("the model's qpos0"), std::string::npos) << at_qpos0;
+  const std::string beyond = refusal("beyond", base + "initial: {q: [2]}\n");
+  EXPECT_NE(beyond.find("beyond.yaml:5:14: initial.q: joint j1 starts at q = 2, beyond its limit"), std::string::npos)
+      << beyond;
+  EXPECT_EQ(refusal("inside", base + "initial: {q: [0.5]}\n"), "");
+  EXPECT_EQ(refusal("allowed", base + "initial: {q: [0], allow_at_limit: true}\n"), "");
+  EXPECT_FALSE(fs::exists(dir / "out" / "qpos0"));  // nothing written for a refused scenario
+}
+
 }  // namespace
 }  // namespace xstiff

@@ -37,6 +37,9 @@ inline constexpr double kMaxRunSteps = 2e8;
 struct InitialState {
   std::vector<double> q;   // rad, one per model joint, model order (default: model's qpos0)
   std::vector<double> qd;  // rad/s, one per model joint (default: 0)
+  // a start on or beyond a joint limit is refused (the limit's constraint force would act from
+  // the first step, silently); `allow_at_limit: true` says the scenario means it
+  bool allow_at_limit = false;
 };
 
 struct RecordSpec {

@@ -53,6 +53,8 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   Numbers(out, s.initial.q);
   out << YAML::Key << "qd" << YAML::Value;
   Numbers(out, s.initial.qd);
+  // written only when set: the scenarios that start inside their limits stay as they were
+  if (s.initial.allow_at_limit) out << YAML::Key << "allow_at_limit" << YAML::Value << true;
   out << YAML::EndMap;
 
   WriteStiffness(out, s.stiffness);

@@ -70,11 +70,32 @@ class CoreKeys {
     s.initial.q.assign(m->qpos0, m->qpos0 + m->nq);
     s.initial.qd.assign(m->nv, 0.0);
     if (!node) return;
-    r_.RejectUnknownKeys(node, Path("initial"), {"q", "qd"});
+    r_.RejectUnknownKeys(node, Path("initial"), {"q", "qd", "allow_at_limit"});
+    if (node["allow_at_limit"]) s.initial.allow_at_limit = r_.Bool(node["allow_at_limit"], Path("initial.allow_at_limit"));
     if (node["q"]) s.initial.q = r_.JointValues(node["q"], Path("initial.q"), names, s.initial.q);
     if (node["qd"]) s.initial.qd = r_.JointValues(node["qd"], Path("initial.qd"), names, s.initial.qd);
     for (const char* key : {"q", "qd"}) {
       if (node[key]) RequireBelowMujocoLimit(node[key], Path(std::string("initial.") + key));
+    }
+  }
+
+  // A limited joint must start strictly inside its range: on or beyond it MuJoCo's limit
+  // constraint acts from the first step and the run is not the free motion it reads as
+  // (arm26 and Gymnasium's pusher have qpos0 on a limit). Located at initial.q, or at model
+  // when the start is the model's qpos0.
+  void CheckInitialWithinLimits(const YAML::Node& doc, const mjModel* m, const Scenario& s) const {
+    if (s.initial.allow_at_limit || (m->opt.disableflags & mjDSBL_LIMIT)) return;
+    for (const ScalarJoint& j : ScalarJoints(m)) {
+      if (!m->jnt_limited[j.id]) continue;
+      const double q = s.initial.q[j.qpos_adr], lo = m->jnt_range[2 * j.id], hi = m->jnt_range[2 * j.id + 1];
+      if (q > lo && q < hi) continue;
+      std::ostringstream msg;
+      msg << "joint " << j.name << " starts at q = " << q << (q == lo || q == hi ? ", on" : ", beyond") << " its limit ["
+          << lo << ", " << hi << "]: the limit's constraint force would act from the first step; start inside the "
+          << "range, or set initial.allow_at_limit: true to mean it";
+      const bool given = doc["initial"] && doc["initial"]["q"];
+      if (!given) msg << " (initial.q is not given: the model's qpos0)";
+      r_.Fail(given ? doc["initial"]["q"] : doc["model"], given ? Path("initial.q") : Path("model"), msg.str());
     }
   }
 
@@ -170,6 +191,8 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
   if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);
+  // last: a key's own error comes first, the start against the limits once all is known
+  core.CheckInitialWithinLimits(doc, m.get(), s);
   if (metric_names) *metric_names = KnownMetricNames(names, s);
   return s;
 }

@@ -17,6 +17,9 @@ cancel_bias: true
 initial:
   q: [0, 0, 0, -1.57079, 0, 1.57079, -0.7853, 0.04, 0.04]
   qd: [0.1, -0.1, 0.1, -0.1, 0.1, -0.1, 0.1, 0, 0]
+  # the home keyframe opens the fingers to their limit (0.04 m); they start at rest at their
+  # spring's anchor, so the limit carries no force unless they move
+  allow_at_limit: true
 record:
   rate: 1000
   site: world_origin
