@@ -75,7 +75,7 @@ xstiff_layer(record xstiff_common)
 xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 # the plugin's public headers, <xstiff/stiffness.h> and <xstiff/stiffness_c.h> (include/)
 target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
-xstiff_layer(metrics xstiff_record)
+xstiff_layer(metrics xstiff_record xstiff_dynamics)
 xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT Freetype::Freetype)
 xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
 # layer 3

@@ -59,17 +59,22 @@ variants:
       orbit_closure: {min: 0.3}
 
 # Fig. 2's two claims, each against each twin: the coupled K has one resonance (spread below
-# 1 %) and a closed orbit (closure below 1 %) where the twin has several (spread above 20 %)
-# and an open one (closure above 20 %), the bounds of fig02_free_oscillation.
+# 1 %, and at least 99 % of the energy in one frequency of Eq. 3: mode_energy_share, docs/metrics.md)
+# and a closed orbit (closure below 1 %) where the twin has several (spread above 20 %, or more
+# than 1 % of the energy outside its dominant mode) and an open one (closure above 20 %), the
+# bounds of fig02_free_oscillation.
 report:
   title: Fair comparisons for Fig. 2 — coupled K against its uncoupled twins
   variants: [coupled, coupled_fixed, uncoupled, twin_diagonal, twin_energy, twin_frobenius, twin_lowest_frequency]
-  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure]
+  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, mode_energy_share, orbit_closure]
   claims:
+    # freq_spread is blind here (both joints fit the fast mode: spread ≈ 0.001); the energy share is not
     - text: "Single resonance, against twin diagonal: the coupled K has one frequency, diag(K_c) several."
       checks:
         - {variant: coupled, metric: freq_spread, max: 0.01}
-        - {variant: twin_diagonal, metric: freq_spread, min: 0.2}
+        - {variant: coupled, metric: mode_energy_share, min: 0.99}
+        - {variant: twin_diagonal, metric: mode_energy_share, max: 0.99}
+        - {variant: twin_diagonal, metric: fit_min, max: 0.99}
     - text: "Closed orbit, against twin diagonal: the coupled orbit closes, diag(K_c)'s does not."
       checks:
         - {variant: coupled, metric: orbit_closure, max: 0.01}
@@ -77,7 +82,9 @@ report:
     - text: "Single resonance, against twin energy (equal ½dᵀKd at d ∥ q̇(0))."
       checks:
         - {variant: coupled, metric: freq_spread, max: 0.01}
+        - {variant: coupled, metric: mode_energy_share, min: 0.99}
         - {variant: twin_energy, metric: freq_spread, min: 0.2}
+        - {variant: twin_energy, metric: mode_energy_share, max: 0.99}
     - text: "Closed orbit, against twin energy."
       checks:
         - {variant: coupled, metric: orbit_closure, max: 0.01}
@@ -85,7 +92,9 @@ report:
     - text: "Single resonance, against twin frobenius (equal ‖K‖_F)."
       checks:
         - {variant: coupled, metric: freq_spread, max: 0.01}
+        - {variant: coupled, metric: mode_energy_share, min: 0.99}
         - {variant: twin_frobenius, metric: freq_spread, min: 0.2}
+        - {variant: twin_frobenius, metric: mode_energy_share, max: 0.99}
     - text: "Closed orbit, against twin frobenius."
       checks:
         - {variant: coupled, metric: orbit_closure, max: 0.01}
@@ -93,15 +102,18 @@ report:
     - text: "Single resonance, against twin lowest_frequency (the same lowest mode, √50)."
       checks:
         - {variant: coupled, metric: freq_spread, max: 0.01}
+        - {variant: coupled, metric: mode_energy_share, min: 0.99}
         - {variant: twin_lowest_frequency, metric: freq_spread, min: 0.2}
+        - {variant: twin_lowest_frequency, metric: mode_energy_share, max: 0.99}
     - text: "Closed orbit, against twin lowest_frequency."
       checks:
         - {variant: coupled, metric: orbit_closure, max: 0.01}
         - {variant: twin_lowest_frequency, metric: orbit_closure, min: 0.2}
   note: >-
     Every twin's orbit stays open (closure 1.1 to 1.6 over the coupled period 2π/√50), and the
-    three k·I twins oscillate at two frequencies (spread ≈ 1.45), as diag(50) does. The one
-    claim that does not hold is freq_spread against diag(K_c): both joints fit ≈ 17.3 rad/s,
-    the fast mode, which dominates their velocities, so the spread (≈ 0.001) misses the slow
-    mode at 5.2 rad/s; fit_min ≈ 0.62 shows the motion is not one sinusoid. A limit of the
-    metric, not a single resonance.
+    three k·I twins oscillate at two frequencies (spread ≈ 1.45), as diag(50) does. Against
+    diag(K_c) freq_spread is blind: both joints fit ≈ 17.3 rad/s, the fast mode, which dominates
+    their velocities, so the spread (≈ 0.001) misses the slow mode at 5.2 rad/s. The motion
+    projected on the modes of Eq. (3) shows it: the dominant mode holds ≈ 85 % of the energy
+    (mode_energy_share; 1 for the coupled K), and fit_min ≈ 0.62 says the motion is not one
+    sinusoid. A limit of the spread metric, not a single resonance.

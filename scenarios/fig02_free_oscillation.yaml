@@ -78,19 +78,21 @@ variants:
       freq_spread: {min: 0.5}
 
 # The paper's claims, judged in the report (not gated). "One resonance" is read as a frequency
-# spread below 1 % and a closure below 1 % of the orbit size — what a phase plot shows as one
-# closed ellipse; "multiple frequencies" as a spread above 20 %.
+# spread below 1 %, a fit above 0.99, at least 99 % of the energy in one frequency of Eq. (3)
+# (mode_energy_share, docs/metrics.md) and a closure below 1 % of the orbit size — what a phase
+# plot shows as one closed ellipse; "multiple frequencies" as a spread above 20 %.
 report:
   figures: [2]
   title: Free oscillation of the elastic double pendulum
   variants: [coupled, uncoupled, coupled_fixed, uncoupled_coriolis, coupled_lambda10, uncoupled_lambda10, coupled_fixed_lambda10]
-  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure, directedness_q, energy_drift]
+  metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, mode_energy_share, orbit_closure, directedness_q, energy_drift]
   claims:
     - text: With K = λ·M(q) the system moves on a closed elliptical orbit with a single resonance.
       checks:
         - {variant: coupled, metric: freq_spread, max: 0.01}
         - {variant: coupled, metric: orbit_closure, max: 0.01}
         - {variant: coupled, metric: fit_min, min: 0.99}
+        - {variant: coupled, metric: mode_energy_share, min: 0.99}
     - text: With a diagonal K the system oscillates at several frequencies and covers phase space.
       checks:
         - {variant: uncoupled, metric: freq_spread, min: 0.2}

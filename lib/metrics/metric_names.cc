@@ -7,8 +7,9 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
   for (const std::string& j : joints) names.push_back("fit:" + j);
   for (const std::string& j : joints) names.push_back("omega:" + j);
   for (const std::string& j : joints) names.push_back("still:" + j);
-  for (const char* name : {"fit_min", "freq_spread", "directedness_q", "directedness_ee", "orbit_closure",
-                           "energy_drift"}) {
+  // mode_energy_share: free simulations only (run/variant_outcome.cc); absent for the other kinds
+  for (const char* name : {"fit_min", "freq_spread", "mode_energy_share", "directedness_q", "directedness_ee",
+                           "orbit_closure", "energy_drift"}) {
     names.push_back(name);
   }
   return names;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "metrics/directedness.h"
+#include "metrics/mode_energy.h"
 #include "metrics/orbit_closure.h"
 #include "metrics/single_frequency.h"
 
@@ -65,6 +66,15 @@ MetricValues ComputeMetrics(const Recording& full, const MetricInputs& in) {
     if (static_cast<double>(rec.rows()) >= std::floor(period / dt) + 4) {
       values["orbit_closure"] = OrbitClosure(phase, dt, period);
     }
+  }
+  if (!in.modal_joints.empty()) {
+    std::vector<std::string> q_cols, qd_cols;
+    for (const std::string& j : in.modal_joints) {
+      q_cols.push_back("q:" + j);
+      qd_cols.push_back("qd:" + j);
+    }
+    const double share = DominantModeEnergyShare(rec.Columns(q_cols), rec.Columns(qd_cols), in.M, in.K, in.q_ref);
+    if (std::isfinite(share)) values["mode_energy_share"] = share;
   }
   values["energy_drift"] = RelativeDrift(rec.Column("E:total"));
   return values;

@@ -19,13 +19,13 @@ constexpr std::pair<RunEnding, const char*> kRunEndingNames[] = {
     {RunEnding::kAborted, "aborted"},
 };
 
-// ω_max of the scenario's law at its start (Eq. 3 linearised, sim/timestep_advice.h), 0 when
-// the law has no real mode or cannot be built here
-double StiffestMode(const Scenario& s) {
+// The scenario's law built at its start (Eq. 3 linearised there), for ω_max and the modal
+// projection; nothing when it cannot be built here (the run itself reports that).
+std::optional<BuiltStiffness> LawAtStart(const Scenario& s) {
   try {
-    return HighestModeFrequency(BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q, s.initial.qd));
+    return BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q, s.initial.qd);
   } catch (const std::exception&) {
-    return 0;  // the run itself reports a law that cannot be built
+    return std::nullopt;
   }
 }
 
@@ -64,12 +64,21 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   }
   in.omega_nominal = s.metrics.omega_nominal;
   in.skip = s.metrics.skip;
+  const std::optional<BuiltStiffness> law = LawAtStart(s);
+  // mode_energy_share: a free run's motion is its springs' (and gravity's) alone; a throw is
+  // driven by its motors, a virtual-coupling run by the robot and the human
+  if (law && std::holds_alternative<FreeSimulationSpec>(s.kind) && !law->joints.empty()) {
+    for (const ScalarJoint& j : law->joints) in.modal_joints.push_back(j.name);
+    in.M = law->M_ref;
+    in.K = s.gravity ? Eigen::MatrixXd(law->K_ref + law->G_ref) : law->K_ref;  // gravity's stiffness in the linearisation
+    in.q_ref = law->q_ref;
+  }
   if (!o.run.diverged()) o.metrics = ComputeMetrics(o.run.recording, in);
   for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
   // what the recording cannot resolve is not evidence (metrics/frequency_resolution.h)
   if (o.run.recording.rows() >= 2) {
     const double dt = o.run.recording.at(1, 0) - o.run.recording.at(0, 0);
-    const FrequencyResolution resolution = CheckFrequencyResolution(o.metrics, dt, StiffestMode(s));
+    const FrequencyResolution resolution = CheckFrequencyResolution(o.metrics, dt, law ? HighestModeFrequency(*law) : 0);
     o.undecidable = resolution.undecidable;
     if (!resolution.warning.empty()) {
       o.run.warnings.push_back(resolution.warning);
