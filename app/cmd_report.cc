@@ -1,4 +1,5 @@
 // xstiff report DIR [--scenarios FILES|DIRS...]: the reproduction report from a batch's outputs.
+#include <filesystem>
 #include <iostream>
 
 #include "batch/batch_runner.h"
@@ -12,11 +13,28 @@ namespace xstiff::cli {
 Command AddReport(CLI::App& app) {
   auto* cmd = app.add_subcommand("report", "write DIR/report.md and report.html: every paper figure, claim and verdict");
   auto dir = std::make_shared<std::string>();
-  auto scenarios = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"scenarios"});
+  auto scenarios = std::make_shared<std::vector<std::string>>();
   cmd->add_option("dir", *dir, "a batch's output folder")->required()->check(kExistingFolder);
-  cmd->add_option("--scenarios", *scenarios, "the scenario files or folders that were run (default scenarios/)");
+  cmd->add_option("--scenarios", *scenarios,
+                  "the scenario files or folders that were run (default: the files DIR's runs were made from)");
   return [=] {
-    const std::vector<ScenarioFile> files = LoadScenarioFiles(*scenarios, "");
+    std::vector<std::string> paths = *scenarios;
+    if (paths.empty()) {
+      // the files DIR's runs name in their provenance, where they still exist here
+      std::vector<std::string> named = RecordedScenarioFiles(OutputLayout(*dir));
+      std::error_code ec;
+      for (const std::string& p : named) {
+        if (std::filesystem::is_regular_file(p, ec)) paths.push_back(p);
+      }
+      if (paths.empty()) {
+        throw InputError(*dir + ": cannot find the scenario files of its runs" +
+                         (named.empty() ? std::string(" (no run's metrics.json names one)")
+                                        : " (they name " + named.front() + (named.size() > 1 ? ", ..." : "") +
+                                              ", not found from here)") +
+                         "; name them with --scenarios FILES|FOLDERS");
+      }
+    }
+    const std::vector<ScenarioFile> files = LoadScenarioFiles(paths, "");
     const OutputLayout out(*dir);
     std::vector<std::vector<VariantOutcome>> outcomes(files.size());
     int found = 0, missing = 0;

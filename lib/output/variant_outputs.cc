@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include "common/errors.h"
 #include "common/input_file.h"
@@ -86,6 +87,21 @@ std::optional<VariantOutcome> ParseRecordedOutcome(const nlohmann::json& j, cons
 }
 
 }  // namespace
+
+std::vector<std::string> RecordedScenarioFiles(const OutputLayout& out) {
+  std::set<std::string> files;
+  std::error_code ec;
+  for (const auto& scenario : fs::directory_iterator(out.root(), ec)) {
+    if (!scenario.is_directory(ec)) continue;
+    for (const auto& variant : fs::directory_iterator(scenario.path(), ec)) {
+      if (!variant.is_directory(ec)) continue;
+      const nlohmann::json j = ReadMetricsJson((variant.path() / "metrics.json").string());
+      const nlohmann::json::json_pointer source("/provenance/scenario_file");
+      if (j.is_object() && j.contains(source) && j[source].is_string()) files.insert(j[source].get<std::string>());
+    }
+  }
+  return {files.begin(), files.end()};
+}
 
 std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
   const nlohmann::json j = ReadMetricsJson(folder.Metrics());

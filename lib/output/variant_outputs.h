@@ -23,4 +23,9 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& outc
 // of a worker process all go through it.
 std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s);
 
+// The scenario files the runs under `out` were made from (each DIR/<scenario>/<variant>/
+// metrics.json's provenance.scenario_file), distinct and sorted; `report` without --scenarios
+// reads these. Unreadable or foreign metrics.json files are skipped.
+std::vector<std::string> RecordedScenarioFiles(const OutputLayout& out);
+
 }  // namespace xstiff
