@@ -112,18 +112,38 @@ add_executable(xstiff_cli ${XSTIFF_APP_SOURCES})
 set_target_properties(xstiff_cli PROPERTIES OUTPUT_NAME xstiff)
 target_link_libraries(xstiff_cli PRIVATE xstiff CLI11::CLI11)
 
-# tests/: one GoogleTest binary, every *_test.cc.
+# tests/: a GoogleTest binary per tier, each test a ctest labelled with its tier (docs/testing.md).
+#   unit   tests/unit/<lib folder>/*_test.cc, laid out as lib/ is: in the test process only, no
+#          file written, no process started. `ctest -L unit -j2`: UNIT_TIME on two cores.
+#   e2e    tests/e2e/*_test.cc: the CLI, batches, worker processes, files and renders on disk,
+#          Xvfb, forked children.
+#   paper  Cli.ShippedPaperScenariosPassCheck (e2e binary): every paper scenario through
+#          `xstiff check`, about 74 s; CI gates the paper set in its `check scenarios` stage
+#          instead, so scripts/test.sh runs `ctest -L 'unit|e2e'` (.ci/run).
+# Both link tests/support/test_main.cc instead of gtest_main: it fails a test on any MuJoCo
+# warning the test did not announce (tests/support/mujoco_warnings.h).
 enable_testing()
 find_package(GTest REQUIRED)
-file(GLOB XSTIFF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*_test.cc)
-add_executable(xstiff_tests ${XSTIFF_TEST_SOURCES})
-target_link_libraries(xstiff_tests PRIVATE xstiff GTest::gtest GTest::gtest_main)
-target_compile_definitions(xstiff_tests PRIVATE
-  XSTIFF_CLI="$<TARGET_FILE:xstiff_cli>")
-add_dependencies(xstiff_tests xstiff_cli)
 include(GoogleTest)
-gtest_discover_tests(xstiff_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                     DISCOVERY_TIMEOUT 60)
+add_library(xstiff_test_support OBJECT ${CMAKE_SOURCE_DIR}/tests/support/test_main.cc
+                                       ${CMAKE_SOURCE_DIR}/tests/support/mujoco_warnings.cc)
+target_include_directories(xstiff_test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests/support)
+target_link_libraries(xstiff_test_support PUBLIC xstiff GTest::gtest)
+# the CLI's path for test::RunCli (tests/support/test_support.h); only e2e tests run it
+target_compile_definitions(xstiff_test_support PUBLIC XSTIFF_CLI="$<TARGET_FILE:xstiff_cli>")
+foreach(tier unit e2e)
+  file(GLOB_RECURSE XSTIFF_${tier}_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${tier}/*_test.cc)
+  add_executable(xstiff_${tier}_tests ${XSTIFF_${tier}_SOURCES})
+  target_link_libraries(xstiff_${tier}_tests PRIVATE xstiff_test_support)
+endforeach()
+add_dependencies(xstiff_e2e_tests xstiff_cli)
+gtest_discover_tests(xstiff_unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit)
+set(XSTIFF_PAPER_TEST Cli.ShippedPaperScenariosPassCheck)
+gtest_discover_tests(xstiff_e2e_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER -${XSTIFF_PAPER_TEST} PROPERTIES LABELS e2e)
+gtest_discover_tests(xstiff_e2e_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                     TEST_FILTER ${XSTIFF_PAPER_TEST} PROPERTIES LABELS paper)
 
 # bench/: Google Benchmark binaries (ratios against a bare step measured in the same run).
 find_package(benchmark QUIET)

@@ -41,7 +41,7 @@ case "$target" in
         "$f" > "$work/seeds/bad_$(basename "$f")"
     done ;;
   mjcf_model)
-    # the largest seed is 16 kB; the size limits themselves are tested in tests/mjcf_files_test.cc
+    # the largest seed is 16 kB; the size limits themselves are tested in tests/e2e/mjcf_files_test.cc
     dict=$root/fuzz/mjcf.dict; max_len=65536; timeout=10
     for f in models/*.xml models/menagerie/*.xml tests/menagerie/*/*.xml tests/bad_scenarios/models/*.xml; do
       cp "$f" "$work/seeds/$(echo "$f" | tr / _)"
@@ -70,7 +70,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 # One job, so the machine stays usable. Runs in an empty folder: anything that appears in it
 # is an output the fuzzer's code must not write (the cli fuzzer runs each input in its own
 # folder under TMPDIR). -max_len: scenarios are a few kB; the 1 MiB limit itself is tested in
-# tests/bad_scenarios_test.cc. -timeout: a load takes milliseconds.
+# tests/e2e/bad_scenarios_test.cc. -timeout: a load takes milliseconds.
 log=$work/fuzz.log
 set +e
 (cd "$work/cwd" && "$fuzzer" -dict="$dict" -max_len="$max_len" -timeout="$timeout" -rss_limit_mb=2560 \

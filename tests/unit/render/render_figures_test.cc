@@ -1,0 +1,87 @@
+// Axes, the principal plane, the scene panels' layout, and a frame sequence refused before
+// rendering. The figures, sequences and video written to disk: tests/e2e/render_figures_test.cc.
+#include "render/still_figures.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "render/frame_sequence.h"
+#include "render/phase_panels.h"
+#include "render/plot.h"
+#include "render/png_io.h"
+#include "render/principal_plane.h"
+#include "render_fixture.h"
+#include "render/video.h"
+
+namespace xstiff {
+namespace {
+
+using RenderFiguresTest = RenderTest;
+
+TEST(RenderNiceAxisTest, RoundsOutwardToOneTwoFiveSteps) {
+  const Axis a = NiceAxis(-0.83, 0.79, 6);
+  EXPECT_DOUBLE_EQ(a.lo, -1.0);
+  EXPECT_DOUBLE_EQ(a.hi, 1.0);
+  EXPECT_LE(a.ticks, 6);
+  EXPECT_EQ(a.decimals, 1);
+  const Axis still = NiceAxis(0.3, 0.3);  // a joint at rest still gets a drawable axis
+  EXPECT_LT(still.lo, 0.3);
+  EXPECT_GT(still.hi, 0.3);
+}
+
+TEST(RenderPrincipalPlaneTest, LineAtFortyFiveDegreesIsFoundWithTinySecondVariance) {
+  std::vector<double> points;
+  for (int k = 0; k < 200; ++k) {
+    const double s = 0.01 * (k - 100), wobble = 1e-3 * std::sin(0.7 * k);
+    points.insert(points.end(), {0.5 + s / std::sqrt(2.0), wobble, 0.2 + s / std::sqrt(2.0)});
+  }
+  const PrincipalPlane plane = FitPrincipalPlane(points.data(), points.size() / 3);
+  EXPECT_NEAR(plane.axis[0][0], 1 / std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(plane.axis[0][1], 0, 1e-4);
+  EXPECT_NEAR(plane.axis[0][2], 1 / std::sqrt(2.0), 1e-4);
+  EXPECT_LT(plane.variance[1] / plane.variance[0], 1e-4);
+  EXPECT_NEAR(plane.mean[0], 0.5 - 0.01 / std::sqrt(2.0) / 2, 1e-3);
+}
+
+TEST_F(RenderFiguresTest, SequenceIntoUnwritableFolderFailsBeforeRendering) {
+  RenderView view(model_, Swing(0.2), PendulumView());
+  SequenceOptions options;
+  options.folder = "/proc/xstiff_frames";
+  EXPECT_THROW(RenderFrames(*renderer_, view, options), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace xstiff
+
+namespace xstiff {
+namespace {
+
+TEST(RenderLayoutViewTest, ScenePanelsTileTheViewportWithoutOverlapOrGaps) {
+  for (const mjrRect viewport : {mjrRect{0, 0, 1280, 720}, mjrRect{640, 0, 640, 720},
+                                 mjrRect{0, 0, 333, 201}}) {
+    for (int n = 0; n <= 7; ++n) {
+      const ViewLayout layout = LayoutView(viewport, n);
+      ASSERT_EQ(static_cast<int>(layout.panels.size()), n);
+      std::vector<mjrRect> all = layout.panels;
+      all.push_back(layout.scene);
+      // every pixel of the viewport in exactly one rectangle
+      std::vector<int> cover(viewport.width * viewport.height, 0);
+      for (const mjrRect& r : all) {
+        for (int y = r.bottom; y < r.bottom + r.height; ++y) {
+          for (int x = r.left; x < r.left + r.width; ++x) {
+            ASSERT_TRUE(x >= viewport.left && x < viewport.left + viewport.width && y >= 0 &&
+                        y < viewport.height) << "n=" << n;
+            ++cover[(y - viewport.bottom) * viewport.width + (x - viewport.left)];
+          }
+        }
+      }
+      EXPECT_EQ(std::count(cover.begin(), cover.end(), 1), static_cast<long>(cover.size()))
+          << "viewport " << viewport.width << "x" << viewport.height << ", n=" << n;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace xstiff
