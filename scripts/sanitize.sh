@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The sanitizer stage: builds the tests and the CLI with AddressSanitizer, LeakSanitizer and
-# UndefinedBehaviorSanitizer (XSTIFF_SANITIZE=ON, no recovery) into build-asan/, runs the unit
-# tests and a short scenario batch under them, and fails on any report. Leaks inside the
-# uninstrumented system libraries are suppressed by tests/sanitizers/lsan.supp, never ours.
+# The sanitizer stage (CI's last, .ci/run): builds the CLI and the two test binaries with
+# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer (XSTIFF_SANITIZE=ON, no
+# recovery) into build-asan/, runs the unit tier, an e2e subset and two scenarios under them,
+# and fails on any report. Leaks inside the uninstrumented system libraries are suppressed by
+# tests/sanitizers/lsan.supp, never ours.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -24,24 +25,40 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWI
   -DXSTIFF_SANITIZE=ON > "$build.cmake.log" 2>&1 \
   || { cat "$build.cmake.log"; exit 1; }
 rm -f "$build.cmake.log"
-cmake --build "$build" --target xstiff_cli xstiff_tests -j"$jobs"
+# only what runs below: not the benchmarks, the fuzzers or the installed plugin's consumer
+cmake --build "$build" --target xstiff_cli xstiff_unit_tests xstiff_e2e_tests -j"$jobs"
 built=$(date +%s)
 
-# Excluded, with the reason:
-#   Cli.ShippedPaperScenariosPassCheck runs `xstiff check` on every paper scenario, Ipopt
-#   throws and the 12-cell lambda x T sweep included: over 7 min under ASan on two cores (it
-#   was stopped there), past this stage's budget. CI's Release stage runs the same check.
-#   PluginStress.* (51 s here) repeats 200 runs on eight threads to catch races, which is
-#   ThreadSanitizer's job, not ASan's; Batch.OptimalControlRunsInWorkerProcesses... (25 s) and
-#   ByoScenarios.* (16 s) repeat Ipopt solves and 7-DoF runs the other tests already cover
-#   under ASan. All three run in the Release stage; without them the sanitizer stage keeps CI
-#   under its 30 minutes (1692 s with them, on a clean clone of this machine kind).
-#   Viewer.UnderXvfb... starts an X server and draws through GLX and Mesa's llvmpipe for
-#   seconds: uninstrumented system code, software GL under ASan is slow, and its leaks are
-#   Mesa's and X's; the session and window code it drives run under ASan in the other
-#   Viewer.* tests, and the Release stage runs this one.
-exclude="${XSTIFF_SANITIZE_EXCLUDE:-^(Cli\.ShippedPaperScenariosPassCheck|PluginStress\..*|Batch\.OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess|ByoScenarios\..*|Viewer\.UnderXvfbAScriptedPersonDragsHoldsSwitchesAndTheTrialReplays)$}"
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E "$exclude"
+# The unit tier, all of it (docs/testing.md).
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -L unit
+unit_done=$(date +%s)
+
+# The e2e tier but these, each with the reason (the paper tier is not run here: its
+# Cli.ShippedPaperScenariosPassCheck runs every paper scenario, the Ipopt throws and the
+# 12-cell lambda x T sweep included, over 7 min under ASan on two cores; CI's `check scenarios`
+# stage runs the same check in Release). What stays covers, among the rest: a batch with worker
+# processes (Batch.OptimalControlRunsInWorkerProcessesGiveTheSameOutputsAsInProcess, which the
+# sanitizer stage left out before), resume (Batch.Resume*), render to PNG (RenderPngTest.*,
+# RenderCli.*), CLI error paths (Cli.BadScenariosFailWithExitCode2AndWriteNothing,
+# HostileCli.*), an Ipopt throw on the double pendulum (OcpRun.*, Faults.FailedIpoptSolve...).
+#   PluginStress.*: 200 runs on eight threads to catch races: ThreadSanitizer's job, not ASan's;
+#     the single-thread plugin paths run in the unit tier.
+#   ByoScenarios.*: `xstiff check` of every menagerie arm, 7-DoF runs the Batch and Cli tests
+#     already take through the same code.
+#   Batch.AKilledWorkerProcessFailsItsRunAloneWithTheSignal: a 40-start throw solved in worker
+#     processes until one is killed, Ipopt repeated; the worker path runs in
+#     Batch.OptimalControlRunsInWorkerProcesses..., and Faults.SigtermStopsAWorkerProcess... kills one.
+#   BadScenarios.EveryFileInTheCorpusFailsWithItsDocumentedError: 153 CLI starts on the corpus;
+#     the loader's error paths are what the scenario_loader fuzzer runs under ASan and UBSan
+#     (docs/fuzzing.md), and the CLI error paths above stay.
+#   RenderNonFinite.*: forked children under a 30 s alarm sized for Release (a regression there
+#     is an endless loop, not a memory error); the same figure code runs in RenderFiguresTest.*
+#     and the unit tier's axes test.
+#   Viewer.UnderXvfb...: an X server and GLX through Mesa's llvmpipe for seconds, uninstrumented
+#     system code whose leaks are Mesa's and X's; the session and window code it drives run in
+#     the other Viewer.* tests.
+exclude="${XSTIFF_SANITIZE_EXCLUDE:-^(PluginStress\..*|ByoScenarios\..*|Batch\.AKilledWorkerProcessFailsItsRunAloneWithTheSignal|BadScenarios\.EveryFileInTheCorpusFailsWithItsDocumentedError|RenderNonFinite\..*|Viewer\.UnderXvfbAScriptedPersonDragsHoldsSwitchesAndTheTrialReplays)$}"
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -L e2e -E "$exclude"
 tested=$(date +%s)
 
 # Real scenarios through the instrumented CLI, into a temporary folder: Fig. 2 with gravity
@@ -53,4 +70,4 @@ trap 'rm -rf "$out"' EXIT
 "$build/bin/xstiff" batch scenarios/fig02_free_oscillation.yaml --out "$out/batch" --jobs 2 > "$out/batch.log" 2>&1 \
   || { cat "$out/batch.log"; exit 1; }
 done_at=$(date +%s)
-echo "sanitize: build $((built - start)) s, ctest $((tested - built)) s, scenarios $((done_at - tested)) s, total $((done_at - start)) s"
+echo "sanitize: build $((built - start)) s, unit tier $((unit_done - built)) s, e2e subset $((tested - unit_done)) s, scenarios $((done_at - tested)) s, total $((done_at - start)) s"

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <regex>
 
 #include "common/errors.h"
@@ -221,6 +222,10 @@ TEST(ModelFiles, RefusesModelsThatAskTheCompilerForTooMuchWork) {
   };
   for (const Case& c : cases) {
     test::WriteText(dir / (c.name + ".xml"), c.xml);
+    // a NaN case provokes MuJoCo's warning on purpose: LoadModel captures it and refuses the
+    // model (model/model.cc), and the test environment sees it pass by
+    std::optional<test::ExpectMujocoWarning> nan_warning;
+    if (c.name.rfind("nan_", 0) == 0) nan_warning.emplace("XML contains a 'NaN'");
     const std::string error = LoadError(dir / (c.name + ".xml"));
     EXPECT_EQ(error.find((dir / (c.name + ".xml")).string() + c.expected), 0u) << c.name << "\n" << error;
   }
@@ -283,6 +288,10 @@ TEST(ModelValidation, RefusesNonFiniteValuesNamingTheElement) {
   };
   for (const Case& c : cases) {
     test::WriteText(dir / (c.name + ".xml"), c.xml);
+    // a NaN case provokes MuJoCo's warning on purpose: LoadModel captures it and refuses the
+    // model (model/model.cc), and the test environment sees it pass by
+    std::optional<test::ExpectMujocoWarning> nan_warning;
+    if (c.name.rfind("nan_", 0) == 0) nan_warning.emplace("XML contains a 'NaN'");
     const std::string error = LoadError(dir / (c.name + ".xml"));
     EXPECT_EQ(error.find((dir / (c.name + ".xml")).string() + c.expected), 0u) << c.name << "\n" << error;
   }

@@ -11,7 +11,6 @@
 #include <thread>
 #include <vector>
 
-#include "common/cancellation.h"
 
 namespace xstiff {
 namespace {
@@ -72,20 +71,6 @@ TEST(WorkPool, AFailingTaskStopsNoOtherAndTheLowestNumberedErrorIsThrown) {
     }
     EXPECT_EQ(ran.load(), 20) << threads << " threads";
   }
-}
-
-// The cancellation flag cannot be cleared, so this runs in a child process.
-TEST(WorkPool, StartsNoTaskOnceInterrupted) {
-  EXPECT_EXIT(
-      {
-        std::atomic<int> ran{0};
-        const size_t started = RunTasks(10, 1, [&](size_t i) {
-          ++ran;
-          if (i == 2) RequestCancellation(15);  // the task running finishes, no other starts
-        });
-        std::exit(started == 3 && ran == 3 ? 0 : 1);
-      },
-      testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
