@@ -142,8 +142,9 @@ gtest_discover_tests(xstiff_unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DIS
 set(XSTIFF_PAPER_TEST Cli.ShippedPaperScenariosPassCheck)
 gtest_discover_tests(xstiff_e2e_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      TEST_FILTER -${XSTIFF_PAPER_TEST} PROPERTIES LABELS e2e)
+# COST: a full `ctest -j2` starts the longest test first instead of last (before ctest has timings)
 gtest_discover_tests(xstiff_e2e_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                     TEST_FILTER ${XSTIFF_PAPER_TEST} PROPERTIES LABELS paper)
+                     TEST_FILTER ${XSTIFF_PAPER_TEST} PROPERTIES LABELS paper COST 1000)
 
 # bench/: Google Benchmark binaries (ratios against a bare step measured in the same run).
 find_package(benchmark QUIET)

@@ -1,7 +1,8 @@
 // ReadInputFile (common/input_file.h): every kind of path that is not a small regular text file
 // is refused with its path and what it is, without blocking (a FIFO with no writer would block
 // a plain open forever: these tests would hang, not fail, if the reader regressed; ctest's
-// timeout then reports them).
+// timeout then reports them). Paths that need no file of the test's own:
+// tests/unit/common/input_file_test.cc.
 #include "common/input_file.h"
 
 #include <gtest/gtest.h>

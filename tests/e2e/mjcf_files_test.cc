@@ -1,7 +1,7 @@
 // LoadModel on hostile models: every file an MJCF brings in (includes, meshes, textures,
 // height fields, skins) is read safely before MuJoCo sees it, with the paths resolved as
 // MuJoCo 2.2.2 resolves them; the compiled model is checked for non-finite values and for
-// joints xstiff can put a spring on.
+// joints xstiff can put a spring on. The attribute scanner alone: tests/unit/model/xml_scan_test.cc.
 #include <gtest/gtest.h>
 
 #include <cstdint>

@@ -1,4 +1,5 @@
-// lib/model/model_files: the files an MJCF model is read from (what `batch --resume` hashes).
+// lib/model/model_files: the files an MJCF model is read from (what `batch --resume` hashes),
+// read from disk. The includes named by a text: tests/unit/model/model_files_test.cc.
 #include "model/model_files.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // The MuJoCo replay of a throw (lib/ocp/mujoco_replay.h) through the core stiffness plugin:
-// the wrapper model, θ in d->act, agreement with RK4 on Eq. (12), and the energy columns.
+// the wrapper model, θ in d->act, agreement with RK4 on Eq. (12), and the energy columns (the
+// scenario is written to a file first). The energies alone: tests/unit/ocp/throw_energies_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>

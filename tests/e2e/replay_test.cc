@@ -1,5 +1,6 @@
 // The replay interaction (interaction/replay.cc, scenario/replay_file.h): a hand recorded row
-// by row acts as the scripted one did, bit for bit; a bad replay file fails located.
+// by row acts as the scripted one did, bit for bit; a bad replay file fails located. Here the
+// replay file written and read back; the rows in memory: tests/unit/interaction/replay_test.cc.
 #include <gtest/gtest.h>
 
 #include "common/errors.h"

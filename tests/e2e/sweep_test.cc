@@ -1,6 +1,7 @@
 // `sweep:` grids: expansion into named runs, values at key paths (never leaking between runs),
 // claims checked at every grid point, errors that name the value, and the sweep tables and
-// plots a batch writes.
+// plots a batch writes (each scenario written to a file first; the table alone:
+// tests/unit/output/sweep_test.cc).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// The virtual cross-coupling on the Panda (paper §3, Eq. 6-7): harmonic motion at √λ, the push,
-// the hold, limit reports, the scenario keys.
+// The virtual cross-coupling on the Panda (paper §3, Eq. 6-7): harmonic motion at √λ,
+// limit reports, the scenario keys, hold triggers and torque noise, on scenarios written for the
+// test. The shipped push and hold, and the ellipse fit: tests/unit/virtual/virtual_coupling_test.cc.
 #include <gtest/gtest.h>
 
 #include <regex>

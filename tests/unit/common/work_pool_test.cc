@@ -1,4 +1,5 @@
-// lib/common/work_pool: the one thread pool (batch runs, scenario pictures).
+// lib/common/work_pool: the one thread pool (batch runs, scenario pictures). Once cancellation
+// is requested, in a child process: tests/e2e/work_pool_test.cc.
 #include "common/work_pool.h"
 
 #include <gtest/gtest.h>

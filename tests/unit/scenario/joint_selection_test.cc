@@ -1,5 +1,6 @@
 // `joints:` (issue 13) chooses the joints that take part in any run kind: the stiffness law acts
-// on them (except a throw's, which acts on every joint, Eq. 12) and the metrics cover only them.
+// on them (except a throw's, which acts on every joint, Eq. 12) and the metrics cover only them
+// (scenario text loaded in memory; through a file: tests/e2e/joint_selection_test.cc).
 #include <gtest/gtest.h>
 
 #include "run/variant_outcome.h"
