@@ -3,7 +3,8 @@
 # AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer (XSTIFF_SANITIZE=ON, no
 # recovery) into build-asan/, runs the unit tier, an e2e subset and two scenarios under them,
 # and fails on any report. Leaks inside the uninstrumented system libraries are suppressed by
-# tests/sanitizers/lsan.supp, never ours.
+# tests/sanitizers/lsan.supp, never ours. Measured from an empty build-asan/ on 2 cores with
+# another build running: build 1177 s, unit tier 141 s, e2e subset 310 s, scenarios 7 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)

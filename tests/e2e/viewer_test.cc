@@ -92,8 +92,15 @@ TEST(Viewer, WithoutADisplayItSaysSoAndPointsToRunRender) {
   EXPECT_NE(free.output.find("virtual-coupling"), std::string::npos) << free.output;
 }
 
-// Xvfb on a display it picks itself, for this test alone. ctest runs tests in parallel, and other
-// suites on the machine may run their own servers, so nothing here assumes a number:
+// Xvfb on a display it picks itself, for this test alone.
+//   - -noreset: an X server whose last client leaves resets itself, and `xstiff view` is such
+//     a client twice: it probes the display (glfwInit, glfwTerminate: viewer_window.cc,
+//     DisplayProblem) and then opens its window with a second glfwInit. With the probe the only
+//     client, the server reset between the two, and the window's connection could come while it
+//     re-initialised: "X11: Failed to open display :0", seen under parallel ctest on a loaded
+//     machine, where the reset takes longer. Without resets the server keeps accepting.
+// ctest runs tests in parallel, and other suites on the machine may run their own servers, so
+// nothing here assumes a number:
 //   - Xvfb is spawned directly (no shell) with -displayfd on a pipe: it binds the first free
 //     display and writes its number when it accepts connections; a generous limit guards a
 //     server that never answers (a loaded machine took seconds);
@@ -128,7 +135,8 @@ class Xvfb {
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     char* argv[] = {const_cast<char*>("Xvfb"), const_cast<char*>("-displayfd"), const_cast<char*>("3"),
                     const_cast<char*>("-screen"), const_cast<char*>("0"), const_cast<char*>("1280x800x24"),
-                    const_cast<char*>("-nolisten"), const_cast<char*>("tcp"), nullptr};
+                    const_cast<char*>("-nolisten"), const_cast<char*>("tcp"), const_cast<char*>("-noreset"),
+                    nullptr};
     const int spawned = posix_spawnp(&pid_, "Xvfb", &actions, nullptr, argv, environ);
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[1]);
