@@ -1,7 +1,7 @@
 // The tasks of a batch, planned before any runs: each run whole, or, for a run made of parts
 // (run/run_kinds.h RunParts) that would alone set the batch's wall time, its parts spread over
 // tasks of their own (the last task to finish finishes the run); the longest tasks first.
-// Pure: what each run costs and is made of in, tasks out (tests/batch_test.cc).
+// Pure: what each run costs and is made of in, tasks out (tests/unit/batch/batch_plan_test.cc).
 #pragma once
 
 #include <cstddef>

@@ -2,7 +2,7 @@
 // FIFO, a device, a symlink loop or a huge file among them is refused with the file, line and
 // attribute that named it, instead of blocking or exhausting MuJoCo's loader.
 //
-// Paths are resolved as MuJoCo 2.2.2 resolves them (seen with strace; tests/model_files_test.cc):
+// Paths are resolved as MuJoCo 2.2.2 resolves them (seen with strace; tests/e2e/mjcf_files_test.cc):
 //   <include file=F>            model folder + F, always (also in an included file, also for
 //                               an absolute F); MuJoCo includes each path once
 //   <mesh|hfield|skin file=F>   F if it starts with '/' or '\', else

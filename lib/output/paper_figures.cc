@@ -61,7 +61,7 @@ std::vector<std::string> WritePaperFigures(const OutputLayout& out, const Scenar
   const PaperFigure figure = BuildPaperFigure(*spec, file, runs);
   const ScenarioFolder folder = out.ScenarioDir(file.name);
   std::vector<std::string> written;
-  // the layout is checked on synthetic recordings by tests/paper_figures_test.cc; a real one
+  // the layout is checked on synthetic recordings by tests/unit/output/paper_figures_test.cc; a real one
   // that still crowds its labels is reported, not hidden
   for (const std::string& problem : LayoutProblems(LayOutPaperFigure(figure))) {
     if (notes) notes->push_back("note: " + folder.PaperFigure(spec->stem, "svg") + ": " + problem);
