@@ -213,15 +213,25 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
   std::cout << "model " << o.model << ", " << built.law->Describe() << (o.gravity ? ", with gravity stiffness G" : "")
             << "\nat q = [";
   for (size_t i = 0; i < q.size(); ++i) std::cout << (i ? ", " : "") << q[i];
-  std::cout << "]\n\n  mode   lambda (1/s²)   omega (rad/s)   f (Hz)    zeta (mass-normalised:";
+  // each number right-aligned in its own column, at least two spaces from the next: a 7-DoF
+  // diag(K) with λ above 1e8 (1/s²) must not run into the mode number
+  auto number = [](double v, int precision) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(precision) << v;
+    if (text.str().size() > 16) {  // beyond 1e9: scientific keeps the column
+      text.str("");
+      text << std::scientific << std::setprecision(6) << v;
+    }
+    return text.str();
+  };
+  std::cout << "]\n\n  mode     lambda (1/s²)     omega (rad/s)      f (Hz)    zeta (mass-normalised:";
   for (const ScalarJoint& j : built.joints) std::cout << " " << j.name;
   std::cout << ")\n";
   for (int i = 0; i < modes.lambda.size(); ++i) {
-    std::cout << "  " << std::setw(4) << i + 1 << std::fixed << std::setprecision(6) << std::setw(16)
-              << modes.lambda[i] << std::setw(16) << modes.omega[i] << std::setw(10) << std::setprecision(4)
-              << modes.omega[i] / (2 * M_PI) << "    [" << std::setprecision(6);
-    for (int r = 0; r < modes.zeta.rows(); ++r) std::cout << (r ? ", " : "") << modes.zeta(r, i);
-    std::cout << "]\n" << std::defaultfloat;
+    std::cout << "  " << std::setw(4) << i + 1 << std::setw(18) << number(modes.lambda[i], 6) << std::setw(18)
+              << number(modes.omega[i], 6) << std::setw(12) << number(modes.omega[i] / (2 * M_PI), 4) << "    [";
+    for (int r = 0; r < modes.zeta.rows(); ++r) std::cout << (r ? ", " : "") << number(modes.zeta(r, i), 6);
+    std::cout << "]\n";
   }
   for (const std::string& w : built.warnings) std::cout << "\nwarning: " << w << "\n";
   return 0;

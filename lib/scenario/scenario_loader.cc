@@ -295,8 +295,9 @@ std::string HashHex(const std::string& bytes) {
 
 ScenarioFile LoadScenarioFile(const std::string& path) { return LoadScenarioText(ReadFile(path), path); }
 
-ScenarioFile LoadScenarioText(const std::string& bytes, const std::string& path) {
-  RejectOversized(path, bytes.size());  // again here: text may not come from a file
+ScenarioFile LoadScenarioText(const std::string& raw, const std::string& path) {
+  RejectOversized(path, raw.size());  // again here: text may not come from a file
+  const std::string bytes = ScenarioTextAsUtf8(raw, path);  // a UTF-8 file: the same bytes (and hash)
   CheckScenarioBytes(bytes, path);
   YamlReader r(path);
   const YAML::Node root = LoadOneDocument(bytes, path);

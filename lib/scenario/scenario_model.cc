@@ -125,7 +125,9 @@ std::vector<std::string> ModelSettingsLeftOn(const Scenario& s, const mjModel* m
                            "N·m·s/rad"));
     }
     if (m->dof_frictionloss[dof] != 0) lines.push_back(Line("frictionloss (model)", j.name, m->dof_frictionloss[dof], "N·m"));
-    if (m->dof_armature[dof] != 0) lines.push_back(Line("armature (model, part of M(q))", j.name, m->dof_armature[dof], "kg·m²"));
+    // a hinge's armature is a rotor inertia (kg·m²), a slide's a reflected mass (kg)
+    const char* unit = m->jnt_type[j.id] == mjJNT_SLIDE ? "kg" : "kg·m²";
+    if (m->dof_armature[dof] != 0) lines.push_back(Line("armature (model, part of M(q))", j.name, m->dof_armature[dof], unit));
   }
   for (int i = 0; i < m->nu; ++i) {
     bool acts = false;

@@ -132,6 +132,55 @@ class TreeCheck {
 
 }  // namespace
 
+std::string ScenarioTextAsUtf8(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < 2) return bytes;
+  const unsigned char b0 = static_cast<unsigned char>(bytes[0]), b1 = static_cast<unsigned char>(bytes[1]);
+  const bool little = b0 == 0xFF && b1 == 0xFE, big = b0 == 0xFE && b1 == 0xFF;
+  if (!little && !big) return bytes;
+  const char* order = little ? "UTF-16LE" : "UTF-16BE";
+  if (bytes.size() % 2 != 0) {
+    throw InputError(path + ": a " + std::string(order) + " file (byte-order mark) of an odd number of bytes; save it again");
+  }
+  auto unit = [&](size_t i) {
+    const unsigned lo = static_cast<unsigned char>(bytes[i + (little ? 0 : 1)]);
+    const unsigned hi = static_cast<unsigned char>(bytes[i + (little ? 1 : 0)]);
+    return hi << 8 | lo;
+  };
+  std::string out;
+  int line = 1, column = 1;
+  for (size_t i = 2; i < bytes.size(); i += 2) {
+    unsigned c = unit(i);
+    if (c >= 0xD800 && c <= 0xDBFF && i + 2 < bytes.size() && unit(i + 2) >= 0xDC00 && unit(i + 2) <= 0xDFFF) {
+      c = 0x10000 + ((c - 0xD800) << 10) + (unit(i + 2) - 0xDC00);  // a surrogate pair
+      i += 2;
+    } else if (c >= 0xD800 && c <= 0xDFFF) {
+      throw InputError(At(path, line, column) + ": an unpaired UTF-16 surrogate in a " + order + " file; save it again");
+    }
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else if (c < 0x800) {
+      out += static_cast<char>(0xC0 | c >> 6);
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else if (c < 0x10000) {
+      out += static_cast<char>(0xE0 | c >> 12);
+      out += static_cast<char>(0x80 | (c >> 6 & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    } else {
+      out += static_cast<char>(0xF0 | c >> 18);
+      out += static_cast<char>(0x80 | (c >> 12 & 0x3F));
+      out += static_cast<char>(0x80 | (c >> 6 & 0x3F));
+      out += static_cast<char>(0x80 | (c & 0x3F));
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return out;
+}
+
 void CheckScenarioBytes(const std::string& bytes, const std::string& path) {
   int line = 1, column = 1;
   for (size_t i = 0; i < bytes.size();) {

@@ -21,6 +21,11 @@ constexpr size_t kMaxListEntries = 10000;
 // NUL bytes and bytes that are not UTF-8 (Latin-1 text, a binary file), with their line:column.
 void CheckScenarioBytes(const std::string& bytes, const std::string& path);
 
+// The scenario's text as UTF-8: bytes as they are, or a UTF-16 file (YAML allows it; Windows
+// editors write it) with its byte-order mark (FF FE little-endian, FE FF big-endian) decoded.
+// InputError at line:column for an odd byte count or an unpaired surrogate.
+std::string ScenarioTextAsUtf8(const std::string& bytes, const std::string& path);
+
 // The one document of the text; a syntax error, or a second document after `---`, is refused.
 // An empty text gives a null node.
 YAML::Node LoadOneDocument(const std::string& bytes, const std::string& path);

@@ -349,7 +349,9 @@ std::string DisplayProblem() {
   if ((!x11 || !*x11) && (!wayland || !*wayland)) return "no display (DISPLAY is not set)";
   glfwSetErrorCallback(KeepGlfwError);
   if (!glfwInit()) return "GLFW cannot start: " + glfw_error;
-  glfwTerminate();
+  // left initialised for the window (glfwInit again is a no-op; the window's end terminates
+  // it): closing the probe's connection when it is the X server's only client makes the server
+  // reset, and the window's connection could land in the reset ("Failed to open display")
   return "";
 }
 

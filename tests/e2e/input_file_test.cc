@@ -13,6 +13,7 @@
 
 #include <regex>
 
+#include "input_refusal.h"
 #include "common/errors.h"
 #include "test_support.h"
 
@@ -21,16 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The InputError message of reading `path` with the given limit, or "" if it was read.
-std::string Refusal(const std::string& path, std::size_t max_bytes = 1 << 20,
-                    InputContent content = InputContent::kText) {
-  try {
-    ReadInputFile({path, "scenario file", max_bytes, content});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::Refusal;  // tests/support/input_refusal.h
 
 TEST(InputFile, ReadsARegularFileWhole) {
   const fs::path dir = test::TempDir("input_regular");

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/errors.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_model.h"
 #include "test_support.h"
@@ -71,6 +72,57 @@ TEST(Trust, AStartOnOrBeyondAJointLimitIsRefusedUnlessAllowed) {
   EXPECT_EQ(refusal("inside", base + "initial: {q: [0.5]}\n"), "");
   EXPECT_EQ(refusal("allowed", base + "initial: {q: [0], allow_at_limit: true}\n"), "");
   EXPECT_FALSE(fs::exists(dir / "out" / "qpos0"));  // nothing written for a refused scenario
+}
+
+// YAML allows UTF-16: a file with a byte-order mark (Windows editors write one) loads as its
+// UTF-8 twin, either byte order; a broken one is named, located.
+TEST(Trust, AUtf16ScenarioLoadsAsItsUtf8Twin) {
+  const fs::path dir = test::TempDir("trust_utf16");
+  const std::string text = "model: " + test::SourcePath("models/double_pendulum.xml") +
+                           "\nduration: 0.1\ndescription: \"λ · M(q) — 𝜆\"\nstiffness: {law: none}\n";
+  auto utf16 = [](const std::string& utf8, bool little) {
+    std::string out = little ? std::string("\xFF\xFE") : std::string("\xFE\xFF");
+    std::u32string code;  // decode UTF-8 (the test's own text: valid)
+    for (size_t i = 0; i < utf8.size();) {
+      const unsigned char c = utf8[i];
+      const int n = c < 0x80 ? 1 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : 4;
+      char32_t v = n == 1 ? c : c & (0x3F >> (n - 1));
+      for (int k = 1; k < n; ++k) v = v << 6 | (utf8[i + k] & 0x3F);
+      code += v;
+      i += n;
+    }
+    for (char32_t v : code) {
+      std::vector<unsigned> units;
+      if (v < 0x10000) {
+        units = {static_cast<unsigned>(v)};
+      } else {
+        units = {0xD800 + ((v - 0x10000) >> 10), 0xDC00 + ((v - 0x10000) & 0x3FF)};
+      }
+      for (unsigned u : units) {
+        const char lo = static_cast<char>(u & 0xFF), hi = static_cast<char>(u >> 8);
+        out += little ? std::string{lo, hi} : std::string{hi, lo};
+      }
+    }
+    return out;
+  };
+  test::WriteText(dir / "utf8.yaml", text);
+  test::WriteText(dir / "le.yaml", utf16(text, true));
+  test::WriteText(dir / "be.yaml", utf16(text, false));
+  const Scenario a = LoadScenarioFile((dir / "utf8.yaml").string()).variants[0];
+  for (const char* name : {"le.yaml", "be.yaml"}) {
+    const Scenario b = LoadScenarioFile((dir / name).string()).variants[0];
+    EXPECT_EQ(b.description, a.description) << name;
+    EXPECT_EQ(b.duration, a.duration) << name;
+  }
+  std::string broken = utf16(text, true);
+  broken.replace(2, 2, std::string("\x00\xD8", 2));  // a lone high surrogate where 'm' was
+  test::WriteText(dir / "broken.yaml", broken);
+  try {
+    LoadScenarioFile((dir / "broken.yaml").string());
+    ADD_FAILURE() << "a lone surrogate loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.yaml:1:1: an unpaired UTF-16 surrogate"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

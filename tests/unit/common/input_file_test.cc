@@ -6,22 +6,14 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include "input_refusal.h"
 #include "common/errors.h"
 #include "test_support.h"
 
 namespace xstiff {
 namespace {
 
-// The InputError message of reading `path` with the given limit, or "" if it was read.
-std::string Refusal(const std::string& path, std::size_t max_bytes = 1 << 20,
-                    InputContent content = InputContent::kText) {
-  try {
-    ReadInputFile({path, "scenario file", max_bytes, content});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::Refusal;  // tests/support/input_refusal.h
 
 TEST(InputFile, EnforcesTheLimitWhileReadingFilesThatReportSizeZero) {
   // /proc files are regular with st_size 0; this one holds well over 64 bytes
