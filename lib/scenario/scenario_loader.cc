@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <fstream>
 #include <regex>
 #include <sstream>
 
