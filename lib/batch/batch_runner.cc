@@ -156,8 +156,8 @@ class BatchExecution {
   void Done(size_t i, VariantOutcome o, double seconds) {
     for (const std::string& note : o.run.notes) progress_.Note(note);
     if (!o.undecidable.empty() && o.run.notes.empty()) {  // read back from a worker's files: its notes stayed there
-      progress_.Note(S(i).name + "/" + S(i).variant + ": frequency metrics not decidable: the recording does not resolve "
-                     "them (metrics.json `warnings` names the record rate that would)");
+      progress_.Note(S(i).name + "/" + S(i).variant + ": metrics not decidable: the recording does not resolve them, "
+                     "or a limit or contact acted (metrics.json `warnings` says which)");
     }
     result_.rows[i] = RowFor(o, seconds);
     outcomes_[i] = std::move(o);

@@ -8,6 +8,7 @@
 #include "ocp/throw_energies.h"
 #include "ocp/trajectory_rollout.h"
 #include "scenario/scenario_model.h"
+#include "sim/constraint_log.h"
 #include "sim/recording_row.h"
 #include "sim/simulation.h"
 #include "stiffness/passive_dispatch.h"
@@ -112,6 +113,7 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
   const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * dt)));
   out.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
   sample();
+  ConstraintLog constraints;
   for (long step = 1; step <= steps; ++step) {
     // ctrl = mean of u over the step: θ is exact at the step's end
     const double t0 = (step - 1) * dt;
@@ -124,15 +126,18 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     // MuJoCo accumulates time; the step count is the exact clock
     d->time = step * dt;
     ThrowIfInterrupted(d->time);
+    constraints.Observe(m, d, d->time);
     const std::string reason = DivergenceReason(m, d);
     if (!reason.empty()) {
       out.diverged = true;
-      out.reason = reason;
+      const std::string acting = constraints.ActingNear(d->time, 10 * dt);
+      out.reason = acting.empty() ? reason : reason + "; constraints acting just before: " + acting;
       break;
     }
     if (step % steps_per_sample == 0) sample();
   }
   out.stop_time = d->time;
+  out.constraints = constraints.Activity();
   out.x_final.resize(3 * n);
   for (int i = 0; i < n; ++i) {
     out.x_final[i] = d->act[act_adr[i]];

@@ -19,6 +19,7 @@
 #include "model/model.h"
 #include "ocp/elastic_dynamics.h"
 #include "ocp/throw_problem.h"
+#include "record/constraint_activity.h"
 #include "record/recording.h"
 #include "scenario/scenario.h"
 
@@ -34,6 +35,7 @@ struct ReplayOutcome {
   std::string reason;
   double stop_time = 0;      // s
   std::vector<std::string> warnings;
+  std::vector<ConstraintActivity> constraints;  // what MuJoCo's constraints did (sim/constraint_log.h)
 };
 
 // time, q:, qd:, ee:x|y|z, E:kin, E:spring, E:gravity, E:total (the core columns), then

@@ -110,6 +110,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   run.reason = replay.reason;
   run.stop_time = replay.stop_time;
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
+  run.constraints = replay.constraints;
   if (!result.exact_derivatives) {
     run.warnings.push_back("optimal control: finite-difference derivatives (" + result.derivatives_note +
                            "); Ipopt may stop at 'acceptable' on their noise");

@@ -24,4 +24,19 @@ Json ChecksJson(const std::vector<ExpectationResult>& checks) {
   return list;
 }
 
+Json ConstraintsJson(const std::vector<ConstraintActivity>& activity) {
+  Json list = Json::array();
+  for (const ConstraintActivity& a : activity) {
+    Json e;
+    e["kind"] = a.kind;
+    e["name"] = a.name;
+    e["steps"] = a.steps;
+    e["first_time"] = a.first_time;
+    e["last_time"] = a.last_time;
+    e["peak_force"] = a.peak_force;
+    list.push_back(e);
+  }
+  return list;
+}
+
 }  // namespace xstiff

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "metrics/run_metrics.h"
+#include "record/constraint_activity.h"
 #include "run/expectations.h"
 
 namespace xstiff {
@@ -14,5 +15,7 @@ using Json = nlohmann::ordered_json;
 
 Json MetricsJson(const MetricValues& values);
 Json ChecksJson(const std::vector<ExpectationResult>& checks);
+// metrics.json "constraints": one object per source that acted (record/constraint_activity.h)
+Json ConstraintsJson(const std::vector<ConstraintActivity>& activity);
 
 }  // namespace xstiff

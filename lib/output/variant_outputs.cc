@@ -36,6 +36,7 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   j["timeseries"] = csv;
   j["warnings"] = o.run.warnings;
   j["model_settings"] = o.model_settings;
+  if (o.run.constraints) j["constraints"] = ConstraintsJson(*o.run.constraints);
   j["metrics"] = MetricsJson(o.metrics);
   if (!o.undecidable.empty()) j["undecidable_metrics"] = o.undecidable;
   j["expectations"] = ChecksJson(o.checks);

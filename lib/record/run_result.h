@@ -4,9 +4,11 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "record/constraint_activity.h"
 #include "record/recording.h"
 
 namespace xstiff {
@@ -34,6 +36,9 @@ struct RunResult {
   // metrics only a kind of run can compute (solver status, throw speed, tracking error),
   // merged into the run's metrics and checked by the same expectations
   std::map<std::string, double> extra_metrics;
+  // the constraints that acted in MuJoCo (limits, contacts, equalities, friction loss), for the
+  // kinds that step it; metrics.json "constraints" (absent: not watched)
+  std::optional<std::vector<ConstraintActivity>> constraints;
 
   // no complete, trustworthy motion: diverged, or the optimiser failed (its CSV is
   // timeseries.diverged.csv and it has no motion metrics)

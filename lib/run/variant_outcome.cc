@@ -5,6 +5,7 @@
 
 #include "run/run_kinds.h"
 #include "metrics/frequency_resolution.h"
+#include "sim/constraint_log.h"
 #include "scenario/scenario_model.h"
 #include "sim/timestep_advice.h"
 #include "stiffness/stiffness_builder.h"
@@ -27,6 +28,29 @@ std::optional<BuiltStiffness> LawAtStart(const Scenario& s) {
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+// A limit or contact that acted is a warning in every kind; in a free simulation, whose metrics
+// describe the springs' free oscillation, it makes every motion metric not decidable: the
+// motion was not the springs' alone (issue 25: arm26 and pusher start on a limit and read
+// fit_min 0.05 with status ok). Equalities and friction loss are the model's structure: listed
+// in "constraints", not a hit.
+void NoteConstraints(const Scenario& s, VariantOutcome& o) {
+  if (!o.run.constraints) return;
+  const std::string hits = ConstraintWarning(*o.run.constraints);
+  if (hits.empty()) return;
+  const bool free_run = std::holds_alternative<FreeSimulationSpec>(s.kind);
+  std::string warning = "constraints acted: " + hits;
+  if (free_run && !o.metrics.empty()) {
+    for (const auto& [name, value] : o.metrics) {
+      if (std::find(o.undecidable.begin(), o.undecidable.end(), name) == o.undecidable.end()) o.undecidable.push_back(name);
+    }
+    std::sort(o.undecidable.begin(), o.undecidable.end());
+    warning += "; the free-oscillation metrics are not decidable (the motion is not the springs' alone: start "
+               "further inside the range or with less velocity, or see metrics.json \"constraints\")";
+  }
+  o.run.warnings.push_back(warning);
+  o.run.notes.push_back(s.name + "/" + s.variant + ": " + warning);
 }
 
 }  // namespace
@@ -85,6 +109,7 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
       o.run.notes.push_back(s.name + "/" + s.variant + ": " + resolution.warning);
     }
   }
+  NoteConstraints(s, o);
   o.checks = EvaluateExpectations(s.expect, o.metrics, o.undecidable);
   return o;
 }

@@ -1,9 +1,11 @@
 #include "sim/free_run.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/cancellation.h"
 #include "scenario/scenario_model.h"
+#include "sim/constraint_log.h"
 #include "sim/recording_row.h"
 #include "sim/simulation.h"
 
@@ -37,9 +39,12 @@ RunResult RunFreeSimulation(const Scenario& s) {
   // energy growth is checked on the samples (their energies are computed anyway); the sample
   // that shows the blow-up is kept as the last row
   const double scale = EnergyScale(sim.model(), e0);
+  ConstraintLog constraints;
+  constraints.Observe(sim.model(), sim.data(), 0);
   for (long step = 1; step <= steps; ++step) {
     sim.Step();
     ThrowIfInterrupted(sim.time());
+    constraints.Observe(sim.model(), sim.data(), step * s.timestep);
     std::string reason = sim.DivergenceReason();
     if (reason.empty() && step % steps_per_sample == 0) {
       const Simulation::Energies e = Sample(sim, site, row);
@@ -48,12 +53,16 @@ RunResult RunFreeSimulation(const Scenario& s) {
     }
     if (!reason.empty()) {
       result.ending = RunEnding::kDiverged;
-      result.reason = reason;
       result.stop_time = step * s.timestep;  // not sim.time(): a bad qacc made MuJoCo reset it
+      // a limit or contact this stiff is the usual cause: name what was pushing (within two
+      // samples, the energy check's resolution)
+      const std::string acting = constraints.ActingNear(result.stop_time, std::max(10 * s.timestep, 2.0 / s.record.rate));
+      result.reason = acting.empty() ? reason : reason + "; constraints acting just before: " + acting;
       break;
     }
   }
   if (!result.diverged()) result.stop_time = sim.time();
+  result.constraints = constraints.Activity();
   for (int w = 0; w < mjNWARNING; ++w) {
     const int count = sim.data()->warning[w].number;
     if (count > 0) {

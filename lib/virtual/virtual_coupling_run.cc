@@ -8,6 +8,7 @@
 #include "interaction/interaction.h"
 #include "robot/velocity_interface.h"
 #include "scenario/scenario_model.h"
+#include "sim/constraint_log.h"
 #include "sim/recording_row.h"
 #include "sim/simulation.h"
 #include "stiffness/stiffness_builder.h"
@@ -66,6 +67,7 @@ struct VirtualCouplingLoop::State {
   std::vector<ScalarJoint> joints, active;
   Eigen::VectorXd q_initial, q_equilibrium;
   RunResult result;
+  ConstraintLog constraints;  // what the model's limits, contacts and equalities did (metrics.json)
   VirtualRunFacts facts;
   std::unique_ptr<JointVelocityInterface> robot;
   long steps_per_tick = 1, steps_per_sample = 1, steps = 0, k = 0;
@@ -249,9 +251,12 @@ bool VirtualCouplingLoop::Pass(bool last) {
   }
   mj_step2(m, d);
   ThrowIfInterrupted(d->time);
+  x.constraints.Observe(m, d, d->time);
 
   result.reason = DivergenceReason(m, d);
   if (!result.reason.empty()) {
+    const std::string acting = x.constraints.ActingNear(d->time, 10 * m->opt.timestep);
+    if (!acting.empty()) result.reason += "; constraints acting just before: " + acting;
     result.ending = RunEnding::kDiverged;
     x.ended = true;
     return false;
@@ -270,6 +275,7 @@ RunResult VirtualCouplingLoop::Finish(const std::vector<InteractionSpec>& added)
   VirtualRunFacts& facts = x.facts;
   const std::vector<std::unique_ptr<Interaction>>& interactions = x.interactions;
   result.stop_time = x.d->time;
+  result.constraints = x.constraints.Activity();
 
   // the free-motion window starts when the last interaction let go
   facts.free_from = vc.virtual_system.free_from;
