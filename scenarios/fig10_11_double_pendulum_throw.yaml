@@ -35,13 +35,13 @@ variants:
       # 8.06 m/s here against 9.00 m/s uncoupled; the two bands are disjoint, so a change that
       # reversed the order would fail here.
       ee_speed_final: {min: 7.8, max: 8.4}
-      # reproduces: bang-bang on both joints (99 % of the grid at ±θ̇_max, 5 switches in all),
+      # reproduces: bang-bang on both joints (99 % of the grid at ±θ̇_max, 4 switches in all),
       # at most one switch per joint and half-period of the single resonance √50·T/π ≈ 2.3 (+1)
       control_at_bound_fraction: {min: 0.9}
       control_switches: {max: 8}
       # reproduces: link 1 peaks before link 2 (0.925 s, 0.995 s), a proximo-distal sequence
       proximo_distal: {min: 1}
-      # reproduces: almost all energy is kinetic at T (0.954 of kinetic + spring)
+      # reproduces: almost all energy is kinetic at T (0.950 of kinetic + spring)
       kinetic_fraction_final: {min: 0.9}
       # "E_cross,1 almost zero in the last phase" reproduces only in part: over the last quarter
       # it averages 1.9 J against 12.8 J for E_cross,2, but peaks at 9.2 J (t = 0.75 s) and is
@@ -67,15 +67,20 @@ variants:
 report:
   figures: [10, 11]
   title: Optimal throw of the elastic double pendulum
-  metrics: [ee_speed_final, ee_speed_rigid_bound, control_switches, control_at_bound_fraction, proximo_distal, link_speed_peak_time:joint1, link_speed_peak_time:joint2, kinetic_fraction_final, e_cross_last_quarter_mean:joint1, ipopt_status, ipopt_iterations]
+  metrics: [ee_speed_final, ee_speed_rigid_bound, control_switches, control_at_bound_fraction, proximo_distal, link_speed_peak_time:joint1, link_speed_peak_time:joint2, kinetic_fraction_final, e_cross_last_quarter_mean:joint1, e_cross_last_quarter_ratio:joint1, ipopt_status, ipopt_iterations]
   claims:
     - text: With K = 50·M(q0) the optimal throw is a bang-bang, proximo-distal sequence (link 1 peaks before link 2).
       checks:
         - {variant: coupled, metric: control_at_bound_fraction, min: 0.9}
         - {variant: coupled, metric: proximo_distal, min: 1}
-    - text: Almost all of link 2's potential energy becomes kinetic energy at the end (little energy flows back to joint 1).
+    - text: Almost all of link 2's potential energy becomes kinetic energy at the end.
       checks:
         - {variant: coupled, metric: kinetic_fraction_final, min: 0.9}
+    # "almost no energy flow back": read as the largest |E_cross,1| of the last quarter being at
+    # most half of its peak over the throw (e_cross_last_quarter_ratio, docs/optimal_control.md)
+    - text: In the last phase almost no energy flows back to joint 1 through the cross-coupling (E_cross,1 almost zero).
+      checks:
+        - {variant: coupled, metric: e_cross_last_quarter_ratio:joint1, max: 0.5}
     - text: The uncoupled system is excited at several frequencies, an uncoordinated swing-up (more control switches).
       checks:
         - {variant: uncoupled, metric: control_switches, above: coupled, factor: 1.5}

@@ -42,11 +42,11 @@ variants:
       link_speed_peak_time:elbow: {min: 0.74}
       # reproduces "almost all potential energy is converted into kinetic": 0.968 at T
       kinetic_fraction_final: {min: 0.93}
-      # bang-bang with few switches (5 in all; uncoupled 10)
+      # bang-bang with few switches (4 in all; uncoupled 9)
       control_at_bound_fraction: {min: 0.9}
       control_switches: {max: 7}
       # does NOT reproduce "almost no energy flow back to joint 2": |E_cross| into adduction
-      # peaks in the last quarter (ratio 1.0, 8.5 J). No bound.
+      # peaks in the last quarter (ratio 1.0, 8.8 J). No bound: the report judges the claim.
   uncoupled:
     stiffness: {law: diagonal, k: 75}
     expect:
@@ -62,12 +62,20 @@ variants:
 report:
   figures: [12, 13]
   title: Optimal throw of the shoulder/elbow arm
-  metrics: [ee_speed_final, control_switches, control_at_bound_fraction, link_speed_peak_time:shoulder_adduction, link_speed_peak_time:elbow, kinetic_fraction_final, e_cross_last_quarter:shoulder_rotation, ipopt_status, ipopt_iterations]
+  metrics: [ee_speed_final, control_switches, control_at_bound_fraction, link_speed_peak_time:shoulder_adduction, link_speed_peak_time:elbow, kinetic_fraction_final, e_cross_last_quarter:shoulder_adduction, e_cross_last_quarter_ratio:shoulder_adduction, e_cross_last_quarter:shoulder_rotation, ipopt_status, ipopt_iterations]
   claims:
     - text: With K = 75·M(q0) the throw is a proximo-distal sequence (upper arm peaks before the elbow).
       checks:
         - {variant: coupled, metric: link_speed_peak_time:shoulder_adduction, max: 0.72}
         - {variant: coupled, metric: link_speed_peak_time:elbow, min: 0.74}
+    - text: In the last 0.25 s almost all potential energy is converted into kinetic energy.
+      checks:
+        - {variant: coupled, metric: kinetic_fraction_final, min: 0.9}
+    # "almost no energy flow back": read as the largest |E_cross,2| of the last quarter being at
+    # most half of its peak over the throw (e_cross_last_quarter_ratio, docs/optimal_control.md)
+    - text: Viewing the cross-coupling energy terms, there is almost no energy flow back to joint 2 (shoulder adduction).
+      checks:
+        - {variant: coupled, metric: e_cross_last_quarter_ratio:shoulder_adduction, max: 0.5}
     - text: The coupled throw avoids the resonant, uncoordinated excitation of the series-elastic arm.
       checks:
         - {variant: uncoupled, metric: control_switches, above: coupled, factor: 1.5}

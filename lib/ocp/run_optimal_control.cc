@@ -105,6 +105,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   RunResult run;
   run.notes.push_back(note);
   run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
+  run.not_applicable = StructurallyZeroThrowMetrics(problem.K, joints);
   run.recording = std::move(replay.recording);
   run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;
   run.reason = replay.reason;

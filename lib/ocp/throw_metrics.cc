@@ -107,4 +107,19 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   return v;
 }
 
+std::map<std::string, std::string> StructurallyZeroThrowMetrics(const Eigen::MatrixXd& K,
+                                                                const std::vector<std::string>& joints) {
+  std::map<std::string, std::string> out;
+  for (int i = 0; i < K.rows() && i < static_cast<int>(joints.size()); ++i) {
+    bool coupled = false;
+    for (int j = 0; j < K.cols(); ++j) coupled |= j != i && K(i, j) != 0;
+    if (coupled) continue;
+    const std::string why = "zero by construction: K has no coupling into " + joints[i] + " (K_ij = 0 for j != i)";
+    for (const char* prefix : {"e_cross_last_quarter:", "e_cross_last_quarter_mean:", "e_cross_last_quarter_ratio:"}) {
+      out[prefix + joints[i]] = why;
+    }
+  }
+  return out;
+}
+
 }  // namespace xstiff

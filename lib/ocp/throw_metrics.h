@@ -34,4 +34,11 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& problem, c
                                                   const ElasticJointModel& model, const ReplayOutcome& replay,
                                                   const std::vector<std::string>& joints);
 
+// The metrics that are zero by the structure of K, not by the motion: E_cross,i (Eq. 13) is
+// Σ_{j≠i} of K_ij terms, so a joint whose row of K has no off-diagonal entry has E_cross,i ≡ 0
+// (a diagonal K; K = λ·M(q0) where M(q0) decouples a joint). Metric → why, for metrics.json
+// "not_applicable_metrics": such a zero is not evidence of "no energy flows back".
+std::map<std::string, std::string> StructurallyZeroThrowMetrics(const Eigen::MatrixXd& K,
+                                                                const std::vector<std::string>& joints);
+
 }  // namespace xstiff

@@ -39,6 +39,7 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   if (o.run.constraints) j["constraints"] = ConstraintsJson(*o.run.constraints);
   j["metrics"] = MetricsJson(o.metrics);
   if (!o.undecidable.empty()) j["undecidable_metrics"] = o.undecidable;
+  if (!o.run.not_applicable.empty()) j["not_applicable_metrics"] = o.run.not_applicable;
   j["expectations"] = ChecksJson(o.checks);
   j["provenance"] = Provenance(o.scenario);
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
@@ -83,6 +84,9 @@ std::optional<VariantOutcome> ParseRecordedOutcome(const nlohmann::json& j, cons
     o.metrics[name] = value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
   }
   if (j.contains("undecidable_metrics")) o.undecidable = j["undecidable_metrics"].get<std::vector<std::string>>();
+  if (j.contains("not_applicable_metrics")) {
+    o.run.not_applicable = j["not_applicable_metrics"].get<std::map<std::string, std::string>>();
+  }
   o.checks = EvaluateExpectations(s.expect, o.metrics, o.undecidable);
   return o;
 }

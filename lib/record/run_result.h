@@ -36,6 +36,9 @@ struct RunResult {
   // metrics only a kind of run can compute (solver status, throw speed, tracking error),
   // merged into the run's metrics and checked by the same expectations
   std::map<std::string, double> extra_metrics;
+  // metrics whose value is fixed by the model's structure, not measured (metric → why):
+  // metrics.json "not_applicable_metrics"; the report shows them as not applicable
+  std::map<std::string, std::string> not_applicable;
   // the constraints that acted in MuJoCo (limits, contacts, equalities, friction loss), for the
   // kinds that step it; metrics.json "constraints" (absent: not watched)
   std::optional<std::vector<ConstraintActivity>> constraints;

@@ -16,6 +16,14 @@ std::optional<double> Lookup(const MetricsByVariant& metrics, const std::string&
   return m->second;
 }
 
+std::string NotApplicableWhy(const NotApplicableByVariant& not_applicable, const std::string& variant,
+                             const std::string& metric) {
+  auto v = not_applicable.find(variant);
+  if (v == not_applicable.end()) return "";
+  auto m = v->second.find(metric);
+  return m == v->second.end() ? "" : m->second;
+}
+
 std::string Short(double x) {
   std::ostringstream s;
   s.precision(4);
@@ -35,7 +43,8 @@ const char* VerdictName(Verdict v) {
   return "?";
 }
 
-ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics) {
+ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics,
+                          const NotApplicableByVariant& not_applicable) {
   ClaimResult r;
   r.claim = &claim;
   r.known = true;
@@ -43,6 +52,11 @@ ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics) {
   for (const ClaimCheck& c : claim.checks) {
     const auto value = Lookup(metrics, c.variant, c.metric);
     std::string line = c.variant + "." + c.metric + " = " + (value ? Short(*value) : "missing");
+    if (const std::string why = NotApplicableWhy(not_applicable, c.variant, c.metric); !why.empty()) {
+      r.applicable = r.known = r.holds = false;
+      r.evidence.push_back(line + " — not applicable, " + why);
+      continue;
+    }
     if (!value) {
       r.known = r.holds = false;
       r.evidence.push_back(line);
@@ -78,14 +92,16 @@ ClaimResult EvaluateClaim(const Claim& claim, const MetricsByVariant& metrics) {
 }
 
 Verdict OverallVerdict(const std::vector<ClaimResult>& results) {
-  if (results.empty()) return Verdict::kUnknown;
-  int holding = 0, somewhere = 0;
+  int holding = 0, somewhere = 0, judged = 0;
   for (const ClaimResult& r : results) {
+    if (!r.applicable) continue;  // neither for nor against
     if (!r.known && !r.holds_somewhere) return Verdict::kUnknown;
+    ++judged;
     holding += r.holds ? 1 : 0;
     somewhere += r.holds || r.holds_somewhere ? 1 : 0;
   }
-  if (holding == static_cast<int>(results.size())) return Verdict::kReproduced;
+  if (judged == 0) return Verdict::kUnknown;
+  if (holding == judged) return Verdict::kReproduced;
   return somewhere == 0 ? Verdict::kNotReproduced : Verdict::kPartly;
 }
 

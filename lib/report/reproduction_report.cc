@@ -48,15 +48,28 @@ std::string Number(double x) {
   return s.str();
 }
 
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
 Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
   Section s{&file, &outcomes, {}, {}, Verdict::kUnknown, 0, 0, {}, {}, {}, {}};
   MetricsByVariant metrics;
+  NotApplicableByVariant not_applicable;
   for (const VariantOutcome& o : outcomes) {
     metrics[o.scenario.variant] = o.metrics;
+    if (!o.run.not_applicable.empty()) not_applicable[o.scenario.variant] = o.run.not_applicable;
     for (const ExpectationResult& c : o.checks) (c.pass ? s.passed : s.failed)++;
   }
   for (const Claim& claim : file.report.claims) {
-    s.claims.push_back(EvaluateClaim(claim, metrics));
+    s.claims.push_back(EvaluateClaim(claim, metrics, not_applicable));
     const std::vector<ClaimAtPoint> points = ClaimByPoint(claim, file, metrics);
     for (const ClaimAtPoint& p : points) s.claims.back().holds_somewhere |= p.holds;
     s.claim_points.push_back(ClaimByPointLine(points));
@@ -106,9 +119,30 @@ std::vector<std::string> Rows(const Section& s, const std::vector<const VariantO
   return MetricDisplayOrder(columns);
 }
 
+// a value fixed by the model's structure reads "n/a", explained under the table (NotApplicableNotes)
 std::string Cell(const VariantOutcome& o, const std::string& metric) {
+  if (o.run.not_applicable.count(metric)) return "n/a";
   auto it = o.metrics.find(metric);
   return it == o.metrics.end() ? "—" : Number(it->second);
+}
+
+// "n/a: variant.metric: why", one per shown cell that is not applicable
+std::vector<std::string> NotApplicableNotes(const Section& s, const std::vector<const VariantOutcome*>& columns) {
+  std::vector<std::string> notes;
+  for (const std::string& metric : Rows(s, columns)) {
+    for (const VariantOutcome* o : columns) {
+      auto it = o->run.not_applicable.find(metric);
+      if (it != o->run.not_applicable.end()) notes.push_back(o->scenario.variant + "." + metric + ": " + it->second);
+    }
+  }
+  return notes;
+}
+
+const char* ClaimLabel(const ClaimResult& c) {
+  if (c.holds) return "holds";
+  if (c.holds_somewhere) return "holds at some grid points only";
+  if (!c.applicable) return "not applicable";
+  return c.known ? "does not hold" : "not judged";
 }
 
 // Metric × variant, or for a sweep one table per metric along the grid.
@@ -131,6 +165,9 @@ std::string MetricTableMarkdown(const Section& s) {
     for (const VariantOutcome* o : columns) md << " " << Cell(*o, metric) << " |";
     md << "\n";
   }
+  const std::vector<std::string> notes = NotApplicableNotes(s, columns);
+  if (!notes.empty()) md << "\n";
+  for (const std::string& note : notes) md << "- n/a: " << note << "\n";
   return md.str();
 }
 
@@ -152,6 +189,7 @@ std::string MetricTableHtml(const Section& s) {
     h << "</tr>\n";
   }
   h << "</table>\n";
+  for (const std::string& note : NotApplicableNotes(s, columns)) h << "<p>n/a: " << Escape(note) << "</p>\n";
   return h.str();
 }
 
@@ -181,8 +219,7 @@ std::string Markdown(const std::vector<Section>& sections) {
     if (!s.paper_png.empty()) md << "![" << s.paper_png << "](" << s.paper_png << ")\n\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
       const ClaimResult& c = s.claims[k];
-      md << "- *" << c.claim->text << "* — **" << (c.holds ? "holds" : c.holds_somewhere ? "holds at some grid points only" : c.known ? "does not hold" : "not judged")
-         << "**\n";
+      md << "- *" << c.claim->text << "* — **" << ClaimLabel(c) << "**\n";
       if (!s.claim_points[k].empty()) md << "  - by grid point: " << s.claim_points[k] << "\n";
       for (const std::string& e : c.evidence) md << "  - " << e << "\n";
     }
@@ -201,17 +238,6 @@ std::string Markdown(const std::vector<Section>& sections) {
   }
   md << "\n---\nxstiff " << XSTIFF_VERSION << ", MuJoCo " << mj_versionString() << ", " << CpuArchitecture() << ".\n";
   return md.str();
-}
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
 }
 
 std::string Html(const std::vector<Section>& sections) {
@@ -245,7 +271,7 @@ std::string Html(const std::vector<Section>& sections) {
     h << "<ul>\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
       const ClaimResult& c = s.claims[k];
-      h << "<li><i>" << Escape(c.claim->text) << "</i> — <b>" << (c.holds ? "holds" : c.holds_somewhere ? "holds at some grid points only" : "does not hold") << "</b><ul>";
+      h << "<li><i>" << Escape(c.claim->text) << "</i> — <b>" << ClaimLabel(c) << "</b><ul>";
       if (!s.claim_points[k].empty()) h << "<li>by grid point: " << Escape(s.claim_points[k]) << "</li>";
       for (const std::string& e : c.evidence) h << "<li>" << Escape(e) << "</li>";
       h << "</ul></li>\n";

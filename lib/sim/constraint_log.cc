@@ -22,11 +22,28 @@ std::string GeomName(const mjModel* m, int geom) {
   return Named(m, mjOBJ_BODY, m->geom_bodyid[geom], "body") + " geom #" + std::to_string(geom);
 }
 
+// an unnamed equality by what it ties: "joint finger_joint1/finger_joint2"
+std::string EqualityName(const mjModel* m, int eq) {
+  const char* name = mj_id2name(m, mjOBJ_EQUALITY, eq);
+  if (name && *name) return name;
+  int type = mjOBJ_BODY;
+  const char* what = "body";
+  switch (m->eq_type[eq]) {
+    case mjEQ_JOINT: type = mjOBJ_JOINT, what = "joint"; break;
+    case mjEQ_TENDON: type = mjOBJ_TENDON, what = "tendon"; break;
+    case mjEQ_DISTANCE: type = mjOBJ_GEOM, what = "geom"; break;
+    default: break;  // connect, weld: bodies
+  }
+  std::string out = std::string(what) + " " + Named(m, type, m->eq_obj1id[eq], what);
+  if (m->eq_obj2id[eq] >= 0) out += "/" + Named(m, type, m->eq_obj2id[eq], what);
+  return out;
+}
+
 // the source of constraint row i: (kind, name)
 std::pair<std::string, std::string> SourceOf(const mjModel* m, const mjData* d, int i) {
   const int id = d->efc_id[i];
   switch (d->efc_type[i]) {
-    case mjCNSTR_EQUALITY: return {"equality", Named(m, mjOBJ_EQUALITY, id, "equality")};
+    case mjCNSTR_EQUALITY: return {"equality", EqualityName(m, id)};
     case mjCNSTR_FRICTION_DOF: return {"dof_friction", Named(m, mjOBJ_JOINT, m->dof_jntid[id], "joint")};
     case mjCNSTR_FRICTION_TENDON: return {"tendon_friction", Named(m, mjOBJ_TENDON, id, "tendon")};
     case mjCNSTR_LIMIT_JOINT: return {"joint_limit", Named(m, mjOBJ_JOINT, id, "joint")};

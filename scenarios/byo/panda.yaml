@@ -15,11 +15,11 @@ integrator: RK4
 gravity: false
 cancel_bias: true
 initial:
-  q: [0, 0, 0, -1.57079, 0, 1.57079, -0.7853, 0.04, 0.04]
+  # the home keyframe's arm; its fingers (0.04 m, on their limit) half open: the arm's motion
+  # drags them through the inertia coupling, and at 0.04 m their limit acted (4e-5 N, every
+  # step of the uncoupled run), which makes a free oscillation's metrics not decidable
+  q: [0, 0, 0, -1.57079, 0, 1.57079, -0.7853, 0.02, 0.02]
   qd: [0.1, -0.1, 0.1, -0.1, 0.1, -0.1, 0.1, 0, 0]
-  # the home keyframe opens the fingers to their limit (0.04 m); they start at rest at their
-  # spring's anchor, so the limit carries no force unless they move
-  allow_at_limit: true
 record:
   rate: 1000
   site: world_origin

@@ -31,5 +31,23 @@ TEST(Claims, ChecksAbsoluteBoundsAndComparisonsBetweenVariants) {
   EXPECT_EQ(OverallVerdict({}), Verdict::kUnknown);
 }
 
+// A value fixed by the model's structure is not evidence: a claim that reads one is "not
+// applicable", counted neither for nor against the verdict (issue 25, 6: e_cross into the
+// shoulder's rotation is 0 because M(q0) decouples that joint, and read as confirmation).
+TEST(Claims, AMetricZeroByConstructionMakesTheClaimNotApplicable) {
+  const MetricsByVariant metrics = {{"coupled", {{"e_cross:rot", 0.0}, {"speed", 8.0}}}, {"uncoupled", {{"speed", 9.0}}}};
+  const NotApplicableByVariant zero = {{"coupled", {{"e_cross:rot", "zero by construction: K has no coupling into rot"}}}};
+  Claim no_flow{"no energy flows back", {{"coupled", "e_cross:rot", std::nullopt, 1e-9, "", "", 1}}};
+  EXPECT_TRUE(EvaluateClaim(no_flow, metrics).holds);  // without knowing the structure it would confirm
+  const ClaimResult r = EvaluateClaim(no_flow, metrics, zero);
+  EXPECT_FALSE(r.holds);
+  EXPECT_FALSE(r.applicable);
+  ASSERT_EQ(r.evidence.size(), 1u);
+  EXPECT_NE(r.evidence[0].find("not applicable, zero by construction"), std::string::npos) << r.evidence[0];
+  Claim faster{"coupled throws faster", {{"coupled", "speed", std::nullopt, std::nullopt, "", "uncoupled", 1}}};
+  EXPECT_EQ(OverallVerdict({r, EvaluateClaim(faster, metrics, zero)}), Verdict::kNotReproduced);
+  EXPECT_EQ(OverallVerdict({r}), Verdict::kUnknown);  // nothing judged
+}
+
 }  // namespace
 }  // namespace xstiff
