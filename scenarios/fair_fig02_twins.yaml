@@ -64,6 +64,9 @@ variants:
 # than 1 % of the energy outside its dominant mode) and an open one (closure above 20 %), the
 # bounds of fig02_free_oscillation.
 report:
+  readme:
+    label: "fair twins of Fig. 2 (`fair_fig02_twins.yaml`)"
+    numbers: "Fig. 2's single resonance and closed orbit survive every uncoupled twin of K (twin diagonal: energy share {twin_diagonal.mode_energy_share}, closure {twin_diagonal.orbit_closure})"
   title: Fair comparisons for Fig. 2 — coupled K against its uncoupled twins
   variants: [coupled, coupled_fixed, uncoupled, twin_diagonal, twin_energy, twin_frobenius, twin_lowest_frequency]
   metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, mode_energy_share, orbit_closure]

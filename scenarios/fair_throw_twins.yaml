@@ -70,6 +70,9 @@ variants:
 # (the twin does not), coupling gives the faster throw, and the coupled swing-up is the more
 # coordinated one (the twin switches at least 1.5 times as often).
 report:
+  readme:
+    label: "fair twins of the throw (`fair_throw_twins.yaml`)"
+    numbers: "no throw claim survives all four twins (`docs/fair_comparisons.md`): twin energy throws at {twin_energy.ee_speed_final} m/s against coupled {coupled.ee_speed_final}"
   title: Fair comparisons for Figs. 10-11 — the coupled throw against its uncoupled twins
   variants: [coupled, uncoupled, twin_diagonal, twin_energy, twin_frobenius, twin_lowest_frequency]
   metrics: [ee_speed_final, proximo_distal, link_speed_peak_time:joint1, link_speed_peak_time:joint2, control_switches, kinetic_fraction_final, ipopt_status]

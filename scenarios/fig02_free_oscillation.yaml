@@ -82,6 +82,9 @@ variants:
 # (mode_energy_share, docs/metrics.md) and a closure below 1 % of the orbit size — what a phase
 # plot shows as one closed ellipse; "multiple frequencies" as a spread above 20 %.
 report:
+  readme:
+    label: "Fig. 2, Eq. (1) and Coriolis"
+    numbers: "K = 50·M(q): one resonance, spread {coupled.freq_spread|1}, closure {coupled.orbit_closure|1}; diag(50): {uncoupled.omega:joint1} and {uncoupled.omega:joint2} rad/s; with Coriolis, K = 50·M(q0) spread {coupled_fixed.freq_spread} (10·M(q0): {coupled_fixed_lambda10.freq_spread})"
   figures: [2]
   title: Free oscillation of the elastic double pendulum
   variants: [coupled, uncoupled, coupled_fixed, uncoupled_coriolis, coupled_lambda10, uncoupled_lambda10, coupled_fixed_lambda10]

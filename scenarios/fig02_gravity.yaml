@@ -57,6 +57,9 @@ variants:
 
 # Beyond the paper: the claim of §2 read for a pendulum under gravity.
 report:
+  readme:
+    label: "Fig. 2, gravity"
+    numbers: "gravity splits K = 50·M(q0) to {coupled_fixed_small.omega:joint1} / {coupled_fixed_small.omega:joint2} rad/s; K = λM − G restores one resonance at small amplitude (spread {gravity_aware_small.freq_spread|1}; beyond the paper)"
   figures: [2]
   title: Free oscillation under gravity (beyond the paper)
   metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure, energy_drift]

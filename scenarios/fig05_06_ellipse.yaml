@@ -38,6 +38,9 @@ variants:
 
 # The paper's claims (judged by `xstiff report`, not gated).
 report:
+  readme:
+    label: "Figs. 5-6, ellipse"
+    numbers: "coupled ellipse residual {coupled.ellipse_residual|1}, repeatability {coupled.ellipse_repeatability|1}; uncoupled {uncoupled.ellipse_residual} / {uncoupled.ellipse_repeatability}"
   figures: [5, 6]
   title: Hand-guiding the Panda along an ellipse
   metrics: [ellipse_residual, ellipse_repeatability, ee_planarity, closure:joint2, track_err_rel]

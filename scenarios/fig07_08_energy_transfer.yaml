@@ -40,6 +40,9 @@ variants:
 
 # The paper's claims (judged by `xstiff report`, not gated).
 report:
+  readme:
+    label: "Figs. 7-8, energy transfer"
+    numbers: "distal energy share {coupled.distal_share_before|1} → {coupled.distal_share_after} after holding q2 (uncoupled {uncoupled.distal_share_before} → {uncoupled.distal_share_after})"
   figures: [7, 8]
   title: Energy transfer from q2 to q4 by holding a joint
   metrics: [distal_share_before, distal_share_after, closure:joint4, limit_violations, aborted]

@@ -71,6 +71,9 @@ sweep:
 # "Opposite to the drawing direction" is read as within 5 deg (cos 5° = 0.996, a direction
 # a person sees as the same line); "back along what was drawn" likewise.
 report:
+  readme:
+    label: "§3.1, slingshot (`scenarios/slingshot.yaml`)"
+    numbers: "released, the coupled flange retraces the drawn displacement (≤ {max coupled.release_angle_to_displacement}°), the drawing direction only to {max coupled.release_angle_to_draw}°, never the force (up to {max coupled.release_angle_to_force}°)"
   title: The slingshot — drawn back and released (paper §3.1)
   variants: [coupled, coupled_soft_hand, uncoupled, twin_diagonal]
   metrics: [release_angle_to_draw, release_angle_to_displacement, release_angle_to_force, draw_displacement, ee_straightness]

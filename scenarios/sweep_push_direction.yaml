@@ -42,6 +42,9 @@ sweep:
     set: interactions[0].push.direction
 
 report:
+  readme:
+    label: "push-direction sweep (beyond)"
+    numbers: "coupled: a joint-space line for x, y, z, xz pushes (directedness ≤ {max coupled.directedness_q|1}); at the flange a y push is nearly straight uncoupled too ({uncoupled_push=y.ee_straightness} vs {coupled_push=y.ee_straightness})"
   title: Pushing the Panda in any direction (beyond the paper)
   metrics: [ee_straightness, directedness_q, ee_align_mobility, ee_align_push, closure:joint2]
   claims:

@@ -45,6 +45,9 @@ sweep:
 
 # The claim behind §5 tested across stiffness and duration (judged by `xstiff report`).
 report:
+  readme:
+    label: "λ × T sweep (beyond)"
+    numbers: "the coupled throw is the faster in {holds 1} cells: coupling buys coordination, not speed"
   title: Throw speed over λ and T, coupled vs uncoupled (beyond the paper)
   metrics: [ee_speed_final, ee_speed_ratio, control_switches, proximo_distal]
   claims:

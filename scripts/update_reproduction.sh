@@ -8,8 +8,17 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 # scenarios/sensing/: the Panda claims under a noisy torque estimate, swept up to where they
 # break (some runs abort there, as a real robot would: findings, not CI failures)
-build/bin/xstiff batch scenarios/ scenarios/sensing/ --out "$out" || true   # failures are findings in the report
-build/bin/xstiff report "$out" --scenarios scenarios/ scenarios/sensing/
+build/bin/xstiff batch scenarios/ scenarios/sensing/ scenarios/byo/ --out "$out" || true   # failures are findings in the report
+build/bin/xstiff report "$out" --scenarios scenarios/ scenarios/sensing/ scenarios/byo/
+# the README's results table is the report's (lib/report/results_table.h; checked by scripts/readme_check.sh)
+python3 - "$out/results_table.md" <<'PY'
+import sys
+table = open(sys.argv[1]).read()
+begin, end = table.splitlines()[0], "<!-- end of the results table -->"
+readme = open("README.md").read()
+i, j = readme.index(begin), readme.index(end) + len(end) + 1
+open("README.md", "w").write(readme[:i] + table + readme[j:])
+PY
 rm -rf docs/reproduction
 mkdir -p docs/reproduction
 # only the images the report shows inline (the paper-layout figures, phase_compare.png, the
@@ -24,4 +33,4 @@ sed -E -e 's#(^|[^!])\[([^]]*)\]\(([^)#]+\.png)\)#\1`\2`#g' -e 's#\]\(([^)#]+\.p
 # the fair-comparison tables span two scenario files: kept by hand in docs/fair_comparisons.md
 printf '\n' >> docs/reproduction.md
 cat docs/fair_comparisons.md >> docs/reproduction.md
-echo "docs/reproduction.md updated"
+echo "docs/reproduction.md and the README's results table updated"

@@ -55,6 +55,7 @@ std::string OutputLayout::ShardJson() const { return (fs::path(root_) / "shard.j
 std::string OutputLayout::SummaryMd() const { return (fs::path(root_) / "summary.md").string(); }
 std::string OutputLayout::ReportMd() const { return (fs::path(root_) / "report.md").string(); }
 std::string OutputLayout::ReportHtml() const { return (fs::path(root_) / "report.html").string(); }
+std::string OutputLayout::ResultsTableMd() const { return (fs::path(root_) / "results_table.md").string(); }
 
 const std::string& Component(const std::string& root, const std::string& what, const std::string& name) {
   const char* why = name.empty()                   ? "it is empty"

@@ -80,6 +80,7 @@ class OutputLayout {
   std::string ShardJson() const;  // shard.json: which K/N of the run list a --shard batch ran
   std::string ReportMd() const;
   std::string ReportHtml() const;
+  std::string ResultsTableMd() const;  // results_table.md: the README's results table (report/results_table.h)
 
  private:
   std::string root_;

@@ -12,6 +12,7 @@
 #include "record/atomic_file.h"
 #include "report/claim_points.h"
 #include "report/claims.h"
+#include "report/results_table.h"
 #include "output/metric_order.h"
 #include "output/paper_figures.h"
 #include "output/provenance.h"
@@ -27,6 +28,7 @@ struct Section {
   const std::vector<VariantOutcome>* outcomes;
   std::vector<ClaimResult> claims;
   std::vector<std::string> claim_points;  // per claim, for a sweep: the grid points it holds at
+  std::vector<std::vector<ClaimAtPoint>> points;  // the same, per point
   Verdict verdict = Verdict::kUnknown;
   int passed = 0, failed = 0;        // expectations
   std::string paper_png, paper_svg;  // the paper-layout figure (output/paper_figures.h), or empty
@@ -60,7 +62,7 @@ std::string Escape(const std::string& text) {
 }
 
 Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
-  Section s{&file, &outcomes, {}, {}, Verdict::kUnknown, 0, 0, {}, {}, {}, {}};
+  Section s{&file, &outcomes, {}, {}, {}, Verdict::kUnknown, 0, 0, {}, {}, {}, {}};
   MetricsByVariant metrics;
   NotApplicableByVariant not_applicable;
   for (const VariantOutcome& o : outcomes) {
@@ -73,6 +75,7 @@ Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vect
     const std::vector<ClaimAtPoint> points = ClaimByPoint(claim, file, metrics);
     for (const ClaimAtPoint& p : points) s.claims.back().holds_somewhere |= p.holds;
     s.claim_points.push_back(ClaimByPointLine(points));
+    s.points.push_back(points);
   }
   s.verdict = OverallVerdict(s.claims);
   const fs::path root = out.ScenarioDir(file.name).dir();
@@ -305,6 +308,13 @@ void WriteReproductionReport(const OutputLayout& out, const std::vector<Scenario
     const int fb = b.file->report.figures.empty() ? 1000 : b.file->report.figures.front();
     return fa < fb;
   });
+  std::vector<ResultsTableRow> rows;
+  for (const Section& s : sections) {
+    if (const auto& row = s.file->report.readme) {
+      rows.push_back({row->label, VerdictName(s.verdict), FillResultsLine(*row, *s.outcomes, s.points)});
+    }
+  }
+  WriteFileAtomic(out.ResultsTableMd(), ResultsTableMarkdown(rows));
   WriteFileAtomic(out.ReportMd(), Markdown(sections));
   WriteFileAtomic(out.ReportHtml(), Html(sections));
 }

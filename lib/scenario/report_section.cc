@@ -85,11 +85,52 @@ std::vector<ClaimCheck> ParseCheck(const YamlReader& r, const YAML::Node& node, 
   return checks;
 }
 
+// report.readme: {label, numbers}; every field of the numbers names a run (or variant), a
+// metric it reports, or a claim of a sweep (scenario/results_row.h)
+ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
+                          const std::vector<std::vector<std::string>>& metric_names, size_t claims) {
+  r.RejectUnknownKeys(node, "report.readme", {"label", "numbers"});
+  if (!node["label"] || !node["numbers"]) r.Fail(node, "report.readme", "expected label and numbers");
+  ResultsRow row;
+  row.label = r.String(node["label"], "report.readme.label");
+  row.source = r.String(node["numbers"], "report.readme.numbers");
+  const std::string path = "report.readme.numbers";
+  if (const std::string error = ParseResultsLine(row.source, row.numbers); !error.empty()) r.Fail(node["numbers"], path, error);
+  for (const ResultsField& f : row.numbers) {
+    using Kind = ResultsField::Kind;
+    if (f.kind == Kind::kText) continue;
+    if (f.kind == Kind::kHolds || f.kind == Kind::kUpTo) {
+      if (file.sweep.empty()) r.Fail(node["numbers"], path, "{holds N} and {upto N} count grid points: this file has no sweep");
+      if (f.claim >= static_cast<int>(claims)) {
+        r.Fail(node["numbers"], path, "claim " + std::to_string(f.claim + 1) + ": the file has " + std::to_string(claims) + " claims");
+      }
+      continue;
+    }
+    std::vector<std::string> runs;
+    for (const Scenario& s : file.variants) {
+      const bool named = f.kind == Kind::kValue ? s.variant == f.run : s.variant == f.run || s.base_variant == f.run;
+      if (named) runs.push_back(s.variant);
+    }
+    if (runs.empty()) {
+      std::vector<std::string> names;
+      for (const Scenario& s : file.variants) names.push_back(s.variant);
+      r.Fail(node["numbers"], path, "unknown run '" + f.run + "'; expected one of: " + Join(f.kind == Kind::kValue ? names : file.base_variants.empty() ? names : file.base_variants, ", "));
+    }
+    for (const std::string& run : runs) {
+      const std::vector<std::string>& known = MetricsOf(file, metric_names, run);
+      if (!Has(known, f.metric)) {
+        r.Fail(node["numbers"], path, "unknown metric '" + f.metric + "' for run " + run + "; expected one of: " + Join(known, ", "));
+      }
+    }
+  }
+  return row;
+}
+
 }  // namespace
 
 ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
                               const std::vector<std::vector<std::string>>& metric_names) {
-  r.RejectUnknownKeys(node, "report", {"figures", "title", "variants", "metrics", "claims", "note"});
+  r.RejectUnknownKeys(node, "report", {"figures", "title", "variants", "metrics", "claims", "note", "readme"});
   ReportSpec spec;
   if (node["figures"]) {
     for (double f : r.Numbers(node["figures"], "report.figures")) {
@@ -140,6 +181,7 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
       spec.claims.push_back(claim);
     }
   }
+  if (node["readme"]) spec.readme = ParseReadmeRow(r, node["readme"], file, metric_names, spec.claims.size());
   return spec;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/results_row.h"
+
 namespace xstiff {
 
 // One comparison on a variant's metric: value within [min, max], and/or value below (above)
@@ -32,6 +34,7 @@ struct ReportSpec {
   std::vector<std::string> metrics;    // table rows; empty = all
   std::vector<Claim> claims;
   std::string note;                    // what the numbers mean beyond the claims
+  std::optional<ResultsRow> readme;    // this file's row of the README's results table
 };
 
 }  // namespace xstiff

@@ -33,6 +33,9 @@ sweep:
     set: virtual.tau_ext_noise
 
 report:
+  readme:
+    label: "noisy torque estimate, ellipse"
+    numbers: "the periodic ellipse holds up to {upto 1} ({holds 1} noise levels)"
   figures: [5, 6]
   title: Hand-guiding the Panda along an ellipse, with a noisy torque estimate (noise tolerance)
   metrics: [ellipse_residual, ellipse_repeatability, ee_planarity, closure:joint2]

@@ -31,6 +31,9 @@ sweep:
     set: virtual.tau_ext_noise
 
 report:
+  readme:
+    label: "noisy torque estimate, energy transfer"
+    numbers: "the transfer to q4 holds up to {upto 1}; at higher noise the run aborts on an acceleration limit, as the robot would"
   figures: [7, 8]
   title: Energy transfer from q2 to q4, with a noisy torque estimate (noise tolerance)
   metrics: [distal_share_before, distal_share_after, closure:joint4]

@@ -31,6 +31,9 @@ sweep:
     set: virtual.tau_ext_noise
 
 report:
+  readme:
+    label: "noisy torque estimate, push (`scenarios/sensing/`)"
+    numbers: "the line holds up to {upto 1}, the closed orbits on joints 2, 4 up to {upto 2} and on joint 1 up to {upto 3} (σ in N·m of estimate noise; `docs/panda.md`)"
   figures: [3, 4]
   title: Pushing the Panda, with a noisy torque estimate (noise tolerance)
   metrics: [ee_straightness, closure:joint1, closure:joint2, closure:joint4, fit_min_active]

@@ -32,6 +32,9 @@ sweep:
     set: virtual.tau_ext_noise
 
 report:
+  readme:
+    label: "noisy torque estimate, slingshot"
+    numbers: "retracing the displacement holds up to {upto 1}, the drawing direction up to {upto 2}"
   title: The slingshot, with a noisy torque estimate (noise tolerance)
   metrics: [release_angle_to_displacement, release_angle_to_draw, ee_straightness]
   claims:
