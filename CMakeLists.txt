@@ -77,7 +77,7 @@ xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 xstiff_layer(metrics xstiff_record xstiff_dynamics)
 xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT Freetype::Freetype)
-xstiff_layer(adapt xstiff_record tinyxml2::tinyxml2)
+xstiff_layer(adapt xstiff_model xstiff_record tinyxml2::tinyxml2)
 # layer 3
 xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
 # layer 4

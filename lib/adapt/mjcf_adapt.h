@@ -25,7 +25,7 @@ struct AdaptOptions {
 struct AdaptChange {
   int line = 0;          // in the input file (or the included file named in `element`); 0 = added
   std::string element;   // e.g. "<position name=\"joint_1\">"
-  std::string action;    // "map", "drop", "add", "remove", "inline"
+  std::string action;    // "map", "drop", "add", "remove", "inline"; "warn": nothing changed, but look
   std::string what;      // what was done and why
 };
 

@@ -1,5 +1,8 @@
 // The map and drop rewrites of `xstiff adapt` (mjcf_adapt.h), one function per construct.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <filesystem>
 #include <string>
 
@@ -42,6 +45,44 @@ void MakeAutolimitsExplicit(MjcfTree& tree) {
   if (compiler->Attribute("autolimits")) return;
   compiler->SetAttribute("autolimits", "true");
   tree.Record(compiler, "map", "autolimits=\"true\" made explicit (the MuJoCo 3.x default; 2.2.2 defaults to false)");
+}
+
+// MuJoCo, 2.2.2 and 3.x alike, reads a file's angles (hinge ranges, refs and springrefs, euler,
+// axisangle) in degrees unless <compiler angle="radian">; keyframes and the compiled model are in
+// radians either way. The adapted file reads them as the input does, and states the unit. A file
+// without the setting whose hinge ranges all lie within ±2π, not as whole numbers, was most
+// likely written in radians for a world that sets them (robosuite's robot files: Jaco's
+// "0.820305 5.46288"): said so, nothing changed, because only the author knows.
+void MakeAngleUnitExplicit(MjcfTree& tree) {
+  for (XMLElement* c = tree.root()->FirstChildElement("compiler"); c; c = c->NextSiblingElement("compiler")) {
+    if (c->Attribute("angle")) return;  // the author's choice, whatever it is
+  }
+  XMLElement* compiler = tree.Section("compiler", true);
+  compiler->SetAttribute("angle", "degree");
+  tree.Record(compiler, "map",
+              "angle=\"degree\" made explicit: the file sets no unit, and MuJoCo (2.2.2 and 3.x) then reads its "
+              "angles in degrees");
+  const XMLElement* first = nullptr;
+  double largest = 0;
+  bool fractional = false;
+  for (XMLElement* e : AllElements(tree.root())) {
+    const char* range = std::strcmp(e->Name(), "joint") == 0 ? e->Attribute("range") : nullptr;
+    const char* type = range ? tree.Effective(e, "type") : nullptr;
+    if (!range || (type && std::strcmp(type, "hinge") != 0)) continue;
+    std::istringstream in(range);
+    for (double v; in >> v;) {
+      largest = std::max(largest, std::fabs(v));
+      fractional = fractional || v != std::floor(v);
+    }
+    if (!first) first = e;
+  }
+  if (!first || !fractional || largest > 2 * 3.14159265358979 * (1 + 1e-4)) return;
+  tree.Record(first, "warn",
+              "every hinge range lies within +-2 pi (the largest is " + FormatDouble(largest) +
+                  "): they look like radians, but without <compiler angle=\"radian\"> MuJoCo reads them in degrees (" +
+                  FormatDouble(largest) + " deg = " + FormatDouble(largest * 3.14159265358979 / 180) +
+                  " rad). robosuite's robot files are written for a world that sets radians; if this one is, add "
+                  "<compiler angle=\"radian\"/> to it and adapt again");
 }
 
 namespace {

@@ -30,18 +30,48 @@ std::vector<XMLElement*> AllElements(XMLElement* e) {
 }
 
 void MjcfTree::Record(const XMLElement* e, const std::string& action, const std::string& what) {
-  changes_.push_back({e ? e->GetLineNum() : 0, e ? Describe(e) : "", action, what});
+  // an inlined element's line is in its own file: the description names that file
+  const auto origin = e ? origins_.find(e) : origins_.end();
+  const std::string element = e ? (origin != origins_.end() ? origin->second + ": " : "") + Describe(e) : "";
+  changes_.push_back({e && origin == origins_.end() ? e->GetLineNum() : 0, element, action, what});
+  if (e && action == "map") rewritten_.insert(e);
 }
 
 void MjcfTree::Refuse(const XMLElement* e, const std::string& what) const {
-  throw InputError(path_ + ":" + std::to_string(e->GetLineNum()) + ": " + Describe(e) +
-                   ": cannot be adapted to MuJoCo 2.2.2: " + what);
+  throw InputError(Origin(e) + ": " + Describe(e) + ": cannot be adapted to MuJoCo 2.2.2: " + what);
+}
+
+std::string MjcfTree::Origin(const XMLElement* e) const {
+  const auto origin = origins_.find(e);
+  if (origin != origins_.end()) return origin->second;
+  return e->GetLineNum() > 0 ? path_ + ":" + std::to_string(e->GetLineNum()) : path_;
+}
+
+void MjcfTree::NoteInlined(const XMLElement* copy, const XMLElement* original, const std::string& file) {
+  // a deep copy has the original's shape: walk both in step
+  origins_[copy] = file + ":" + std::to_string(original->GetLineNum());
+  const XMLElement* c = copy->FirstChildElement();
+  for (const XMLElement* o = original->FirstChildElement(); c && o; o = o->NextSiblingElement()) {
+    NoteInlined(c, o, file);
+    c = c->NextSiblingElement();
+  }
+}
+
+XMLElement* MjcfTree::NewElement(const char* name, const std::string& why) {
+  XMLElement* e = doc_.NewElement(name);
+  added_[e] = why;
+  return e;
+}
+
+const std::string* MjcfTree::AddedBy(const XMLElement* e) const {
+  const auto it = added_.find(e);
+  return it == added_.end() ? nullptr : &it->second;
 }
 
 XMLElement* MjcfTree::Section(const char* name, bool create) {
   XMLElement* section = root()->FirstChildElement(name);
   if (!section && create) {
-    section = doc_.NewElement(name);
+    section = NewElement(name, std::string("the <") + name + "> xstiff adapt adds to state its settings");
     root()->InsertFirstChild(section);
   }
   return section;

@@ -5,6 +5,8 @@
 
 #include <tinyxml2.h>
 
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,20 @@ class MjcfTree {
 
   void Record(const tinyxml2::XMLElement* e, const std::string& action, const std::string& what);
   [[noreturn]] void Refuse(const tinyxml2::XMLElement* e, const std::string& what) const;
+
+  // Where an element came from, for messages: "in.xml:12", or "part.xml:3" for an element
+  // inlined from an included file; the input's path alone for one without a line.
+  std::string Origin(const tinyxml2::XMLElement* e) const;
+  // `copy` (and the elements below it) came from `original`'s place in `file` (an include).
+  void NoteInlined(const tinyxml2::XMLElement* copy, const tinyxml2::XMLElement* original, const std::string& file);
+
+  // Elements adapt made itself (display geoms, a <compiler>, a <default>): a message about
+  // one of them names adapt, not the user's file. `why` says what the element is for.
+  tinyxml2::XMLElement* NewElement(const char* name, const std::string& why);
+  // The reason an element was made by adapt; nullptr for the input's own elements.
+  const std::string* AddedBy(const tinyxml2::XMLElement* e) const;
+  // Input elements adapt rewrote (renamed, or attributes set): its "map" changes.
+  bool Rewritten(const tinyxml2::XMLElement* e) const { return rewritten_.count(e) > 0; }
 
   // The first child of root() named `name`, created (as the first child) when `create`.
   tinyxml2::XMLElement* Section(const char* name, bool create);
@@ -43,6 +59,9 @@ class MjcfTree {
   tinyxml2::XMLDocument& doc_;
   std::string path_;
   std::vector<AdaptChange> changes_;
+  std::map<const tinyxml2::XMLElement*, std::string> origins_;  // inlined elements: "file:line"
+  std::map<const tinyxml2::XMLElement*, std::string> added_;    // adapt's own elements: why
+  std::set<const tinyxml2::XMLElement*> rewritten_;
 };
 
 // `<tag name="…">`, or with class=…, or `<tag>`.
@@ -55,6 +74,7 @@ std::vector<tinyxml2::XMLElement*> AllElements(tinyxml2::XMLElement* e);
 void MapIntegrator(MjcfTree& tree);
 void MapAssetDir(MjcfTree& tree);
 void MakeAutolimitsExplicit(MjcfTree& tree);
+void MakeAngleUnitExplicit(MjcfTree& tree);
 void MapPositionServos(MjcfTree& tree);
 void ApplyAttributeRules(MjcfTree& tree);
 void RemoveMeshes(MjcfTree& tree);

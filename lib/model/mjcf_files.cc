@@ -49,9 +49,10 @@ class ModelWalk {
  public:
   explicit ModelWalk(const std::string& model_path) : model_folder_(FolderOf(model_path)) {}
 
-  void Model(const std::string& path) {
+  // `bytes`: the model file's content when it is held in memory (not read); null: read it
+  void Model(const std::string& path, const std::string* bytes) {
     included_.insert(path);
-    Xml(path, "", "model file");
+    Xml(path, "", "model file", bytes);
   }
 
   std::vector<MjcfFile> Finish() {
@@ -76,8 +77,9 @@ class ModelWalk {
   }
 
  private:
-  void Xml(const std::string& path, const std::string& reference, const std::string& what) {
-    const std::string bytes = Read(path, reference, what, kMaxMjcfXmlBytes, InputContent::kText, true);
+  void Xml(const std::string& path, const std::string& reference, const std::string& what,
+           const std::string* given = nullptr) {
+    const std::string bytes = given ? Held(path, *given) : Read(path, reference, what, kMaxMjcfXmlBytes, InputContent::kText, true);
     // in document order: an include is expanded where it stands, so a later <compiler> wins
     ScanXml(bytes, path, [&](const XmlElement& e) {
       budget_.Count(e, path);
@@ -110,6 +112,18 @@ class ModelWalk {
       }
       Xml(path, reference, "included file");
     }
+  }
+
+  // The model file's bytes held in memory, kept as if read (the size limit of a model file applies)
+  std::string Held(const std::string& path, const std::string& bytes) {
+    if (bytes.size() > kMaxMjcfXmlBytes) {
+      throw InputError(path + ": the model is " + ByteSize(bytes.size()) + "; the limit is " + ByteSize(kMaxMjcfXmlBytes));
+    }
+    ++count_;
+    total_bytes_ += bytes.size();
+    read_.insert(path);
+    files_.push_back({path, bytes, true, ""});
+    return bytes;
   }
 
   // Reads one file within the limits; InputError prefixed with the reference that named it.
@@ -155,7 +169,13 @@ std::string FileNameOf(const std::string& path) {
 
 std::vector<MjcfFile> ReadMjcfFiles(const std::string& model_path) {
   ModelWalk walk(model_path);
-  walk.Model(model_path);
+  walk.Model(model_path, nullptr);
+  return walk.Finish();
+}
+
+std::vector<MjcfFile> ReadMjcfFilesOf(const std::string& model_path, const std::string& model_bytes) {
+  ModelWalk walk(model_path);
+  walk.Model(model_path, &model_bytes);
   return walk.Finish();
 }
 

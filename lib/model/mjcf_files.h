@@ -39,6 +39,10 @@ struct MjcfFile {
 // brings in as "FILE:LINE:COLUMN: mesh file='x.stl': RESOLVED: the mesh file is ...".
 std::vector<MjcfFile> ReadMjcfFiles(const std::string& model_path);
 
+// The same for a model file held in memory (`xstiff adapt`'s result before it is written):
+// `model_bytes` stand for the file at `model_path`, which is not read; what they bring in is.
+std::vector<MjcfFile> ReadMjcfFilesOf(const std::string& model_path, const std::string& model_bytes);
+
 // The file names of `mtllib` lines of a Wavefront OBJ file (MuJoCo's OBJ reader opens them
 // from the OBJ's folder when it reads the OBJ from disk).
 std::vector<std::string> ObjMaterialLibraries(const std::string& obj_bytes);

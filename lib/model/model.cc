@@ -96,7 +96,10 @@ void CheckObjMaterials(const MjcfFile& f) {
 // also makes MuJoCo open its mtllib files, which are checked here too.
 // `wrapper`: a document beside the model file that includes it and adds elements
 // (CompileModelFile); it is compiled instead of the model file, from the same bytes.
-ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& files, const MjcfFile* wrapper = nullptr) {
+// `mujoco_error`: where MuJoCo's own message goes when it rejects the model (nullptr returned);
+// without it, that is an InputError.
+ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& files, const MjcfFile* wrapper = nullptr,
+                         std::string* mujoco_error = nullptr) {
   std::map<std::string, std::vector<const MjcfFile*>> by_name;
   for (const MjcfFile& f : files) by_name[Lower(FileNameOf(f.path))].push_back(&f);
   if (wrapper) by_name[Lower(FileNameOf(wrapper->path))].push_back(wrapper);
@@ -127,9 +130,17 @@ ModelPtr CompileInMemory(const std::string& path, const std::vector<MjcfFile>& f
   try {
     m = mj_loadXML(compiled.c_str(), vfs.get(), error.data(), error.size());
   } catch (const RunError& e) {  // mju_error while loading (common/mujoco_handlers.h): the model's fault
+    if (mujoco_error) {
+      *mujoco_error = e.what();
+      return nullptr;
+    }
     throw InputError("MuJoCo rejected model " + path + ": " + e.what());
   }
   ModelPtr model(m);
+  if (!m && mujoco_error) {
+    *mujoco_error = error.data();
+    return nullptr;
+  }
   if (!m) throw InputError("MuJoCo rejected model " + path + ": " + error.data());
   // MuJoCo reads a NaN in the first slot of a vector (pos, quat, axis, ...) as "not given" and
   // only warns: the model would compile without the value the user wrote
@@ -173,6 +184,12 @@ ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>&
   const std::lock_guard<std::mutex> lock(mutex);
   if (compiled.size() >= 16) compiled.clear();  // a few models per process; bounded all the same
   compiled.emplace(key, ModelPtr(mj_copyModel(nullptr, m.get())));
+  return m;
+}
+
+ModelPtr CompileModelFilesOrExplain(const std::string& path, const std::vector<MjcfFile>& files, std::string& error) {
+  ModelPtr m = CompileInMemory(path, files, nullptr, &error);
+  if (m) RequireFiniteModel(m.get(), path);
   return m;
 }
 

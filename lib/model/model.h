@@ -37,6 +37,12 @@ CompiledModel CompileModelFile(const std::string& path, const std::string& appen
 // The same from files already read (CompileModelFile's, or ReadMjcfFiles'): no file is read.
 ModelPtr CompileModelFiles(const std::string& path, const std::vector<MjcfFile>& files, const std::string& appended = "");
 
+// MuJoCo's compile of files already read and the finite-values check (RequireFiniteModel), no
+// more: no joint requirement, nothing kept or counted. nullptr when MuJoCo rejects the model,
+// with MuJoCo's own message in `error`; InputError for a non-finite value. `xstiff adapt` checks
+// the model it writes with it.
+ModelPtr CompileModelFilesOrExplain(const std::string& path, const std::vector<MjcfFile>& files, std::string& error);
+
 // CompileModelFile(path).model
 ModelPtr LoadModel(const std::string& path);
 

@@ -11,8 +11,10 @@
 
 #include "common/cancellation.h"
 #include "common/errors.h"
+#include "common/input_file.h"
 #include "common/work_pool.h"
 #include "render/frame_renderer.h"
+#include "output/outcome_json.h"
 #include "output/paper_figures.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
@@ -21,6 +23,7 @@
 #include "render/recording_trajectory.h"
 #include "render/still_figures.h"
 #include "render/video.h"
+#include "record/atomic_file.h"
 #include "scenario/scenario_model.h"
 
 namespace xstiff {
@@ -229,10 +232,25 @@ std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenari
   return std::nullopt;
 }
 
-}  // namespace
+// A run whose pictures failed is not "ok": its metrics.json (written before the pictures, by
+// variant_outputs.h) gets status "error", passed false and the failure as its reason. No
+// --resume or merge takes "error" for a finished run (run/variant_outcome.h RunEndingNamed knows
+// no such ending), so the run is made again.
+void RecordRenderFailure(const VariantFolder& folder, const std::string& what) {
+  Json j;
+  try {
+    j = Json::parse(ReadInputFile({folder.Metrics(), "run's metrics.json", std::size_t{16} << 20}));
+  } catch (const std::exception&) {
+    return;  // no metrics.json to correct (it was not written, or is not this version's)
+  }
+  if (!j.is_object()) return;
+  j["status"] = "error";
+  j["passed"] = false;
+  j["reason"] = "the run's pictures failed: " + what;
+  WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
+}
 
-RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
-                           const RenderRequest& request) {
+RenderKeep DrawRunRenders(const VariantFolder& folder, const VariantOutcome& outcome, const RenderRequest& request) {
   std::string video_note;
   const Scenario& s = outcome.scenario;
   const RenderSpec spec = SpecOf(s);
@@ -269,6 +287,18 @@ RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& ou
   }
   if (!video_note.empty()) keep.notes.push_back(video_note);
   return keep;
+}
+
+}  // namespace
+
+RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
+                           const RenderRequest& request) {
+  try {
+    return DrawRunRenders(folder, outcome, request);
+  } catch (const std::exception& e) {
+    RecordRenderFailure(folder, e.what());
+    throw;
+  }
 }
 
 std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std::vector<ScenarioFile>& files,

@@ -39,7 +39,9 @@ struct RenderKeep {
 
 // Writes the run's still figures (always) and frames (request.frames, layout single), and
 // returns what WriteScenarioRenders needs. Throws InputError/RunError with a how-to-fix
-// message for a broken GL context, a frame too large for it or an unwritable folder.
+// message for a model with nothing to see (render/visibility.h), a broken GL context, a frame
+// too large for it or an unwritable folder; the run's metrics.json then says status "error",
+// with that message as its reason (a failed render is a failed run, never "ok").
 RenderKeep WriteRunRenders(const VariantFolder& folder, const VariantOutcome& outcome,
                            const RenderRequest& request);
 

@@ -66,6 +66,8 @@ class RenderView {
   const double* Force() const { return force_.empty() ? nullptr : &force_[3 * sample_]; }
   double StartTime() const { return traj_.time.front(); }
   double EndTime() const { return traj_.time.back(); }
+  // what the scene draws: MuJoCo's default options (geom groups 0, 1, 2; render/visibility.h)
+  const mjvOption& Opt() const { return opt_; }
   mjvScene& Scene() { return scn_; }
   const mjvScene& Scene() const { return scn_; }
 

@@ -15,13 +15,21 @@
     50: <mesh file="link_6_grey.obj">: remove: asset read from a file
     51: <mesh file="link_7.obj">: remove: asset read from a file
     56: <body name="base">: remove: 1 mesh geom(s)
+    56: <body name="base">: map: 4 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     63: <body name="link1">: remove: 1 mesh geom(s)
+    63: <body name="link1">: map: 5 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     72: <body name="link2">: remove: 2 mesh geom(s)
+    72: <body name="link2">: map: 9 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     86: <body name="link3">: remove: 3 mesh geom(s)
+    86: <body name="link3">: map: 9 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     101: <body name="link4">: remove: 2 mesh geom(s)
+    101: <body name="link4">: map: 6 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     112: <body name="link5">: remove: 3 mesh geom(s)
+    112: <body name="link5">: map: 9 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     127: <body name="link6">: remove: 2 mesh geom(s)
+    127: <body name="link6">: map: 3 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     135: <body name="link7">: remove: 1 mesh geom(s)
+    135: <body name="link7">: map: 1 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
   -->
 <mujoco model="iiwa14">
     <compiler angle="radian" meshdir="assets" autolimits="true"/>
@@ -62,73 +70,73 @@
         <light name="top" pos="0 0 2" mode="trackcom"/>
         <body name="base" childclass="iiwa">
             <inertial mass="5" pos="-0.1 0 0.07" diaginertia="0.05 0.06 0.03"/>
-            <geom class="collision" size="0.12" pos="0 0 0.03"/>
-            <geom class="collision" size="0.08" pos="-0.08 0 0.103"/>
-            <geom class="collision" size="0.08" pos="-0.08 0 0.04"/>
-            <geom class="collision" size="0.1" pos="0 0 0.14"/>
+            <geom class="collision" size="0.12" pos="0 0 0.03" group="1"/>
+            <geom class="collision" size="0.08" pos="-0.08 0 0.103" group="1"/>
+            <geom class="collision" size="0.08" pos="-0.08 0 0.04" group="1"/>
+            <geom class="collision" size="0.1" pos="0 0 0.14" group="1"/>
             <body name="link1" pos="0 0 0.1575">
                 <inertial mass="5.76" pos="0 -0.03 0.12" diaginertia="0.0333 0.033 0.0123"/>
                 <joint name="joint1" class="joint1"/>
-                <geom class="collision" size="0.08" pos="0 0 -0.0005"/>
-                <geom class="collision" size="0.075" pos="0.01 -0.025 0.0425"/>
-                <geom class="collision" size="0.075" pos="-0.01 -0.025 0.0425"/>
-                <geom class="collision" size="0.07" pos="0.01 -0.045 0.1025"/>
-                <geom class="collision" size="0.07" pos="-0.01 -0.045 0.1025"/>
+                <geom class="collision" size="0.08" pos="0 0 -0.0005" group="1"/>
+                <geom class="collision" size="0.075" pos="0.01 -0.025 0.0425" group="1"/>
+                <geom class="collision" size="0.075" pos="-0.01 -0.025 0.0425" group="1"/>
+                <geom class="collision" size="0.07" pos="0.01 -0.045 0.1025" group="1"/>
+                <geom class="collision" size="0.07" pos="-0.01 -0.045 0.1025" group="1"/>
                 <body name="link2" pos="0 0 0.2025" quat="0 0 1 1">
                     <inertial mass="6.35" pos="0.0003 0.059 0.042" diaginertia="0.0305 0.0304 0.011" quat="0 0 1 1"/>
                     <joint name="joint2" class="joint2"/>
-                    <geom class="collision" size="0.095" pos="0 0 -0.01"/>
-                    <geom class="collision" size="0.09" pos="0 0 0.045"/>
-                    <geom class="collision" size="0.07" pos="-0.01 0.04 0.054"/>
-                    <geom class="collision" size="0.065" pos="-0.01 0.09 0.04"/>
-                    <geom class="collision" size="0.065" pos="-0.01 0.13 0.02"/>
-                    <geom class="collision" size="0.07" pos="0.01 0.04 0.054"/>
-                    <geom class="collision" size="0.065" pos="0.01 0.09 0.04"/>
-                    <geom class="collision" size="0.065" pos="0.01 0.13 0.02"/>
-                    <geom class="collision" size="0.075" pos="0 0.18 0"/>
+                    <geom class="collision" size="0.095" pos="0 0 -0.01" group="1"/>
+                    <geom class="collision" size="0.09" pos="0 0 0.045" group="1"/>
+                    <geom class="collision" size="0.07" pos="-0.01 0.04 0.054" group="1"/>
+                    <geom class="collision" size="0.065" pos="-0.01 0.09 0.04" group="1"/>
+                    <geom class="collision" size="0.065" pos="-0.01 0.13 0.02" group="1"/>
+                    <geom class="collision" size="0.07" pos="0.01 0.04 0.054" group="1"/>
+                    <geom class="collision" size="0.065" pos="0.01 0.09 0.04" group="1"/>
+                    <geom class="collision" size="0.065" pos="0.01 0.13 0.02" group="1"/>
+                    <geom class="collision" size="0.075" pos="0 0.18 0" group="1"/>
                     <body name="link3" pos="0 0.2045 0" quat="0 0 1 1">
                         <inertial mass="3.5" pos="0 0.03 0.13" diaginertia="0.025 0.0238 0.0076"/>
                         <joint name="joint3" class="joint1"/>
-                        <geom class="collision" size="0.075" pos="0 0 0.0355"/>
-                        <geom class="collision" size="0.06" pos="0.01 0.023 0.0855"/>
-                        <geom class="collision" size="0.055" pos="0.01 0.048 0.1255"/>
-                        <geom class="collision" size="0.06" pos="0.01 0.056 0.1755"/>
-                        <geom class="collision" size="0.06" pos="-0.01 0.023 0.0855"/>
-                        <geom class="collision" size="0.055" pos="-0.01 0.048 0.1255"/>
-                        <geom class="collision" size="0.06" pos="-0.01 0.056 0.1755"/>
-                        <geom class="collision" size="0.075" pos="0 0.045 0.2155"/>
-                        <geom class="collision" size="0.075" pos="0 0 0.2155"/>
+                        <geom class="collision" size="0.075" pos="0 0 0.0355" group="1"/>
+                        <geom class="collision" size="0.06" pos="0.01 0.023 0.0855" group="1"/>
+                        <geom class="collision" size="0.055" pos="0.01 0.048 0.1255" group="1"/>
+                        <geom class="collision" size="0.06" pos="0.01 0.056 0.1755" group="1"/>
+                        <geom class="collision" size="0.06" pos="-0.01 0.023 0.0855" group="1"/>
+                        <geom class="collision" size="0.055" pos="-0.01 0.048 0.1255" group="1"/>
+                        <geom class="collision" size="0.06" pos="-0.01 0.056 0.1755" group="1"/>
+                        <geom class="collision" size="0.075" pos="0 0.045 0.2155" group="1"/>
+                        <geom class="collision" size="0.075" pos="0 0 0.2155" group="1"/>
                         <body name="link4" pos="0 0 0.2155" quat="1 1 0 0">
                             <inertial mass="3.5" pos="0 0.067 0.034" diaginertia="0.017 0.0164 0.006" quat="1 1 0 0"/>
                             <joint name="joint4" class="joint2"/>
-                            <geom class="collision" size="0.078" pos="0 0.01 0.046"/>
-                            <geom class="collision" size="0.06" pos="0.01 0.06 0.052"/>
-                            <geom class="collision" size="0.065" pos="0.01 0.12 0.034"/>
-                            <geom class="collision" size="0.06" pos="-0.01 0.06 0.052"/>
-                            <geom class="collision" size="0.065" pos="-0.01 0.12 0.034"/>
-                            <geom class="collision" size="0.075" pos="0 0.184 0"/>
+                            <geom class="collision" size="0.078" pos="0 0.01 0.046" group="1"/>
+                            <geom class="collision" size="0.06" pos="0.01 0.06 0.052" group="1"/>
+                            <geom class="collision" size="0.065" pos="0.01 0.12 0.034" group="1"/>
+                            <geom class="collision" size="0.06" pos="-0.01 0.06 0.052" group="1"/>
+                            <geom class="collision" size="0.065" pos="-0.01 0.12 0.034" group="1"/>
+                            <geom class="collision" size="0.075" pos="0 0.184 0" group="1"/>
                             <body name="link5" pos="0 0.1845 0" quat="0 0 1 1">
                                 <inertial mass="3.5" pos="0.0001 0.021 0.076" diaginertia="0.01 0.0087 0.00449"/>
                                 <joint name="joint5" class="joint1"/>
-                                <geom class="collision" size="0.075" pos="0 0 0.0335"/>
-                                <geom class="collision" size="0.05" pos="-0.012 0.031 0.0755"/>
-                                <geom class="collision" size="0.05" pos="0.012 0.031 0.0755"/>
-                                <geom class="collision" size="0.04" pos="-0.012 0.06 0.1155"/>
-                                <geom class="collision" size="0.04" pos="0.012 0.06 0.1155"/>
-                                <geom class="collision" size="0.04" pos="-0.01 0.065 0.1655"/>
-                                <geom class="collision" size="0.04" pos="0.01 0.065 0.1655"/>
-                                <geom class="collision" size="0.035" pos="-0.012 0.065 0.1855"/>
-                                <geom class="collision" size="0.035" pos="0.012 0.065 0.1855"/>
+                                <geom class="collision" size="0.075" pos="0 0 0.0335" group="1"/>
+                                <geom class="collision" size="0.05" pos="-0.012 0.031 0.0755" group="1"/>
+                                <geom class="collision" size="0.05" pos="0.012 0.031 0.0755" group="1"/>
+                                <geom class="collision" size="0.04" pos="-0.012 0.06 0.1155" group="1"/>
+                                <geom class="collision" size="0.04" pos="0.012 0.06 0.1155" group="1"/>
+                                <geom class="collision" size="0.04" pos="-0.01 0.065 0.1655" group="1"/>
+                                <geom class="collision" size="0.04" pos="0.01 0.065 0.1655" group="1"/>
+                                <geom class="collision" size="0.035" pos="-0.012 0.065 0.1855" group="1"/>
+                                <geom class="collision" size="0.035" pos="0.012 0.065 0.1855" group="1"/>
                                 <body name="link6" pos="0 0 0.2155" quat="1 1 0 0">
                                     <inertial mass="1.8" pos="0 0.0006 0.0004" diaginertia="0.0049 0.0047 0.0036" quat="1 1 0 0"/>
                                     <joint name="joint6" class="joint2"/>
-                                    <geom class="collision" size="0.055" pos="0 0 -0.059"/>
-                                    <geom class="collision" size="0.065" pos="0 -0.03 0.011"/>
-                                    <geom class="collision" size="0.08"/>
+                                    <geom class="collision" size="0.055" pos="0 0 -0.059" group="1"/>
+                                    <geom class="collision" size="0.065" pos="0 -0.03 0.011" group="1"/>
+                                    <geom class="collision" size="0.08" group="1"/>
                                     <body name="link7" pos="0 0.081 0" quat="0 0 1 1">
                                         <inertial mass="1.2" pos="0 0 0.02" diaginertia="0.001 0.001 0.001"/>
                                         <joint name="joint7" class="joint3"/>
-                                        <geom class="collision" size="0.06" pos="0 0 0.001"/>
+                                        <geom class="collision" size="0.06" pos="0 0 0.001" group="1"/>
                                         <site pos="0 0 0.045" name="attachment_site"/>
                                     </body>
                                 </body>

@@ -86,7 +86,9 @@
     211: <body name="hand">: remove: 6 mesh geom(s)
     211: <body name="hand">: add: display geoms in place of its meshes (no contacts, no mass)
     220: <body name="left_finger">: remove: 3 mesh geom(s)
+    220: <body name="left_finger">: map: 5 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     233: <body name="right_finger">: remove: 3 mesh geom(s)
+    233: <body name="right_finger">: map: 5 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
   -->
 <mujoco model="panda">
     <compiler angle="radian" meshdir="assets" autolimits="true"/>
@@ -172,20 +174,20 @@
                                                 <body name="left_finger" pos="0 0 0.0584">
                                                     <inertial mass="0.015" pos="0 0 0" diaginertia="2.375e-6 2.375e-6 7.5e-7"/>
                                                     <joint name="finger_joint1" class="finger"/>
-                                                    <geom class="fingertip_pad_collision_1"/>
-                                                    <geom class="fingertip_pad_collision_2"/>
-                                                    <geom class="fingertip_pad_collision_3"/>
-                                                    <geom class="fingertip_pad_collision_4"/>
-                                                    <geom class="fingertip_pad_collision_5"/>
+                                                    <geom class="fingertip_pad_collision_1" group="1"/>
+                                                    <geom class="fingertip_pad_collision_2" group="1"/>
+                                                    <geom class="fingertip_pad_collision_3" group="1"/>
+                                                    <geom class="fingertip_pad_collision_4" group="1"/>
+                                                    <geom class="fingertip_pad_collision_5" group="1"/>
                                                 </body>
                                                 <body name="right_finger" pos="0 0 0.0584" quat="0 0 0 1">
                                                     <inertial mass="0.015" pos="0 0 0" diaginertia="2.375e-6 2.375e-6 7.5e-7"/>
                                                     <joint name="finger_joint2" class="finger"/>
-                                                    <geom class="fingertip_pad_collision_1"/>
-                                                    <geom class="fingertip_pad_collision_2"/>
-                                                    <geom class="fingertip_pad_collision_3"/>
-                                                    <geom class="fingertip_pad_collision_4"/>
-                                                    <geom class="fingertip_pad_collision_5"/>
+                                                    <geom class="fingertip_pad_collision_1" group="1"/>
+                                                    <geom class="fingertip_pad_collision_2" group="1"/>
+                                                    <geom class="fingertip_pad_collision_3" group="1"/>
+                                                    <geom class="fingertip_pad_collision_4" group="1"/>
+                                                    <geom class="fingertip_pad_collision_5" group="1"/>
                                                 </body>
                                             </body>
                                         </body>

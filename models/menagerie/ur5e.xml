@@ -24,11 +24,17 @@
     64: <body name="base">: remove: 2 mesh geom(s)
     64: <body name="base">: add: display geoms in place of its meshes (no contacts, no mass)
     68: <body name="shoulder_link">: remove: 3 mesh geom(s)
+    68: <body name="shoulder_link">: map: 1 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     75: <body name="upper_arm_link">: remove: 4 mesh geom(s)
+    75: <body name="upper_arm_link">: map: 2 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     84: <body name="forearm_link">: remove: 4 mesh geom(s)
+    84: <body name="forearm_link">: map: 2 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     93: <body name="wrist_1_link">: remove: 3 mesh geom(s)
+    93: <body name="wrist_1_link">: map: 1 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     100: <body name="wrist_2_link">: remove: 3 mesh geom(s)
+    100: <body name="wrist_2_link">: map: 2 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
     108: <body name="wrist_3_link">: remove: 1 mesh geom(s)
+    108: <body name="wrist_3_link">: map: 1 geom(s) from group 3 to group 1: without its meshes they are all that shows the body, and MuJoCo draws groups 0-2 by default (group is display only: contacts and inertia unchanged)
   -->
 <mujoco model="ur5e">
     <compiler angle="radian" meshdir="assets" autolimits="true"/>
@@ -73,30 +79,30 @@
             <body name="shoulder_link" pos="0 0 0.163">
                 <inertial mass="3.7" pos="0 0 0" diaginertia="0.0102675 0.0102675 0.00666"/>
                 <joint name="shoulder_pan_joint" class="size3" axis="0 0 1"/>
-                <geom class="collision" size="0.06 0.06" pos="0 0 -0.04"/>
+                <geom class="collision" size="0.06 0.06" pos="0 0 -0.04" group="1"/>
                 <body name="upper_arm_link" pos="0 0.138 0" quat="1 0 1 0">
                     <inertial mass="8.393" pos="0 0 0.2125" diaginertia="0.133886 0.133886 0.0151074"/>
                     <joint name="shoulder_lift_joint" class="size3"/>
-                    <geom class="collision" pos="0 -0.04 0" quat="1 1 0 0" size="0.06 0.06"/>
-                    <geom class="collision" size="0.05 0.2" pos="0 0 0.2"/>
+                    <geom class="collision" pos="0 -0.04 0" quat="1 1 0 0" size="0.06 0.06" group="1"/>
+                    <geom class="collision" size="0.05 0.2" pos="0 0 0.2" group="1"/>
                     <body name="forearm_link" pos="0 -0.131 0.425">
                         <inertial mass="2.275" pos="0 0 0.196" diaginertia="0.0311796 0.0311796 0.004095"/>
                         <joint name="elbow_joint" class="size3_limited"/>
-                        <geom class="collision" pos="0 0.08 0" quat="1 1 0 0" size="0.055 0.06"/>
-                        <geom class="collision" size="0.038 0.19" pos="0 0 0.2"/>
+                        <geom class="collision" pos="0 0.08 0" quat="1 1 0 0" size="0.055 0.06" group="1"/>
+                        <geom class="collision" size="0.038 0.19" pos="0 0 0.2" group="1"/>
                         <body name="wrist_1_link" pos="0 0 0.392" quat="1 0 1 0">
                             <inertial mass="1.219" pos="0 0.127 0" diaginertia="0.0025599 0.0025599 0.0021942"/>
                             <joint name="wrist_1_joint" class="size1"/>
-                            <geom class="collision" pos="0 0.05 0" quat="1 1 0 0" size="0.04 0.07"/>
+                            <geom class="collision" pos="0 0.05 0" quat="1 1 0 0" size="0.04 0.07" group="1"/>
                             <body name="wrist_2_link" pos="0 0.127 0">
                                 <inertial mass="1.219" pos="0 0 0.1" diaginertia="0.0025599 0.0025599 0.0021942"/>
                                 <joint name="wrist_2_joint" axis="0 0 1" class="size1"/>
-                                <geom class="collision" size="0.04 0.06" pos="0 0 0.04"/>
-                                <geom class="collision" pos="0 0.02 0.1" quat="1 1 0 0" size="0.04 0.04"/>
+                                <geom class="collision" size="0.04 0.06" pos="0 0 0.04" group="1"/>
+                                <geom class="collision" pos="0 0.02 0.1" quat="1 1 0 0" size="0.04 0.04" group="1"/>
                                 <body name="wrist_3_link" pos="0 0 0.1">
                                     <inertial mass="0.1889" pos="0 0.0771683 0" quat="1 0 0 1" diaginertia="0.000132134 9.90863e-05 9.90863e-05"/>
                                     <joint name="wrist_3_joint" class="size1"/>
-                                    <geom class="eef_collision" pos="0 0.08 0" quat="1 1 0 0" size="0.04 0.02"/>
+                                    <geom class="eef_collision" pos="0 0.08 0" quat="1 1 0 0" size="0.04 0.02" group="1"/>
                                     <site name="attachment_site" pos="0 0.1 0" quat="-1 1 0 0"/>
                                 </body>
                             </body>
