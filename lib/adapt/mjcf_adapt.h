@@ -9,7 +9,12 @@
 // between joints) added, so a model whose mesh files are absent still simulates and renders;
 // that needs explicit <inertial>s, and is refused where a moving body's inertia comes from its
 // meshes (a base welded to the world, or a massless mesh geom, loses nothing).
-// The result is compiled by MuJoCo 2.2.2 exactly as it is returned: what comes back loads.
+// Every body left with a geom shows one in MuJoCo's default view (groups 0-2), and angles keep
+// the unit MuJoCo reads the input in (mesh_removal.cc, mjcf_rewrites.cc).
+// The inputs are read as `run` reads a model (adapt_inputs.h: the safe reader, the compile-work
+// bound, finite numbers), and the output may be none of them.
+// The result is compiled by MuJoCo 2.2.2 exactly as it is returned: what comes back loads, and
+// holds only finite values. A MuJoCo error about an element adapt added is adapt's (RunError).
 #pragma once
 
 #include <string>
@@ -19,7 +24,9 @@ namespace xstiff {
 
 struct AdaptOptions {
   bool no_meshes = false;
-  std::string out_path;  // where the result will be written: mesh folders are made relative to it
+  // where the result will be written: mesh folders are made relative to it, and it may be none
+  // of the files read (InputError otherwise)
+  std::string out_path;
 };
 
 struct AdaptChange {
