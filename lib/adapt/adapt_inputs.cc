@@ -23,7 +23,7 @@ bool NamesSomething(const std::string& element, const std::string& attribute) {
       "texture",  "hfield",   "skin",       "tendon",  "tendon1", "tendon2",  "actuator",      "target", "objname",
       "objtype",  "refname",  "reftype",    "model",   "prefix",  "meshdir",  "texturedir",    "mode",  "type",
       "file",     "fileright", "fileleft",  "fileup",  "filedown", "filefront", "fileback",    "content_type",
-      "slidersite", "cranksite", "user"};
+      "slidersite", "cranksite", "sidesite", "instance", "plugin", "user"};
   return element == "text" || kNames.count(attribute) > 0;
 }
 

@@ -49,6 +49,24 @@ void WriteFigure(const std::string& path, const Image& image) {
   WritePng(path, image, PngOptions::Figures());
 }
 
+// A run whose pictures failed is not "ok": its metrics.json (written before the pictures, by
+// variant_outputs.h) gets status "error", passed false and the failure as its reason. No
+// --resume or merge takes "error" for a finished run (run/variant_outcome.h RunEndingNamed knows
+// no such ending), so the run is made again.
+void RecordRenderFailure(const VariantFolder& folder, const std::string& what) {
+  Json j;
+  try {
+    j = Json::parse(ReadInputFile({folder.Metrics(), "run's metrics.json", std::size_t{16} << 20}));
+  } catch (const std::exception&) {
+    return;  // no metrics.json to correct (it was not written, or is not this version's)
+  }
+  if (!j.is_object()) return;
+  j["status"] = "error";
+  j["passed"] = false;
+  j["reason"] = "the run's pictures failed: " + what;
+  WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
+}
+
 RenderSpec SpecOf(const Scenario& s) {
   if (s.render) return *s.render;
   RenderSpec spec;
@@ -190,8 +208,10 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
   WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m->get(), variants, file.variants.front().joints));
 }
 
-std::string WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile& file, const RenderSpec& spec,
-                               const RenderKeep& left, const RenderKeep& right, const RenderRequest& request) {
+// The compare layout's frames of two runs; when they fail, both runs' metrics.json say so.
+std::string WriteCompareFrames(const OutputLayout& out, const ScenarioFolder& folder, const ScenarioFile& file,
+                               const RenderSpec& spec, const RenderKeep& left, const RenderKeep& right,
+                               const RenderRequest& request) {
   const Scenario* ls = nullptr;
   const Scenario* rs = nullptr;
   for (const Scenario& s : file.variants) {
@@ -199,12 +219,17 @@ std::string WriteCompareFrames(const ScenarioFolder& folder, const ScenarioFile&
     if (s.variant == right.variant) rs = &s;
   }
   XSTIFF_CHECK(ls && rs);
-  const std::shared_ptr<const PreparedModel> lm = PreparedModelOf(*ls), rm = PreparedModelOf(*rs);
-  FrameRenderer renderer(lm->get(), SettingsOf(spec));
-  RenderView lv(lm->get(), left.full, ViewOf(spec, *ls, left.force));
-  RenderView rv(rm->get(), right.full, ViewOf(spec, *rs, right.force));
-  return WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
-                [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
+  try {
+    const std::shared_ptr<const PreparedModel> lm = PreparedModelOf(*ls), rm = PreparedModelOf(*rs);
+    FrameRenderer renderer(lm->get(), SettingsOf(spec));
+    RenderView lv(lm->get(), left.full, ViewOf(spec, *ls, left.force));
+    RenderView rv(rm->get(), right.full, ViewOf(spec, *rs, right.force));
+    return WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
+                         [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
+  } catch (const std::exception& e) {
+    for (const Scenario* s : {ls, rs}) RecordRenderFailure(out.VariantDir(*s), std::string("compare frames: ") + e.what());
+    throw;
+  }
 }
 
 // A variant this batch did not run (resumed, or another shard's): its CSV read back, which
@@ -230,24 +255,6 @@ std::optional<RenderKeep> KeepFromOutputs(const OutputLayout& out, const Scenari
     return keep;
   }
   return std::nullopt;
-}
-
-// A run whose pictures failed is not "ok": its metrics.json (written before the pictures, by
-// variant_outputs.h) gets status "error", passed false and the failure as its reason. No
-// --resume or merge takes "error" for a finished run (run/variant_outcome.h RunEndingNamed knows
-// no such ending), so the run is made again.
-void RecordRenderFailure(const VariantFolder& folder, const std::string& what) {
-  Json j;
-  try {
-    j = Json::parse(ReadInputFile({folder.Metrics(), "run's metrics.json", std::size_t{16} << 20}));
-  } catch (const std::exception&) {
-    return;  // no metrics.json to correct (it was not written, or is not this version's)
-  }
-  if (!j.is_object()) return;
-  j["status"] = "error";
-  j["passed"] = false;
-  j["reason"] = "the run's pictures failed: " + what;
-  WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
 }
 
 RenderKeep DrawRunRenders(const VariantFolder& folder, const VariantOutcome& outcome, const RenderRequest& request) {
@@ -350,7 +357,7 @@ std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std
       }
       if (left && right && left->full.Size() > 0 && right->full.Size() > 0) {
         tasks.push_back([=, &file] {
-          const std::string note = WriteCompareFrames(folder, file, spec, *left, *right, request);
+          const std::string note = WriteCompareFrames(out, folder, file, spec, *left, *right, request);
           return note.empty() ? std::vector<std::string>{} : std::vector<std::string>{note};
         });
       }

@@ -102,6 +102,33 @@ TEST(RenderVisibility, ABrokenGlBackendStillNamesXstiffGlAndTheRunIsAnError) {
   ExpectErrorStatus(r, "XSTIFF_GL");
 }
 
+// The compare layout draws after both runs: a failure there is both runs' failure.
+TEST(RenderVisibility, AFailedCompareLayoutMakesBothRunsErrors) {
+  const fs::path dir = test::TempDir("render_visibility_compare");
+  test::WriteText(dir / "model.xml", Pendulum("group=\"3\""));
+  test::WriteText(dir / "one.yaml", "model: " + (dir / "model.xml").string() + R"(
+duration: 0.2
+gravity: false
+initial: {q: [0, 0], qd: [3, -2]}
+render: {width: 320, height: 180, fps: 10, shadows: false, layout: compare}
+variants:
+  coupled:
+    stiffness: {law: scaled_inertia, lambda: 50}
+  uncoupled:
+    stiffness: {law: diagonal, k: 50}
+)");
+  const test::CliResult r =
+      test::RunCli("run " + (dir / "one.yaml").string() + " --render --out " + (dir / "out").string());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("left view: no geom of the model's bodies is in a visible group"), std::string::npos)
+      << r.output;
+  for (const char* variant : {"coupled", "uncoupled"}) {
+    const nlohmann::json j = nlohmann::json::parse(test::ReadText(dir / "out" / "one" / variant / "metrics.json"));
+    EXPECT_EQ(j.value("status", ""), "error") << variant;
+    EXPECT_NE(j.value("reason", "").find("compare frames: "), std::string::npos) << j.dump(2);
+  }
+}
+
 TEST(RenderVisibility, AVisibleModelRendersAndStaysOk) {
   const Rendered r = RunWithFrames("visible", Pendulum(""));
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
