@@ -9,6 +9,8 @@
 #include <chrono>
 #include <regex>
 
+#include "adapt/adapt_inputs.h"
+#include "common/errors.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -141,6 +143,40 @@ TEST(AdaptInputs, NonFiniteNumbersAreRefusedWhereTheyStand) {
                                               "<geom size=\"0.1\"/></body></worldbody>\n</mujoco>\n"));
   const test::CliResult named = test::RunCli("adapt " + (dir / "in.xml").string() + " " + (dir / "out.xml").string());
   EXPECT_EQ(named.exit_code, 0) << named.output;
+}
+
+// The same checks through the library, without the CLI.
+TEST(AdaptInputs, AnOutputIsRefusedWhenItIsAFileReadUnderAnyName) {
+  const fs::path dir = test::TempDir("adapt_inputs_unit");
+  test::WriteText(dir / "model.xml", "<mujoco/>");
+  test::WriteText(dir / "other.xml", "<mujoco/>");
+  fs::remove(dir / "hard.xml");
+  ASSERT_EQ(::link((dir / "model.xml").c_str(), (dir / "hard.xml").c_str()), 0);
+  AdaptInputs inputs;
+  inputs.ReadXml((dir / "model.xml").string(), "model file");
+  EXPECT_THROW(inputs.RefuseAsOutput((dir / "hard.xml").string()), InputError);
+  EXPECT_THROW(inputs.RefuseAsOutput((dir / "." / "model.xml").string()), InputError);
+  EXPECT_NO_THROW(inputs.RefuseAsOutput((dir / "other.xml").string()));  // same bytes, another file
+  EXPECT_NO_THROW(inputs.RefuseAsOutput((dir / "absent.xml").string()));
+  EXPECT_NO_THROW(inputs.RefuseAsOutput(""));
+}
+
+TEST(AdaptInputs, TheBudgetCountsAcrossFiles) {
+  const fs::path dir = test::TempDir("adapt_inputs_budget");
+  std::string joints = "<mujoco><worldbody><body>";
+  for (int i = 0; i < 300; ++i) joints += "<joint/>";
+  joints += "</body></worldbody></mujoco>";
+  test::WriteText(dir / "a.xml", joints);
+  test::WriteText(dir / "b.xml", joints);
+  AdaptInputs inputs;
+  EXPECT_NO_THROW(inputs.ReadXml((dir / "a.xml").string(), "model file"));
+  try {
+    inputs.ReadXml((dir / "b.xml").string(), "included file");
+    ADD_FAILURE() << "600 joints in two files passed the bound of 500";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("b.xml:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 500 joints"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
