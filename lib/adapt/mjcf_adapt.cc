@@ -1,12 +1,9 @@
 #include "adapt/mjcf_adapt.h"
 
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <regex>
 #include <sstream>
 

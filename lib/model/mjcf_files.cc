@@ -79,7 +79,8 @@ class ModelWalk {
  private:
   void Xml(const std::string& path, const std::string& reference, const std::string& what,
            const std::string* given = nullptr) {
-    const std::string bytes = given ? Held(path, *given) : Read(path, reference, what, kMaxMjcfXmlBytes, InputContent::kText, true);
+    const std::string bytes =
+        given ? Held(path, *given) : Read(path, reference, what, kMaxMjcfXmlBytes, InputContent::kText, true);
     // in document order: an include is expanded where it stands, so a later <compiler> wins
     ScanXml(bytes, path, [&](const XmlElement& e) {
       budget_.Count(e, path);
