@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "common/join.h"
 #include "model/model_numerics.h"
 #include "stiffness/stiffness_builder.h"
 
@@ -43,6 +44,7 @@ void ParseRobot(const YamlReader& r, const YAML::Node& node, const YAML::Node& w
       {"stiffness", &robot.stiffness},       {"velocity_limit", &robot.velocity_limit},
       {"acceleration_limit", &robot.acceleration_limit}, {"jerk_limit", &robot.jerk_limit},
       {"torque_limit", &robot.torque_limit}};
+  std::vector<std::string> missing;  // keys neither given nor in the model
   const char* numerics[] = {"franka_joint_impedance", "franka_velocity_limit", "franka_acceleration_limit",
                             "franka_jerk_limit", "franka_torque_limit"};
   for (size_t i = 0; i < 5; ++i) {
@@ -57,12 +59,26 @@ void ParseRobot(const YamlReader& r, const YAML::Node& node, const YAML::Node& w
         if (!(v > 0)) r.Fail(value, path + "." + keys[i].first, "expected positive values");
       }
     }
+    if (!given && mj_name2id(m, mjOBJ_NUMERIC, numerics[i]) < 0) {
+      missing.push_back(keys[i].first);  // named together below: a non-Panda arm lacks them all
+      continue;
+    }
     try {
       const Eigen::VectorXd resolved = PerJointValues(m, *keys[i].second, numerics[i], keys[i].first);
       keys[i].second->assign(resolved.data(), resolved.data() + resolved.size());  // written out resolved
     } catch (const InputError& e) {
       r.Fail(value, path + "." + keys[i].first, e.what());
     }
+  }
+  if (!missing.empty()) {
+    std::vector<std::string> numeric_names;
+    for (size_t i = 0; i < 5; ++i) {
+      if (std::find(missing.begin(), missing.end(), keys[i].first) != missing.end()) numeric_names.push_back(numerics[i]);
+    }
+    r.Fail(node ? node : where, path,
+           "not given, and the model has no <custom> numerics for them (" + Join(numeric_names, ", ") + "): set " +
+               Join(missing, ", ") + " under robot: (one value, or one per joint: " + std::to_string(m->nv) +
+               "); docs/panda.md lists the Panda's as an example");
   }
 }
 
