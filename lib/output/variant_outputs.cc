@@ -40,6 +40,9 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   j["metrics"] = MetricsJson(o.metrics);
   if (!o.undecidable.empty()) j["undecidable_metrics"] = o.undecidable;
   if (!o.run.not_applicable.empty()) j["not_applicable_metrics"] = o.run.not_applicable;
+  Json windows = Json::array();
+  for (const MetricWindow& w : o.windows) windows.push_back({{"window", w.window}, {"metrics", w.metrics}});
+  j["metric_windows"] = windows;
   j["expectations"] = ChecksJson(o.checks);
   j["provenance"] = Provenance(o.scenario);
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");

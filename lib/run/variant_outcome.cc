@@ -110,6 +110,11 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
     }
   }
   NoteConstraints(s, o);
+  if (std::holds_alternative<VirtualCouplingSpec>(s.kind) && o.metrics.count("energy_drift")) {
+    // the robot's motors and the human add and take energy: its change is no conservation check
+    o.run.not_applicable["energy_drift"] = "the robot's motors and the human do work on a virtual-coupling run";
+  }
+  o.windows = MetricWindows(s, o.metrics, o.run.stop_time);
   o.checks = EvaluateExpectations(s.expect, o.metrics, o.undecidable);
   return o;
 }

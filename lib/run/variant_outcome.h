@@ -10,6 +10,7 @@
 #include "metrics/run_metrics.h"
 #include "record/run_result.h"
 #include "run/expectations.h"
+#include "run/metric_windows.h"
 #include "run/run_kinds.h"
 #include "scenario/scenario.h"
 
@@ -25,6 +26,8 @@ struct VariantOutcome {
   // metrics the run cannot vouch for (metrics/frequency_resolution.h), metrics.json
   // "undecidable_metrics"; an expectation on one does not pass
   std::vector<std::string> undecidable;
+  // the window each metric is computed over (run/metric_windows.h), metrics.json "metric_windows"
+  std::vector<MetricWindow> windows;
   double wall_seconds = 0;  // console only: never written, outputs stay byte-identical
 
   bool passed() const;

@@ -1,0 +1,70 @@
+#include "run/metric_windows.h"
+
+#include <cstdio>
+#include <map>
+
+namespace xstiff {
+namespace {
+
+std::string Seconds(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g s", t);
+  return text;
+}
+
+bool StartsWith(const std::string& name, const char* prefix) { return name.rfind(prefix, 0) == 0; }
+
+// the window of one metric, by the code that computes it (metrics/run_metrics.cc,
+// virtual/virtual_metrics.cc, ocp/throw_metrics.cc)
+std::string WindowOf(const Scenario& s, const MetricValues& metrics, const std::string& name, double stop_time) {
+  const std::string end = " to the end (" + Seconds(stop_time) + ")";
+  const std::string core = "metrics.skip = " + Seconds(s.metrics.skip) + end;
+  // the core metrics of every run (metrics/run_metrics.h, metric_names.h)
+  for (const char* prefix : {"fit:", "omega:", "still:"}) {
+    if (StartsWith(name, prefix)) return core;
+  }
+  for (const char* core_name : {"fit_min", "freq_spread", "mode_energy_share", "directedness_q", "directedness_ee",
+                                "orbit_closure", "energy_drift"}) {
+    if (name == core_name) return core;
+  }
+  if (std::holds_alternative<OptimalControlSpec>(s.kind)) {
+    if (StartsWith(name, "e_cross_last_quarter")) return "the last quarter of the throw, [0.75 T, T]";
+    if (StartsWith(name, "ee_speed") || name == "kinetic_fraction_final" || StartsWith(name, "replay_")) {
+      return "at the throw's end T (the replay's last sample)";
+    }
+    if (StartsWith(name, "ipopt_") || name == "objective" || name == "constraint_violation" ||
+        name == "multistart_successes" || name == "exact_derivatives") {
+      return "the optimiser's solution (no time window)";
+    }
+    return "the throw, [0, T]";
+  }
+  if (!std::holds_alternative<VirtualCouplingSpec>(s.kind)) return core;
+  auto free_from = metrics.find("free_from");
+  const std::string from_free =
+      "free_from = " + (free_from != metrics.end() ? Seconds(free_from->second) : std::string("?")) + end;
+  for (const char* prefix : {"ee_straightness", "ee_planarity", "ee_align_", "fit_min_active", "omega_common",
+                             "freq_spread_active", "closure:", "ellipse_"}) {
+    if (StartsWith(name, prefix)) return from_free;
+  }
+  if (name == "distal_share_before") return "one nominal period before the hold begins";
+  if (name == "distal_share_after") return "from the hold's end to the end (" + Seconds(stop_time) + ")";
+  if (StartsWith(name, "release_angle_") || name == "draw_displacement") return "the release of the draw (the slingshot's hold)";
+  return "the whole run, 0 s to " + Seconds(stop_time);
+}
+
+}  // namespace
+
+std::vector<MetricWindow> MetricWindows(const Scenario& s, const MetricValues& metrics, double stop_time) {
+  std::map<std::string, std::vector<std::string>> by_window;
+  std::vector<std::string> order;
+  for (const auto& [name, value] : metrics) {
+    const std::string window = WindowOf(s, metrics, name, stop_time);
+    if (!by_window.count(window)) order.push_back(window);
+    by_window[window].push_back(name);
+  }
+  std::vector<MetricWindow> out;
+  for (const std::string& window : order) out.push_back({window, by_window[window]});
+  return out;
+}
+
+}  // namespace xstiff
