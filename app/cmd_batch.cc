@@ -5,6 +5,7 @@
 
 #include "batch/batch_runner.h"
 #include "batch/child_run.h"
+#include "batch/output_lock.h"
 #include "batch/progress.h"
 #include "commands.h"
 #include "path_checks.h"
@@ -43,10 +44,11 @@ Command AddBatch(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder")->required()->check(kOutputFolder);
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->check(kJobsRange);
   cmd->add_flag("--resume", o->resume, "skip runs whose complete outputs exist for the same resolved scenario, model files and xstiff version");
-  cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
+  CLI::Option* shard = cmd->add_option("--shard", o->shard, "run only the K-th of N deterministic slices of the run list (K/N)");
   cmd->add_flag("--render", o->render, "also write video frames DIR/<scenario>/<variant>/frames/ (render: section)");
   cmd->add_flag("--video", o->video, "frames, then video.mp4 with ffmpeg where installed (implies --render)");
-  return [o] {
+  return [o, shard] {
+    if (shard->count() > 0) ParseShard(o->shard);  // `--shard ''` is refused, not "no shard": before any load
     const std::vector<ScenarioFile> files = LoadScenarioFiles(o->files, "");
     std::vector<RunRef> runs = AllRuns(files);  // a shard: ShardUnits below
     BatchOptions options;
@@ -57,13 +59,14 @@ Command AddBatch(CLI::App& app) {
     options.video = o->video;
     options.live_progress = Progress::TerminalWantsLive();
     options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
-    if (!o->shard.empty()) {
+    if (shard->count() > 0) {
       const auto [k, n] = ParseShard(o->shard);
       runs = Shard(ShardUnits(files), k, n);
       options.shard = k;
       options.shards = n;
       options.comparisons = false;  // a shard sees part of each comparison; `merge` writes them
     }
+    const OutputLock lock(o->out);  // one writer per --out: a second exits 2 (docs/batch.md)
     InstallInterruptHandlers();
     return Finish(RunBatch(files, runs, options), o->out);
   };
@@ -79,7 +82,11 @@ Command AddMerge(CLI::App& app) {
       ->required()
       ->check(kExistingFolder);
   cmd->add_option("--out", *out, "merged output folder")->required()->check(kOutputFolder);
-  return [=] { return Finish(MergeBatch(LoadScenarioFiles(*files, ""), *shards, *out), *out); };
+  return [=] {
+    const std::vector<ScenarioFile> loaded = LoadScenarioFiles(*files, "");
+    const OutputLock lock(*out);
+    return Finish(MergeBatch(loaded, *shards, *out), *out);
+  };
 }
 
 }  // namespace xstiff::cli

@@ -24,30 +24,35 @@ namespace {
 
 struct ModesOptions {
   std::string model, law = "scaled_inertia", mode = "fixed", at, k;
-  double lambda = 0;
+  std::string lambda;  // as written: checked by the field walk, which names --lambda
   bool mode_given = false, gravity = false, gravity_aware = false, json = false;
   std::vector<std::string> params;  // --param KEY=VALUE
 };
 
-std::string Printed(double v) {
-  std::ostringstream out;
-  out << std::setprecision(17) << v;
-  return out.str();
-}
-
+// Comma-separated numbers, strictly: every item a whole finite number (strtod, nothing left
+// over), no empty item anywhere, so "50," and ",50" and "50,,20" are refused, not read as 50.
 std::vector<double> ParseList(const std::string& text, const std::string& option) {
   std::vector<double> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
+  size_t begin = 0;
+  while (true) {
+    const size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
     char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || !std::isfinite(v)) {
-      throw InputError(option + ": expected comma-separated numbers, got '" + text + "'");
+    const double v = item.empty() ? 0 : std::strtod(item.c_str(), &end);
+    if (item.empty()) {
+      throw InputError(option + ": expected comma-separated numbers with no empty item (no leading, trailing or doubled "
+                       "comma), got '" + text + "'");
+    }
+    if (*end != '\0' || std::isspace(static_cast<unsigned char>(item.front()))) {
+      throw InputError(option + ": expected comma-separated numbers, got '" + text + "' ('" + item + "' is not a number)");
+    }
+    if (!std::isfinite(v)) {  // 1e309 overflows to inf; "inf" and "nan" read as themselves
+      throw InputError(option + ": '" + item + "' is not a finite number (|x| above 1.8e308, inf or nan); expected a finite value");
     }
     values.push_back(v);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
-  if (values.empty()) throw InputError(option + ": expected comma-separated numbers, got '" + text + "'");
   return values;
 }
 
@@ -84,6 +89,10 @@ class FlagParams : public ParamVisitor {
     rows.clear();
     std::stringstream in(*text);
     for (std::string row; std::getline(in, row, ';');) rows.push_back(ParseList(row, Flag(key)));
+    if (text->empty() || text->back() == ';') {
+      throw InputError(Flag(key) + ": expected rows of comma-separated numbers separated by ';', with no empty row, got '" +
+                       *text + "'");
+    }
   }
   void ChoiceIndex(const char* key, std::size_t& index, const std::vector<std::string>& names,
                    const FieldInfo& info) override {
@@ -149,7 +158,7 @@ StiffnessSpec SpecFromFlags(const ModesOptions& o) {
   auto named = [&](const char* key, const std::string& value) {
     if (!value.empty() && !given.emplace(key, value).second) throw InputError(std::string("--") + key + " and --param " + key + ": give it once");
   };
-  if (o.lambda != 0) named("lambda", Printed(o.lambda));
+  named("lambda", o.lambda);
   named("k", o.k);
   if (o.mode_given) named("mode", o.mode);
   if (o.gravity_aware) named("gravity_aware", "true");

@@ -1,10 +1,12 @@
 // xstiff run FILE... [--out DIR] [--variant NAME] [--jobs N]: simulate and write CSV, metrics,
 // comparisons. xstiff check FILE...: the same, exit 0 only if every expectation holds.
 #include <iostream>
+#include <optional>
 
 #include "batch/batch_runner.h"
 #include "output/comparison.h"
 #include "batch/child_run.h"
+#include "batch/output_lock.h"
 #include "common/cancellation.h"
 #include "signal_handlers.h"
 #include "batch/progress.h"
@@ -18,6 +20,8 @@ BatchResult RunAndReport(const std::vector<ScenarioFile>& files, BatchOptions op
   options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
   // SIGINT/SIGTERM stop the run in flight within a step (common/cancellation.h); the command
   // then exits with 128 + the signal (InterruptedExitCode)
+  std::optional<OutputLock> lock;  // one writer per --out: a second exits 2 (docs/batch.md)
+  if (options.out_dir) lock.emplace(*options.out_dir);
   InstallInterruptHandlers();
   std::cerr << ModelSettingsNotice(files);  // what of the models' own settings stays on, once
   const BatchResult result = RunBatch(files, AllRuns(files), options);

@@ -30,7 +30,7 @@ Command AddWorker(CLI::App& app) {
   auto o = std::make_shared<Options>();
   cmd->add_option("file", o->file, "scenario YAML file")->required();
   cmd->add_option("--variant", o->variant, "the run's variant name")->required();
-  cmd->add_option("--out", o->out, "the run's output folder")->required()->check(kOutputFolder);
+  cmd->add_option("--out", o->out, "the run's output folder")->required()->check(kRunFolder);
   cmd->add_flag("--no-figures", o->no_figures, "write no still figures");
   cmd->add_flag("--render", o->render, "video frames");
   cmd->add_flag("--video", o->video, "frames and video.mp4");

@@ -22,6 +22,7 @@
 #include "output/run_outputs.h"
 #include "output/comparison.h"
 #include "output/merge.h"
+#include "output/no_links.h"
 #include "run/run_kinds.h"
 #include "record/atomic_file.h"
 #include "output/run_renders.h"
@@ -301,11 +302,20 @@ class BatchExecution {
   int jobs_ = 1;
 };
 
+// InputError (exit 2, before anything is written) if a scenario's folder under `root`, or
+// anything in it, is a link: a writer would write through it, a reader read through it.
+void RefuseLinksInScenarioFolders(const std::string& root, const std::vector<ScenarioFile>& files,
+                                  const std::string& what) {
+  const OutputLayout layout(root);
+  for (const ScenarioFile& f : files) RefuseLinksBelow(root, layout.ScenarioDir(f.name).dir(), what);
+}
+
 }  // namespace
 
 BatchResult RunBatch(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs,
                      const BatchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (options.out_dir) RefuseLinksInScenarioFolders(*options.out_dir, files, "output folder");
   BatchExecution batch(files, runs, options);
   const std::vector<BatchTask> tasks = batch.Plan();
   RunTasks(tasks.size(), batch.jobs(), [&](size_t k) { batch.Run(tasks[k]); });
@@ -337,6 +347,8 @@ std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vec
 
 BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
                        const std::string& out_dir) {
+  RefuseLinksInScenarioFolders(out_dir, files, "output folder");
+  for (const std::string& shard : shard_dirs) RefuseLinksInScenarioFolders(shard, files, "shard folder");
   MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
   const std::vector<ShardMarker> markers = ReadShardMarkers(shard_dirs);
   BatchResult result;

@@ -1,6 +1,7 @@
 #include "batch/run_list.h"
 
 #include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -101,11 +102,29 @@ std::vector<RunRef> Shard(const std::vector<RunRef>& units, int k, int n) {
 }
 
 std::pair<int, int> ParseShard(const std::string& text) {
-  int k = 0, n = 0;
-  char slash = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &k, &slash, &n, &extra) != 3 || slash != '/' || k < 1 || n < 1 || k > n) {
-    throw InputError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
-  }
+  // strictly: two decimal integers of int range and a '/', nothing else (no sign, space or
+  // trailing text; 4294967297 is out of range, not 1)
+  const auto fail = [&](const std::string& why) {
+    throw InputError("--shard: expected K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) + ", got '" + text +
+                     "'" + (why.empty() ? "" : ": " + why));
+  };
+  const size_t slash = text.find('/');
+  if (text.empty()) fail("it is empty");
+  if (slash == std::string::npos) fail("no '/'");
+  auto number = [&](const std::string& part, const char* name) {
+    if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos) {
+      fail(std::string(name) + " is not a whole number of digits");
+    }
+    long long v = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (ec != std::errc() || end != part.data() + part.size() || v > kMaxShards) {
+      fail(std::string(name) + " = " + part + " is out of range");
+    }
+    return static_cast<int>(v);
+  };
+  const int k = number(text.substr(0, slash), "K");
+  const int n = number(text.substr(slash + 1), "N");
+  if (k < 1 || n < 1 || k > n) fail("");
   return {k, n};
 }
 

@@ -36,7 +36,9 @@ std::vector<RunRef> ShardUnits(const std::vector<ScenarioFile>& files);
 // run whose parts all fall in the slice is given back whole, where its first part was.
 std::vector<RunRef> Shard(const std::vector<RunRef>& units, int k, int n);
 
-// "K/N" → {K, N}; InputError unless 1 ≤ K ≤ N.
+// "K/N" → {K, N}; InputError naming --shard unless it is two decimal integers with
+// 1 ≤ K ≤ N ≤ kMaxShards (no sign, space, empty text or trailing characters).
+inline constexpr int kMaxShards = 1000000;
 std::pair<int, int> ParseShard(const std::string& text);
 
 }  // namespace xstiff

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "common/errors.h"
+
 #include "output/comparison.h"
 #include "output/run_renders.h"
 #include "output/part_files.h"
@@ -21,8 +23,11 @@ void CopyFromFirstShard(const std::vector<std::string>& shard_dirs, const Scenar
     const VariantFolder source = OutputLayout(shard).VariantDir(s);
     std::error_code ec;
     if (fs::equivalent(source.dir(), target.dir(), ec) || !LoadRecordedOutcome(source, s)) continue;
-    fs::create_directories(target.dir());
-    fs::copy(source.dir(), target.dir(), fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+    // both trees were checked link-free (batch_runner.cc MergeBatch: output/no_links.h); a
+    // failure is named, never a raw filesystem exception
+    fs::create_directories(target.dir(), ec);
+    if (!ec) fs::copy(source.dir(), target.dir(), fs::copy_options::overwrite_existing | fs::copy_options::recursive, ec);
+    if (ec) throw RunError("merge: cannot copy " + source.dir() + " to " + target.dir() + ": " + ec.message());
     return;
   }
 }
@@ -43,8 +48,10 @@ bool GatherParts(const std::vector<std::string>& shard_dirs, const Scenario& s, 
     bool found = false;
     for (const auto& [source, store] : in_shards) {
       if (!store.load(k)) continue;
-      fs::create_directories(PartFolder(target, s));
-      fs::copy_file(PartFile(source, s, k), PartFile(target, s, k), fs::copy_options::overwrite_existing);
+      std::error_code ec;
+      fs::create_directories(PartFolder(target, s), ec);
+      if (!ec) fs::copy_file(PartFile(source, s, k), PartFile(target, s, k), fs::copy_options::overwrite_existing, ec);
+      if (ec) throw RunError("merge: cannot copy " + PartFile(source, s, k) + " to " + PartFile(target, s, k) + ": " + ec.message());
       found = true;
       break;
     }

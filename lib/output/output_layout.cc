@@ -15,6 +15,7 @@ const char* VariantFolder::TimeseriesName(bool diverged) {
 std::string VariantFolder::File(const char* name) const { return (fs::path(dir_) / name).string(); }
 std::string VariantFolder::Timeseries(bool diverged) const { return File(TimeseriesName(diverged)); }
 std::string VariantFolder::Metrics() const { return File("metrics.json"); }
+std::string VariantFolder::CompletionMarker() const { return File("complete.json"); }
 std::string VariantFolder::ScenarioYaml() const { return File("scenario.yaml"); }
 std::string VariantFolder::PhasePortrait() const { return File("phase_portrait.png"); }
 std::string VariantFolder::EePath() const { return File("ee_path.png"); }

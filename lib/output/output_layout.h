@@ -7,13 +7,15 @@
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
 //                                                 scenario.yaml, the figures, frames/, video.mp4,
-//                                                 starts/ (a throw's solver starts: part_files.h)
+//                                                 starts/ (a throw's solver starts: part_files.h),
+//                                                 complete.json (completion_marker.h), written last
 // A variant folder may also stand alone (the folder `xstiff worker --out` is given).
 //
 // Scenario, variant and metric names become path components. They are checked in one place
 // (Component): not empty, not "." or "..", and the joined path must stay inside DIR, read
 // lexically; anything else is an InputError. The loader already allows only letters, digits
-// and "_.-" in names ("+=" too in sweep run names), so no valid scenario is refused.
+// and "_.-" in names ("+=" too in sweep run names), at most 200 bytes, none of the names
+// above (scenario/folder_names.h), so no valid scenario is refused.
 #pragma once
 
 #include <string>
@@ -32,7 +34,8 @@ class VariantFolder {
   // names the one written)
   static const char* TimeseriesName(bool diverged);
   std::string Timeseries(bool diverged) const;
-  std::string Metrics() const;       // metrics.json: the completion marker, written last
+  std::string Metrics() const;       // metrics.json: status, metrics, provenance
+  std::string CompletionMarker() const;  // complete.json: every file of the run with its hash, written last
   std::string ScenarioYaml() const;  // scenario.yaml: the resolved scenario
   std::string PhasePortrait() const; // phase_portrait.png
   std::string EePath() const;        // ee_path.png

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include "model/mjcf_files.h"
+#include "scenario/replay_file.h"
 #include "scenario/scenario_model.h"
 
 namespace xstiff {
@@ -34,7 +35,16 @@ nlohmann::ordered_json Provenance(const Scenario& s) {
 std::string ResolvedHash(const Scenario& s) { return HashHex(ResolvedScenarioYaml(s)); }
 
 std::string InputsHash(const Scenario& s, const std::string& tool_version) {
-  return InputsHash(PreparedModelOf(s)->files, tool_version);
+  const std::string model = InputsHash(PreparedModelOf(s)->files, tool_version);
+  // the other files a scenario names: a replay's rows as read (the resolved scenario keeps
+  // only the file's name). Without one, the hash is the model's alone, as before.
+  std::string replays;
+  if (const VirtualCouplingSpec* v = s.virtual_coupling()) {
+    for (const InteractionSpec& spec : v->interactions) {
+      if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) replays += "replay " + p->file + "\n" + ReplayFileText(p->rows);
+    }
+  }
+  return replays.empty() ? model : HashHex(model + "\n" + replays);
 }
 
 std::string InputsHash(const std::vector<MjcfFile>& files, const std::string& tool_version) {

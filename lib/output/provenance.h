@@ -22,7 +22,9 @@ std::string ResolvedHash(const Scenario& s);
 // PreparedModel::files: the model file, its includes, meshes, textures, height fields and
 // skins), each with its name. HashHex of
 //   "xstiff <version>\n" then per file "<name>\n<size>\n<bytes>"
-// (the model file by its file name, the others by their path from the model's folder).
+// (the model file by its file name, the others by their path from the model's folder). A
+// scenario whose interactions replay a file (ReplaySpec) hashes that hash again with each
+// replay's name and rows as read, so an edited hand.csv makes its runs stale.
 std::string InputsHash(const Scenario& s, const std::string& tool_version = XSTIFF_VERSION);
 std::string InputsHash(const std::vector<MjcfFile>& files, const std::string& tool_version = XSTIFF_VERSION);
 

@@ -6,6 +6,7 @@
 
 #include "common/errors.h"
 #include "common/input_file.h"
+#include "output/completion_marker.h"
 #include "output/outcome_json.h"
 #include "output/provenance.h"
 #include "record/atomic_file.h"
@@ -106,7 +107,11 @@ std::vector<std::string> RecordedScenarioFiles(const OutputLayout& out) {
 std::optional<VariantOutcome> LoadRecordedOutcome(const VariantFolder& folder, const Scenario& s) {
   const nlohmann::json j = ReadMetricsJson(folder.Metrics());
   try {
-    return ParseRecordedOutcome(j, folder, s);
+    std::optional<VariantOutcome> o = ParseRecordedOutcome(j, folder, s);
+    // and every file of the run as its completion marker recorded it (figures drawn, nothing cut
+    // short or edited, no file of another run): else run again
+    if (o && !CompletionMarkerHolds(folder)) return std::nullopt;
+    return o;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // a key of the wrong type: not a marker this version wrote, so run again
   }

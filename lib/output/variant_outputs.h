@@ -13,11 +13,13 @@
 
 namespace xstiff {
 
-// Writes the three files atomically, metrics.json (the completion marker) last.
+// Writes the three files atomically, metrics.json last (the run's completion marker,
+// completion_marker.h, is written after its figures by run_outputs.h RunWriteDraw).
 void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& outcome);
 
 // The outcome recorded in the folder's metrics.json if it is complete (metrics.json and the time
-// series it names exist) and not stale: made from the same resolved scenario, the same model
+// series it names exist, and the completion marker holds for every file of the run,
+// completion_marker.h) and not stale: made from the same resolved scenario, the same model
 // files and the same tool version (provenance.resolved_hash and inputs_hash, provenance.h).
 // Recording not loaded; nullopt otherwise. `batch --resume`, `merge`, `report` and the read-back
 // of a worker process all go through it.

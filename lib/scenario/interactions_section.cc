@@ -89,6 +89,10 @@ GuideSpec ParseGuide(const YamlReader& r, const YAML::Node& n, const std::string
   if (n["period"]) g.period = r.PositiveNumber(n["period"], path + ".period");
   if (n["cycles"]) g.cycles = r.PositiveNumber(n["cycles"], path + ".cycles");
   if (n["offset"]) g.offset = ReadVec3(r, n["offset"], path + ".offset");
+  // a line of zero length has no direction: its metrics (the path's spread along it) are NaN
+  if (g.path == GuidePath::kLine && g.offset[0] == 0 && g.offset[1] == 0 && g.offset[2] == 0) {
+    r.Fail(n["offset"] ? n["offset"] : n, path + ".offset", "expected a non-zero offset [x, y, z] (m): the line's direction and length");
+  }
   if (n["draw"]) g.draw = r.PositiveNumber(n["draw"], path + ".draw");
   if (n["hold"]) g.hold = r.NonNegativeNumber(n["hold"], path + ".hold");
   const double active_time = g.path == GuidePath::kEllipse ? g.cycles * g.period : g.draw + g.hold;

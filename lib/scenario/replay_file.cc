@@ -44,6 +44,15 @@ double FiniteNumber(const std::pair<std::string, size_t>& field, const std::stri
 }  // namespace
 
 std::vector<ReplayRow> ParseReplayRows(const std::string& text, const std::string& file, const mjModel* m) {
+  // a byte-order mark (a spreadsheet's "CSV UTF-8") is invisible in an editor: named as such,
+  // not as a header that looks right but does not match
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    FailAt(file, 1, 1, "the file starts with a UTF-8 byte-order mark (bytes EF BB BF) before the header; save it as "
+                       "plain UTF-8 without a BOM");
+  }
+  if (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0) {
+    FailAt(file, 1, 1, "the file starts with a UTF-16 byte-order mark; save it as plain UTF-8 without a BOM");
+  }
   std::vector<ReplayRow> rows;
   std::istringstream in(text);
   std::string line;

@@ -14,6 +14,7 @@
 #include "common/errors.h"
 #include "scenario/scenario_model.h"
 #include "common/input_file.h"
+#include "scenario/folder_names.h"
 #include "scenario/report_section.h"
 #include "scenario/scenario.h"
 #include "scenario/sweep_section.h"
@@ -62,6 +63,16 @@ YAML::Node KeyNode(const YAML::Node& over, const std::string& key, const YAML::N
 bool IsFolderName(const std::string& name, const std::regex& allowed) {
   return std::regex_match(name, allowed) && name.find_first_not_of('.') != std::string::npos;
 }
+
+// The checks of a name that becomes an output folder, at its node: the character set (IsFolderName),
+// then FolderNameProblem (length, xstiff's own file names).
+void CheckFolderName(const YamlReader& r, const YAML::Node& node, const std::string& path, const std::string& name,
+                     const std::regex& allowed, const char* expected) {
+  if (!IsFolderName(name, allowed)) r.Fail(node, path, expected);
+  if (const std::string problem = FolderNameProblem(name); !problem.empty()) r.Fail(node, path, problem);
+}
+
+const char* const kSafeNameText = "expected letters, digits, '_', '-' or '.', not dots alone (it names the output folder)";
 
 // Deep merge of variant `over` onto `base`. A mapping that sets `law` replaces the base
 // mapping whole: a different law has different keys. Nodes are shared, not cloned, so every
@@ -158,10 +169,8 @@ bool ParseResolvedKeys(const YamlReader& r, const YAML::Node& root, Scenario& de
   if (root["source_hash"]) defaults.source_hash = r.String(root["source_hash"], "source_hash");
   if (root["variant"]) {
     defaults.variant = r.String(root["variant"], "variant");
-    if (!IsFolderName(defaults.variant, kRunName)) {
-      r.Fail(root["variant"], "variant",
-             "expected letters, digits, '_', '-', '.', '+' or '=', not dots alone (it names the output folder)");
-    }
+    CheckFolderName(r, root["variant"], "variant", defaults.variant, kRunName,
+                    "expected letters, digits, '_', '-', '.', '+' or '=', not dots alone (it names the output folder)");
   }
   defaults.base_variant = defaults.variant;
   return true;
@@ -179,10 +188,7 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
   file.path = path;
   file.hash = HashHex(bytes);
   file.name = root["name"] ? r.String(root["name"], "name") : fs::path(path).stem().string();
-  if (!IsFolderName(file.name, kSafeName)) {
-    r.Fail(root["name"] ? root["name"] : YAML::Node(), "name",
-           "expected letters, digits, '_', '-' or '.', not dots alone (it names the output folder)");
-  }
+  CheckFolderName(r, root["name"] ? root["name"] : YAML::Node(), "name", file.name, kSafeName, kSafeNameText);
 
   Scenario defaults;
   defaults.name = file.name;
@@ -208,10 +214,7 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
     variant_names.clear();
     for (const auto& item : variants) {
       const std::string name = r.String(item.first, "variants");
-      if (!IsFolderName(name, kSafeName)) {
-        r.Fail(item.first, "variants." + name,
-               "expected letters, digits, '_', '-' or '.', not dots alone (it names the output folder)");
-      }
+      CheckFolderName(r, item.first, "variants." + name, name, kSafeName, kSafeNameText);
       variant_names.push_back(name);
     }
   }
@@ -246,6 +249,14 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
       s.sweep.push_back({axes[a].axis.name, axes[a].axis.labels[point[a]], axes[a].axis.values[point[a]]});
     }
     s.variant = s.sweep.empty() ? name : SweepRunName(name, SweepPointLabel(s.sweep));
+    if (!s.sweep.empty()) {
+      // the run's folder: variant, axes and labels together (each alone was checked where written)
+      if (const std::string problem = FolderNameProblem(s.variant); !problem.empty()) {
+        r.Fail(r.KeyOf(root, "sweep"), "sweep", "the run name '" + s.variant.substr(0, 60) +
+                                                    (s.variant.size() > 60 ? "..." : "") + "' of variant '" + name +
+                                                    "' at a grid point: " + problem + "; shorten the axis names or labels");
+      }
+    }
     const size_t origins = r.OriginCount();
     Scenario parsed = ParseVariant(context, DocumentAt(r, doc, name, axes, point, 0), s, metrics);
     r.ForgetOriginsSince(origins);  // the point's document is not needed once its run is parsed

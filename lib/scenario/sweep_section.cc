@@ -6,6 +6,8 @@
 #include <optional>
 #include <regex>
 
+#include "scenario/folder_names.h"
+
 namespace xstiff {
 namespace {
 
@@ -99,6 +101,11 @@ SweepAxisNodes ParseAxis(const YamlReader& r, const YAML::Node& key, const YAML:
                     : "this value cannot name an output folder; give the axis labels: (long form)");
     }
     const std::string label = label_node.Scalar();
+    if (label.size() > kMaxFolderNameBytes) {
+      r.Fail(label_node, path + (labels ? ".labels" : ".values"),
+             "the label is " + std::to_string(label.size()) + " bytes long; at most " +
+                 std::to_string(kMaxFolderNameBytes) + " (it is part of an output folder's name)");
+    }
     if (std::find(axis.axis.labels.begin(), axis.axis.labels.end(), label) != axis.axis.labels.end()) {
       r.Fail(label_node, path, "label '" + label + "' appears twice; every grid point needs its own name");
     }

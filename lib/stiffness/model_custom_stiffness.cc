@@ -1,5 +1,6 @@
 #include "stiffness/model_custom_stiffness.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -11,6 +12,34 @@
 
 namespace xstiff {
 namespace {
+
+// A flag field: exactly one value, 0 or 1 (0.5 or 2 is a typo, not "true").
+bool FlagValue(const std::vector<double>& values, const std::string& name) {
+  if (values.size() != 1 || (values[0] != 0 && values[0] != 1)) {
+    std::ostringstream got;
+    for (size_t i = 0; i < values.size(); ++i) got << (i ? " " : "") << values[i];
+    throw InputError("<custom> numeric " + name + ": expected a flag, 0 or 1, got '" + got.str() + "'");
+  }
+  return values[0] == 1;
+}
+
+// xstiff_joints: names separated by white space, at least one, none twice.
+std::vector<std::string> JointList(const std::string& text) {
+  std::vector<std::string> joints;
+  std::istringstream names(text);
+  for (std::string name; names >> name;) {
+    if (std::find(joints.begin(), joints.end(), name) != joints.end()) {
+      throw InputError("<custom> text xstiff_joints: joint '" + name +
+                       "' is named twice; expected distinct joint names separated by spaces");
+    }
+    joints.push_back(name);
+  }
+  if (joints.empty()) {
+    throw InputError("<custom> text xstiff_joints: no joint named (the text is empty or blank); expected joint names "
+                     "separated by spaces, or leave the field out for every joint");
+  }
+  return joints;
+}
 
 std::optional<std::string> Text(const mjModel* m, const std::string& name) {
   const int id = mj_name2id(m, mjOBJ_TEXT, name.c_str());
@@ -35,7 +64,7 @@ class CustomFieldReader : public ParamVisitor {
     if (const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info)) value = Scalar(*values, key);
   }
   void Flag(const char* key, bool& value, const FieldInfo& info) override {
-    if (const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info)) value = Scalar(*values, key) != 0;
+    if (const auto values = Found(Numeric(m_, Name(key)), "numeric", key, info)) value = FlagValue(*values, Name(key));
   }
   void JointValues(const char* key, std::vector<double>& values, const FieldInfo& info) override {
     if (const auto found = Found(Numeric(m_, Name(key)), "numeric", key, info)) values = *found;
@@ -96,14 +125,10 @@ std::optional<StiffnessSpec> StiffnessFromModel(const mjModel* m) {
   StiffnessSpec spec;
   spec.law = *law;
   // the keys every law shares (stiffness_spec.h); their checks against the model are BuildStiffness's
-  if (const auto joints = Text(m, "xstiff_joints")) {
-    std::istringstream names(*joints);
-    for (std::string name; names >> name;) spec.joints.push_back(name);
-  }
+  if (const auto joints = Text(m, "xstiff_joints")) spec.joints = JointList(*joints);
   if (const auto q_ref = Numeric(m, "xstiff_q_ref")) spec.q_ref = *q_ref;
   if (const auto allow = Numeric(m, "xstiff_allow_indefinite")) {
-    if (allow->size() != 1) throw InputError("<custom> numeric xstiff_allow_indefinite: expected one value");
-    spec.allow_indefinite = (*allow)[0] != 0;
+    spec.allow_indefinite = FlagValue(*allow, "xstiff_allow_indefinite");
   }
   spec.params = entry->defaults;
   CustomFieldReader reader(m, *law);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "common/errors.h"
+#include "output/completion_marker.h"
 #include "output/output_layout.h"
 #include "output/variant_outputs.h"
 #include "record/atomic_file.h"
@@ -181,6 +182,7 @@ void ViewerSession::EndTrial() {
   try {
     const Scenario loaded = LoadScenarioFile(scenario_file).variants.at(0);
     WriteVariantOutputs(folder, OutcomeOfRun(loaded, std::move(run)));
+    WriteCompletionMarker(folder);  // complete as a run's folder is (output/completion_marker.h)
     written_.push_back(folder.dir());
   } catch (const InputError& e) {
     // e.g. a trial that ended before a scripted push began: no run of its length has it
