@@ -24,7 +24,9 @@ constexpr std::size_t kMaxEntries = 5'000'000;
                    "it: remove it, or give another folder");
 }
 
-// InputError unless `path` (lstat'ed, so a link is seen as one) is absent, a folder or a regular file.
+// InputError if `path` (lstat'ed, so a link is seen as one) is a symbolic link. A FIFO, socket
+// or device is no way out: the readers refuse it unopened (common/input_file.h), the marker
+// check takes it for a missing file, and the writers remove it before writing.
 void CheckEntry(const std::string& root, const std::string& path, const std::string& what) {
   struct stat st {};
   if (::lstat(path.c_str(), &st) != 0) {
@@ -32,7 +34,6 @@ void CheckEntry(const std::string& root, const std::string& path, const std::str
     throw InputError(path + ": cannot be examined inside the " + what + " " + root + ": " + std::strerror(errno));
   }
   if (S_ISLNK(st.st_mode)) RefuseEntry(root, path, what, "a symbolic link");
-  if (!S_ISDIR(st.st_mode) && !S_ISREG(st.st_mode)) RefuseEntry(root, path, what, "not a regular file or folder");
 }
 
 }  // namespace

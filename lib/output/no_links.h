@@ -10,7 +10,7 @@
 namespace xstiff {
 
 // InputError if a component of `path` below `root`, or anything inside `path` at any depth, is a
-// symbolic link (or something else a writer cannot write into: a FIFO, a device, a socket).
+// symbolic link.
 // `what`: the folder's role for the message ("output folder", "shard folder"). A `path` that
 // does not exist yet passes. File-system errors (a folder that cannot be listed) are InputError
 // with the path and the system's reason, never a raw exception.

@@ -118,9 +118,13 @@ TEST(OutputMutationFuzz, ResumeAndMergeRedoOrRefuseNeverTrust) {
     ExpectMarkersHold(work, "resume");
     // after a resume every run is complete again: same files as the pristine folder
     for (const std::string v : {"soft", "stiff"}) {
-      for (const char* name : {"metrics.json", "timeseries.csv", "ee_path.png", "complete.json"}) {
+      for (const char* name : {"metrics.json", "timeseries.csv", "ee_path.png", "timeseries.png", "phase_portrait.png"}) {
         EXPECT_EQ(test::ReadText(work / "two" / v / name), test::ReadText(dir / "pristine" / "two" / v / name)) << v << "/" << name;
       }
+      // the marker itself as JSON: white space added to it changes nothing it says
+      EXPECT_EQ(nlohmann::json::parse(test::ReadText(work / "two" / v / "complete.json")),
+                nlohmann::json::parse(test::ReadText(dir / "pristine" / "two" / v / "complete.json")))
+          << v;
     }
   }
 }
