@@ -348,7 +348,10 @@ std::string MissingDetail(const std::vector<ScenarioFile>& files, const std::vec
 BatchResult MergeBatch(const std::vector<ScenarioFile>& files, const std::vector<std::string>& shard_dirs,
                        const std::string& out_dir) {
   RefuseLinksInScenarioFolders(out_dir, files, "output folder");
-  for (const std::string& shard : shard_dirs) RefuseLinksInScenarioFolders(shard, files, "shard folder");
+  for (const std::string& shard : shard_dirs) {
+    RefuseLinksInScenarioFolders(shard, files, "shard folder");
+    RefuseLinksBelow(shard, OutputLayout(shard).ShardJson(), "shard folder");  // read for the missing runs' shards
+  }
   MergedOutputs merged = MergeShardOutputs(OutputLayout(out_dir), shard_dirs, files);
   const std::vector<ShardMarker> markers = ReadShardMarkers(shard_dirs);
   BatchResult result;

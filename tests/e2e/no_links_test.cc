@@ -53,6 +53,14 @@ TEST_F(NoLinks, MergeRefusesALoopLink) {
   EXPECT_FALSE(fs::exists(dir_ / "merged" / "two"));
 }
 
+TEST_F(NoLinks, MergeRefusesAShardMarkerThatIsALink) {
+  ASSERT_EQ(Batch("shard", " --shard 1/1").exit_code, 0);
+  const fs::path marker = dir_ / "shard" / "shard.json";
+  fs::rename(marker, dir_ / "elsewhere" / "shard.json");
+  fs::create_symlink(dir_ / "elsewhere" / "shard.json", marker);
+  ExpectRefused(Merge(), marker.string());
+}
+
 TEST_F(NoLinks, ARunFolderThatIsALinkIsNotWrittenThrough) {
   fs::create_directories(dir_ / "out" / "two");
   fs::create_directory_symlink(dir_ / "elsewhere", dir_ / "out" / "two" / "soft");

@@ -132,5 +132,24 @@ TEST(InputsHash, AReplayFilesRowsAreInTheHash) {
   EXPECT_EQ(InputsHash(plain), InputsHash(PreparedModelOf(plain)->files));
 }
 
+// An include spelt as MuJoCo 2.2.2 still reads it — `<Include>`, a name with a character
+// reference — is among the bytes compiled, so editing the included file changes the hash.
+TEST(InputsHash, AnIncludeSpeltAnyWayMujocoReadsIsHashed) {
+  const fs::path dir = test::TempDir("trust_include_spelling");
+  fs::create_directories(dir / "model");
+  const std::string body = test::ReadText(test::SourcePath("models/double_pendulum.xml"));
+  test::WriteText(dir / "s.yaml", "model: model/main.xml\nduration: 0.2\ninitial: {q: [0.3, -0.2]}\n"
+                                  "stiffness: {law: diagonal, k: [20, 20]}\n");
+  for (const std::string include : {"<Include file=\"body.xml\"/>", "<include file=\"body&#46;xml\"/>"}) {
+    test::WriteText(dir / "model" / "main.xml", "<mujoco model=\"p\">\n  " + include + "\n</mujoco>\n");
+    test::WriteText(dir / "model" / "body.xml", body);
+    const std::string before = InputsHash(LoadScenarioFile((dir / "s.yaml").string()).variants[0]);
+    std::string heavier = body;
+    heavier.replace(heavier.find("mass=\"5\""), 8, "mass=\"6\"");
+    test::WriteText(dir / "model" / "body.xml", heavier);
+    EXPECT_NE(InputsHash(LoadScenarioFile((dir / "s.yaml").string()).variants[0]), before) << include;
+  }
+}
+
 }  // namespace
 }  // namespace xstiff
