@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <random>
 
 #include "hostile_outputs.h"
@@ -86,8 +87,12 @@ TEST(OutputMutationFuzz, ResumeAndMergeRedoOrRefuseNeverTrust) {
   test::WriteText(dir / "outside.txt", "outside\n");
   const std::string scenario = (dir / "two.yaml").string();
   ASSERT_EQ(test::RunCli("batch " + scenario + " --jobs 1 --shard 1/1 --out " + (dir / "pristine").string()).exit_code, 0);
-  std::mt19937 rng(26);  // fixed: the same mutations every run
-  const int kRounds = 30;
+  // fixed: the same mutations every run; a longer campaign sets XSTIFF_MUTATION_SEED and
+  // XSTIFF_MUTATION_ROUNDS (docs/reliability.md gives one)
+  const char* seed = std::getenv("XSTIFF_MUTATION_SEED");
+  const char* rounds = std::getenv("XSTIFF_MUTATION_ROUNDS");
+  std::mt19937 rng(seed ? static_cast<unsigned>(std::stoul(seed)) : 26u);
+  const int kRounds = rounds ? std::stoi(rounds) : 30;
   for (int round = 0; round < kRounds; ++round) {
     const fs::path work = dir / "work", merged = dir / "merged";
     fs::remove_all(work);
