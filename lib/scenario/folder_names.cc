@@ -11,7 +11,7 @@ namespace xstiff {
 const std::vector<std::string>& ReservedOutputNames() {
   static const std::vector<std::string> names = {
       // DIR
-      "summary.json", "summary.md", "shard.json", "report.md", "report.html",
+      "summary.json", "summary.md", "shard.json", "report.md", "report.html", "results_table.md",
       // DIR/<scenario>/
       "comparison.json", "comparison.md", "phase_compare.png", "compare",
       // DIR/<scenario>/<run>/
