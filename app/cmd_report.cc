@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "batch/batch_runner.h"
+#include "batch/output_lock.h"
+#include "output/no_links.h"
 #include "commands.h"
 #include "path_checks.h"
 #include "common/errors.h"
@@ -18,6 +20,10 @@ Command AddReport(CLI::App& app) {
   cmd->add_option("--scenarios", *scenarios,
                   "the scenario files or folders that were run (default: the files DIR's runs were made from)");
   return [=] {
+    // the report writes into DIR: one writer at a time, and nothing read through a link below
+    // it (docs/batch.md); a batch writing into DIR now would leave it half made
+    const OutputLock lock(*dir);
+    RefuseLinksBelow(*dir, *dir, "output folder");
     std::vector<std::string> paths = *scenarios;
     if (paths.empty()) {
       // the files DIR's runs name in their provenance, where they still exist here

@@ -1,4 +1,4 @@
-// One writer per output folder. `run`, `check --out`, `batch` and `merge` hold an advisory lock
+// One writer per output folder. `run`, `check --out`, `batch`, `merge` and `report` hold an advisory lock
 // (flock, exclusive) on the --out folder itself for as long as they write into it; a second
 // command given the same folder does not wait: it exits 2 at once with a message naming the
 // folder, before it writes anything (docs/batch.md, "One writer per output folder"). The lock
@@ -7,13 +7,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace xstiff {
 
 class OutputLock {
  public:
   // Makes `dir` if it is missing, then locks it; InputError if another process holds it (or the
-  // folder cannot be made or opened).
+  // folder cannot be made or opened). The folders it made are removed again when they are still
+  // empty at the end: a command refused after the lock (a link found, bad input) writes nothing.
   explicit OutputLock(const std::string& dir);
   ~OutputLock();
   OutputLock(const OutputLock&) = delete;
@@ -21,6 +23,8 @@ class OutputLock {
 
  private:
   int fd_ = -1;
+  std::vector<std::string> made_;  // the folders this lock made, outermost first
+  void RemoveEmptyMade();
 };
 
 }  // namespace xstiff

@@ -42,7 +42,7 @@ TEST_F(NoLinks, MergeRefusesALinkPlantedInAShardsRunFolder) {
   const fs::path link = dir_ / "shard" / "two" / "soft" / "notes.txt";
   fs::create_symlink(dir_ / "outside.txt", link);
   ExpectRefused(Merge(), link.string());
-  EXPECT_FALSE(fs::exists(dir_ / "merged" / "two"));  // nothing copied
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));  // nothing copied, not even the folder the lock made
 }
 
 TEST_F(NoLinks, MergeRefusesALoopLink) {
@@ -50,7 +50,7 @@ TEST_F(NoLinks, MergeRefusesALoopLink) {
   const fs::path link = dir_ / "shard" / "two" / "loop";
   fs::create_directory_symlink("..", link);
   ExpectRefused(Merge(), link.string());
-  EXPECT_FALSE(fs::exists(dir_ / "merged" / "two"));
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
 }
 
 TEST_F(NoLinks, MergeRefusesAShardMarkerThatIsALink) {
@@ -93,6 +93,30 @@ TEST_F(NoLinks, TheOutputFolderItselfMayBeALinkTheUserNamed) {
   const test::CliResult r = Batch("out");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_regular_file(dir_ / "elsewhere" / "two" / "soft" / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace xstiff
+
+namespace xstiff {
+namespace {
+
+// `report DIR` writes into DIR like the other writers: it takes DIR's lock and reads nothing
+// through a link below it.
+TEST(NoLinksReport, ReportRefusesALinkInTheOutputFolder) {
+  const std::filesystem::path dir = test::TempDir("no_links_report");
+  test::WriteText(dir / "two.yaml", test::QuickScenario({"soft", "stiff"}));
+  test::WriteText(dir / "outside.json", "{}\n");
+  ASSERT_EQ(test::RunCliBounded("batch " + (dir / "two.yaml").string() + " --jobs 1 --out " + (dir / "out").string(), 60)
+                .exit_code,
+            0);
+  const std::string report = "report " + (dir / "out").string() + " --scenarios " + (dir / "two.yaml").string();
+  EXPECT_EQ(test::RunCliBounded(report, 60).exit_code, 0);
+  const std::filesystem::path link = dir / "out" / "two" / "soft" / "extra.json";
+  std::filesystem::create_symlink(dir / "outside.json", link);
+  const test::CliResult r = test::RunCliBounded(report, 60);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(link.string() + " is a symbolic link inside the"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(OneWriter, ASecondWriterExitsTwoWhileTheFolderIsLocked) {
   for (const std::string verb : {"run", "check", "batch"}) {
     const test::CliResult r = test::RunCliBounded(verb + " " + (dir / "s.yaml").string() + " --out " + (dir / "out").string(), 30);
     EXPECT_EQ(r.exit_code, 2) << verb << ": " << r.output;
-    EXPECT_NE(r.output.find("another xstiff command (run, check, batch or merge) is writing into this output folder"),
+    EXPECT_NE(r.output.find("another xstiff command (run, check, batch, merge or report) is writing into this output folder"),
               std::string::npos)
         << r.output;
   }
