@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <cstring>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "dynamics/modes.h"
+#include "dynamics/rigid_body.h"
 #include "commands.h"
 #include "common/errors.h"
 #include "common/input_file.h"
@@ -24,6 +26,8 @@ namespace {
 
 struct ModesOptions {
   std::string model, law = "scaled_inertia", mode = "fixed", at, k;
+  std::string joints, others = "free";  // --joints (empty: every joint), --others free | held
+  bool joints_given = false, others_given = false;
   double lambda = 0;
   bool mode_given = false, gravity = false, gravity_aware = false, json = false;
   std::vector<std::string> params;  // --param KEY=VALUE
@@ -180,6 +184,41 @@ std::string InFlags(const std::string& message, const std::string& law) {
   return message;
 }
 
+// --joints j1,j2,...: distinct names of the model's hinge and slide joints, at least one.
+std::vector<std::string> ParseJointNames(const std::string& text, const mjModel* m) {
+  std::vector<std::string> known;
+  for (const ScalarJoint& j : ScalarJoints(m)) known.push_back(j.name);
+  const std::string expected = "; the model's hinge and slide joints: " + Join(known, ", ");
+  std::vector<std::string> names;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (item.empty()) throw InputError("--joints: an empty joint name in '" + text + "'" + expected);
+    if (std::find(known.begin(), known.end(), item) == known.end()) {
+      throw InputError("--joints: unknown joint '" + item + "'" + expected);
+    }
+    if (std::find(names.begin(), names.end(), item) != names.end()) {
+      throw InputError("--joints: joint '" + item + "' given twice in '" + text + "'; give each joint once");
+    }
+    names.push_back(item);
+  }
+  if (names.empty() || text.back() == ',') {
+    throw InputError("--joints: expected comma-separated joint names, got '" + text + "'" + expected);
+  }
+  return names;
+}
+
+// a dof's name: its joint's, with the dof's index within a joint of several dofs
+std::string DofName(const mjModel* m, int dof) {
+  const int j = m->dof_jntid[dof];
+  const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+  std::string text = name ? name : "joint " + std::to_string(j);
+  if (m->jnt_type[j] == mjJNT_FREE || m->jnt_type[j] == mjJNT_BALL) text += "[" + std::to_string(dof - m->jnt_dofadr[j]) + "]";
+  return text;
+}
+
+// A spread this small is round-off: one frequency.
+constexpr double kSingleFrequencyTolerance = 1e-6;
+
 int PrintModes(const ModesOptions& o, const mjModel* m) {
   std::vector<double> q(m->qpos0, m->qpos0 + m->nq);
   if (!o.at.empty()) {
@@ -188,10 +227,39 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
       throw InputError("--at: expected " + std::to_string(m->nq) + " values, got " + std::to_string(q.size()));
     }
   }
-  const StiffnessSpec spec = SpecFromFlags(o);
+  StiffnessSpec spec = SpecFromFlags(o);
+  if (o.joints_given) spec.joints = ParseJointNames(o.joints, m);
   const BuiltStiffness built = BuildStiffness(m, spec, q);
   const Eigen::MatrixXd K_total = o.gravity ? Eigen::MatrixXd(built.K_ref + built.G_ref) : built.K_ref;
-  const Modes modes = SolveModes(K_total, built.M_ref);
+  Modes modes;
+  // the joints the modes' ζ run over: the law's, or every dof for a free rest under gravity
+  std::vector<std::string> zeta_names;
+  for (const ScalarJoint& j : built.joints) zeta_names.push_back(j.name);
+  std::optional<SubsetModes> subset;
+  std::vector<std::string> others;
+  if (!o.joints_given) {
+    modes = SolveModes(K_total, built.M_ref);
+  } else {
+    // the whole M (and G) at q: the subset's blocks and its coupling to the rest
+    DataPtr scratch = MakeData(m);
+    const Eigen::VectorXd q_full = Eigen::Map<const Eigen::VectorXd>(q.data(), m->nq);
+    const Eigen::MatrixXd M = MassMatrix(m, scratch.get(), q_full);
+    const Eigen::MatrixXd G = o.gravity ? GravityStiffness(m, scratch.get(), q_full) : Eigen::MatrixXd();
+    std::vector<int> a;
+    for (const ScalarJoint& j : built.joints) a.push_back(j.dof_adr);
+    subset = SolveSubsetModes(built.K_ref, M, a, G);
+    for (int dof = 0; dof < m->nv; ++dof) {
+      if (std::find(a.begin(), a.end(), dof) == a.end()) others.push_back(DofName(m, dof));
+    }
+    const bool held = o.others == "held";
+    modes = held ? subset->held : subset->free;
+    if (!held && subset->free_every_dof) {
+      zeta_names.clear();
+      for (int dof = 0; dof < m->nv; ++dof) zeta_names.push_back(DofName(m, dof));
+    }
+  }
+  const double spread = FrequencySpread(modes);
+  const bool single = spread <= kSingleFrequencyTolerance;  // false for NaN (an unstable mode)
 
   if (o.json) {
     nlohmann::ordered_json j;
@@ -199,6 +267,21 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
     j["law"] = built.law->Describe();
     j["at"] = q;
     j["gravity_stiffness_included"] = o.gravity;
+    if (subset) {
+      j["joints"] = std::vector<std::string>(zeta_names.begin(), zeta_names.begin() + built.joints.size());
+      j["others"] = o.others;
+      j["other_joints"] = others;
+      j["zeta_joints"] = zeta_names;
+      nlohmann::ordered_json c;
+      c["max_relative_mass_entry"] = subset->coupling;
+      c["joint"] = subset->coupling_a >= 0 ? DofName(m, subset->coupling_a) : "";
+      c["other_joint"] = subset->coupling_b >= 0 ? DofName(m, subset->coupling_b) : "";
+      c["omega_held_rad_s"] = std::vector<double>(subset->held.omega.data(), subset->held.omega.data() + subset->held.omega.size());
+      c["omega_free_rad_s"] = std::vector<double>(subset->free.omega.data(), subset->free.omega.data() + subset->free.omega.size());
+      j["inertial_coupling"] = c;
+    }
+    j["freq_spread"] = std::isfinite(spread) ? nlohmann::ordered_json(spread) : nlohmann::ordered_json(nullptr);
+    j["single_frequency"] = single;
     for (int i = 0; i < modes.lambda.size(); ++i) {
       nlohmann::ordered_json mode;
       mode["lambda"] = modes.lambda[i];
@@ -225,7 +308,7 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
     return text.str();
   };
   std::cout << "]\n\n  mode     lambda (1/s²)     omega (rad/s)      f (Hz)    zeta (mass-normalised:";
-  for (const ScalarJoint& j : built.joints) std::cout << " " << j.name;
+  for (const std::string& name : zeta_names) std::cout << " " << name;
   std::cout << ")\n";
   for (int i = 0; i < modes.lambda.size(); ++i) {
     std::cout << "  " << std::setw(4) << i + 1 << std::setw(18) << number(modes.lambda[i], 6) << std::setw(18)
@@ -233,6 +316,30 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
     for (int r = 0; r < modes.zeta.rows(); ++r) std::cout << (r ? ", " : "") << number(modes.zeta(r, i), 6);
     std::cout << "]\n";
   }
+  if (subset) {
+    // which case the table shows, and how far the other case is from it
+    auto omegas = [&](const Modes& md) {
+      std::string text;
+      for (int i = 0; i < md.omega.size(); ++i) text += (i ? ", " : "") + number(md.omega[i], 6);
+      return text;
+    };
+    std::cout << "\njoints taking part: " << Join(std::vector<std::string>(zeta_names.begin(), zeta_names.begin() + built.joints.size()), ", ")
+              << " (the law acts on them only)\n";
+    if (others.empty()) {
+      std::cout << "other joints: none (every joint takes part)\n";
+    } else {
+      std::cout << "other joints: " << Join(others, ", ") << ", "
+                << (o.others == "held" ? "held (--others held: locked, as a virtual run's inactive joints)"
+                                       : "free without springs (--others free: as in a free run)")
+                << "\n  inertial coupling to them: max |M_ab|/√(M_aa·M_bb) = " << number(subset->coupling, 6) << " ("
+                << DofName(m, subset->coupling_a) << " to " << DofName(m, subset->coupling_b) << ")"
+                << "\n  omega (rad/s), others held (λ M_aa ζ = K ζ):               " << omegas(subset->held)
+                << "\n  omega (rad/s), others free (" << (subset->free_every_dof ? "every dof, with G" : "λ S ζ = K ζ, S = M_aa − M_ab M_bb⁻¹ M_ba")
+                << "): " << omegas(subset->free) << "\n";
+    }
+  }
+  std::cout << "\nsingle frequency" << (subset ? " (others " + o.others + ")" : std::string()) << ": "
+            << (single ? "yes" : "no") << ", predicted freq_spread (ω_max − ω_min)/mean = " << number(spread, 6) << "\n";
   for (const std::string& w : built.warnings) std::cout << "\nwarning: " << w << "\n";
   return 0;
 }
@@ -251,10 +358,16 @@ Command AddModes(CLI::App& app) {
   cmd->add_option("--at", o->at, "configuration q, comma-separated rad (default: the model's qpos0)");
   cmd->add_flag("--gravity", o->gravity, "include the gravity stiffness G = ∂g/∂q in the linearisation");
   cmd->add_flag("--gravity-aware", o->gravity_aware, "scaled_inertia: K = λ·M(q) − G(q)");
+  cmd->add_option("--joints", o->joints, "the joints the law acts on, comma-separated names (as a scenario's joints:); default every joint")
+      ->each([o](const std::string&) { o->joints_given = true; });
+  cmd->add_option("--others", o->others, "with --joints, the other joints: free (no spring, as in a free run; default) | held (locked)")
+      ->each([o](const std::string&) { o->others_given = true; });
   cmd->add_flag("--json", o->json, "print JSON instead of a table");
   return [o] {
     CheckInputPath(o->model, "model file");
     try {
+      if (o->others != "free" && o->others != "held") throw InputError("--others: expected free | held, got '" + o->others + "'");
+      if (o->others_given && !o->joints_given) throw InputError("--others: only with --joints (without it every joint takes part)");
       SpecFromFlags(*o);
     } catch (const InputError& e) {
       throw InputError("modes " + o->model + ": " + e.what());

@@ -258,4 +258,24 @@ int RequireSite(const mjModel* m, const std::string& name) {
   return id;
 }
 
+RecordPoint RequireSiteOrBody(const mjModel* m, const std::string& name) {
+  const int site = mj_name2id(m, mjOBJ_SITE, name.c_str());
+  if (site >= 0) return {mjOBJ_SITE, site};
+  const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+  if (body > 0) return {mjOBJ_XBODY, body};  // body 0 is the world: it never moves
+  std::string bodies;
+  for (int b = 1; b < m->nbody; ++b) {
+    const char* body_name = mj_id2name(m, mjOBJ_BODY, b);
+    if (!body_name) continue;  // an unnamed body cannot be named
+    bodies += (bodies.empty() ? "" : ", ") + std::string(body_name);
+  }
+  throw InputError("no site or body named '" + name + "'; the model's sites are: " +
+                   JoinNames(m, mjOBJ_SITE, m->nsite) + "; its bodies (their frame origin is recorded) are: " +
+                   (bodies.empty() ? std::string("(none)") : bodies));
+}
+
+const mjtNum* RecordPointPosition(const mjData* d, RecordPoint p) {
+  return p.type == mjOBJ_SITE ? d->site_xpos + 3 * p.id : d->xpos + 3 * p.id;
+}
+
 }  // namespace xstiff

@@ -79,4 +79,18 @@ std::vector<ScalarJoint> SelectJoints(const mjModel* m, const std::vector<std::s
 // Site id by name or InputError listing the model's sites.
 int RequireSite(const mjModel* m, const std::string& name);
 
+// The point `record.site` names (the `ee:x|y|z` columns, a throw's end effector): a site, else a
+// body's frame origin (mjData.xpos, the point the body's <body pos=...> places; not its centre
+// of mass xipos). A site wins when a site and a body share the name. The world body is no point.
+struct RecordPoint {
+  mjtObj type = mjOBJ_SITE;  // mjOBJ_SITE or mjOBJ_XBODY (the body's frame, as mj_objectVelocity names it)
+  int id = -1;               // site or body id
+};
+
+// The site, else the body, named; InputError listing the model's sites and bodies.
+RecordPoint RequireSiteOrBody(const mjModel* m, const std::string& name);
+
+// The point's world position in d (position stage computed): site_xpos or xpos, (3).
+const mjtNum* RecordPointPosition(const mjData* d, RecordPoint p);
+
 }  // namespace xstiff

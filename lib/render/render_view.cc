@@ -22,7 +22,7 @@ RenderView::RenderView(const mjModel* m, const StateTrajectory& traj, const View
   CheckTrajectory(m, traj_);
   if (options_.trace_segments < 1) options_.trace_segments = 1;
   if (!options_.trace_site.empty()) {
-    trace_path_ = SitePath(m, traj_, SiteId(m, options_.trace_site.c_str()));
+    trace_path_ = PointPath(m, traj_, RequireSiteOrBody(m, options_.trace_site));  // a site or a body
   }
   if (options_.phase_panels) joints_ = PhaseJoints(m, traj_, options_.phase_joints);
   SetupForce();

@@ -53,14 +53,18 @@ std::vector<size_t> FrameSamples(const StateTrajectory& traj, double fps) {
 }
 
 std::vector<double> SitePath(const mjModel* m, const StateTrajectory& traj, int site_id) {
+  return PointPath(m, traj, RecordPoint{mjOBJ_SITE, site_id});
+}
+
+std::vector<double> PointPath(const mjModel* m, const StateTrajectory& traj, RecordPoint point) {
   std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
   std::vector<double> path(3 * traj.Size());
   for (size_t k = 0; k < traj.Size(); ++k) {
     if (k % 1024 == 0) ThrowIfInterrupted(" while drawing figures");  // a long recording: ~1 ms per 1024
     d->time = traj.time[k];
     mju_copy(d->qpos, traj.Qpos(k), m->nq);
-    mj_kinematics(m, d.get());  // site positions need nothing beyond kinematics
-    mju_copy3(&path[3 * k], d->site_xpos + 3 * site_id);
+    mj_kinematics(m, d.get());  // site and body positions need nothing beyond kinematics
+    mju_copy3(&path[3 * k], RecordPointPosition(d.get(), point));
   }
   return path;
 }

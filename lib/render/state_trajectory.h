@@ -9,6 +9,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include "model/model.h"
+
 namespace xstiff {
 
 struct StateTrajectory {
@@ -42,6 +44,9 @@ std::vector<size_t> FrameSamples(const StateTrajectory& traj, double fps);
 
 // World position of site `site_id` at every sample: (T x 3), m.
 std::vector<double> SitePath(const mjModel* m, const StateTrajectory& traj, int site_id);
+
+// The same for record.site's point: a site, or a body's frame origin (model.h RequireSiteOrBody).
+std::vector<double> PointPath(const mjModel* m, const StateTrajectory& traj, RecordPoint point);
 
 // Site id by name; throws with the list of available sites if not found.
 int SiteId(const mjModel* m, const char* name);

@@ -152,12 +152,12 @@ Image FigureRenderer::PhasePortrait(const mjModel* m, const std::vector<NamedTra
 Image FigureRenderer::SitePathFigure(const mjModel* m, const std::vector<NamedTrajectory>& variants,
                                      const std::string& site) {
   CheckVariants(variants);
-  const int site_id = SiteId(m, site.c_str());
+  const RecordPoint point = RequireSiteOrBody(m, site);  // record.site: a site or a body
   std::vector<std::vector<double>> paths;
   std::vector<double> all;
   for (const auto& v : variants) {
     CheckTrajectory(m, *v.traj);
-    paths.push_back(PlottablePoints(SitePath(m, *v.traj, site_id)));
+    paths.push_back(PlottablePoints(PointPath(m, *v.traj, point)));
     all.insert(all.end(), paths.back().begin(), paths.back().end());
   }
   // one plane for all variants, so their pictures share axes

@@ -75,7 +75,7 @@ void ParseRenderSection(const YamlReader& r, const YAML::Node& doc, const std::s
   if (node["trace_site"]) {
     spec.trace_site = r.Name(node["trace_site"], at("trace_site"));
     try {
-      RequireSite(m, spec.trace_site);
+      RequireSiteOrBody(m, spec.trace_site);  // a site, or a body's frame origin, as record.site
     } catch (const InputError& e) {
       r.Fail(node["trace_site"], at("trace_site"), e.what());
     }

@@ -119,7 +119,9 @@ class CoreKeys {
     s.joints = r_.DistinctJointNames(node, Path("joints"), names);
   }
 
-  void ParseRecord(const YAML::Node& node, const mjModel* m, Scenario& s) const {
+  // record.site: a site, else a body's frame origin (model.h RequireSiteOrBody); a body only
+  // in a free run (`run_kind`: the run-kind section's key, empty for a free run)
+  void ParseRecord(const YAML::Node& node, const mjModel* m, const std::string& run_kind, Scenario& s) const {
     if (node) {
       r_.RejectUnknownKeys(node, Path("record"), {"rate", "site"});
       if (node["rate"]) s.record.rate = r_.PositiveNumber(node["rate"], Path("record.rate"));
@@ -138,8 +140,16 @@ class CoreKeys {
           << s.timestep << " s)";
       r_.Fail(node && node["rate"] ? node["rate"] : (node ? node : YAML::Node()), Path("record.rate"), msg.str());
     }
-    r_.Located(node && node["site"] ? node["site"] : YAML::Node(), Path("record.site"),
-               [&] { return RequireSite(m, s.record.site); });
+    r_.Located(node && node["site"] ? node["site"] : YAML::Node(), Path("record.site"), [&] {
+      const RecordPoint point = RequireSiteOrBody(m, s.record.site);
+      // the throw's end-effector objective (ocp/elastic_dynamics.h) and the virtual run's
+      // recording read a site
+      if (point.type != mjOBJ_SITE && !run_kind.empty()) {
+        throw InputError("'" + s.record.site + "' is a body, not a site: a body is recorded in a free run only; " +
+                         run_kind + " needs a site (add <site name=\"" + s.record.site + "\"/> to the body)");
+      }
+      return point;
+    });
   }
 
  private:
@@ -179,7 +189,8 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   ApplyDamping(m.get(), s.damping);
 
   core.ParseInitial(doc["initial"], m.get(), names, s);
-  core.ParseRecord(doc["record"], m.get(), s);
+  core.ParseRecord(doc["record"], m.get(),
+                   doc["optimal_control"] ? "a throw (optimal_control:)" : doc["virtual"] ? "a virtual run (virtual:)" : "", s);
   core.ParseJoints(doc["joints"], names, c.resolved, s);
   // the joints that take part are the law's too, unless it is a throw's (Eq. 12: every joint)
   const bool law_on_joints = !s.joints.empty() && !doc["optimal_control"];

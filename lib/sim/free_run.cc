@@ -13,7 +13,7 @@ namespace xstiff {
 namespace {
 
 // positions, site poses and M(q) at the current state, then the row
-Simulation::Energies Sample(Simulation& sim, int site, std::vector<double>& row) {
+Simulation::Energies Sample(Simulation& sim, RecordPoint site, std::vector<double>& row) {
   sim.UpdatePositionStage();
   const Simulation::Energies e = sim.ComputeEnergies();
   FillRecordingRow(sim.data(), sim.joints(), site, e, row.data());
@@ -24,7 +24,7 @@ Simulation::Energies Sample(Simulation& sim, int site, std::vector<double>& row)
 
 RunResult RunFreeSimulation(const Scenario& s) {
   Simulation sim(s);
-  const int site = RequireSite(sim.model(), s.record.site);
+  const RecordPoint site = RequireSiteOrBody(sim.model(), s.record.site);
   RunResult result;
   result.recording = Recording(RecordingColumns(sim.joints()));
   result.warnings = sim.warnings();

@@ -22,11 +22,17 @@ std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints
 
 size_t FillRecordingRow(const mjData* d, const std::vector<ScalarJoint>& joints, int site, const RunEnergies& e,
                         double* row) {
+  return FillRecordingRow(d, joints, RecordPoint{mjOBJ_SITE, site}, e, row);
+}
+
+size_t FillRecordingRow(const mjData* d, const std::vector<ScalarJoint>& joints, RecordPoint point, const RunEnergies& e,
+                        double* row) {
+  const mjtNum* ee = RecordPointPosition(d, point);
   size_t c = 0;
   row[c++] = d->time;
   for (const ScalarJoint& j : joints) row[c++] = d->qpos[j.qpos_adr];
   for (const ScalarJoint& j : joints) row[c++] = d->qvel[j.dof_adr];
-  for (int k = 0; k < 3; ++k) row[c++] = d->site_xpos[3 * site + k];
+  for (int k = 0; k < 3; ++k) row[c++] = ee[k];
   row[c++] = e.kinetic;
   row[c++] = e.spring;
   row[c++] = e.gravity;

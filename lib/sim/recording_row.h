@@ -28,6 +28,9 @@ std::vector<std::string> RecordingColumns(const std::vector<ScalarJoint>& joints
 
 // Writes the RecordingColumns values of the current state into row[0 …]; returns the number
 // written (the first column of the run kind's own).
+// `point`: record.site's site or body (model.h RequireSiteOrBody); `site`: a site id.
+size_t FillRecordingRow(const mjData* d, const std::vector<ScalarJoint>& joints, RecordPoint point, const RunEnergies& e,
+                        double* row);
 size_t FillRecordingRow(const mjData* d, const std::vector<ScalarJoint>& joints, int site, const RunEnergies& e,
                         double* row);
 
