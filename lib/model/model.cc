@@ -269,8 +269,9 @@ RecordPoint RequireSiteOrBody(const mjModel* m, const std::string& name) {
     if (!body_name) continue;  // an unnamed body cannot be named
     bodies += (bodies.empty() ? "" : ", ") + std::string(body_name);
   }
-  throw InputError("no site or body named '" + name + "'; the model's sites are: " +
-                   JoinNames(m, mjOBJ_SITE, m->nsite) + "; its bodies (their frame origin is recorded) are: " +
+  // the message of RequireSite, then the bodies
+  throw InputError("unknown site '" + name + "'; the model's sites are: " + JoinNames(m, mjOBJ_SITE, m->nsite) +
+                   "; no body of that name either, its bodies (a body names its frame origin) are: " +
                    (bodies.empty() ? std::string("(none)") : bodies));
 }
 

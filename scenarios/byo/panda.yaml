@@ -8,7 +8,7 @@
 description: >-
   Franka Emika Panda (Menagerie franka_emika_panda) — free oscillation from the home keyframe, K = 50·M(q0) coupled vs diag(50) uncoupled,
   no gravity, Coriolis cancelled.
-model: panda_world_site.xml  # the Menagerie Panda plus a world site (the file says why)
+model: ../../models/menagerie/panda.xml
 duration: 3.0
 timestep: 0.0001
 integrator: RK4
@@ -22,7 +22,9 @@ initial:
   qd: [0.1, -0.1, 0.1, -0.1, 0.1, -0.1, 0.1, 0, 0]
 record:
   rate: 1000
-  site: world_origin
+  # Menagerie's Panda has no site: record.site names the body `hand`, and ee:x|y|z follow its
+  # frame origin (the flange). No wrapper file is needed any more.
+  site: hand
 
 variants:
   coupled:
