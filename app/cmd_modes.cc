@@ -233,8 +233,9 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
   const Eigen::MatrixXd K_total = o.gravity ? Eigen::MatrixXd(built.K_ref + built.G_ref) : built.K_ref;
   Modes modes;
   // the joints the modes' ζ run over: the law's, or every dof for a free rest under gravity
-  std::vector<std::string> zeta_names;
-  for (const ScalarJoint& j : built.joints) zeta_names.push_back(j.name);
+  std::vector<std::string> law_joints;
+  for (const ScalarJoint& j : built.joints) law_joints.push_back(j.name);
+  std::vector<std::string> zeta_names = law_joints;
   std::optional<SubsetModes> subset;
   std::vector<std::string> others;
   if (!o.joints_given) {
@@ -268,7 +269,7 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
     j["at"] = q;
     j["gravity_stiffness_included"] = o.gravity;
     if (subset) {
-      j["joints"] = std::vector<std::string>(zeta_names.begin(), zeta_names.begin() + built.joints.size());
+      j["joints"] = law_joints;
       j["others"] = o.others;
       j["other_joints"] = others;
       j["zeta_joints"] = zeta_names;
@@ -323,7 +324,7 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
       for (int i = 0; i < md.omega.size(); ++i) text += (i ? ", " : "") + number(md.omega[i], 6);
       return text;
     };
-    std::cout << "\njoints taking part: " << Join(std::vector<std::string>(zeta_names.begin(), zeta_names.begin() + built.joints.size()), ", ")
+    std::cout << "\njoints taking part: " << Join(law_joints, ", ")
               << " (the law acts on them only)\n";
     if (others.empty()) {
       std::cout << "other joints: none (every joint takes part)\n";
@@ -333,9 +334,16 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
                                        : "free without springs (--others free: as in a free run)")
                 << "\n  inertial coupling to them: max |M_ab|/√(M_aa·M_bb) = " << number(subset->coupling, 6) << " ("
                 << DofName(m, subset->coupling_a) << " to " << DofName(m, subset->coupling_b) << ")"
-                << "\n  omega (rad/s), others held (λ M_aa ζ = K ζ):               " << omegas(subset->held)
-                << "\n  omega (rad/s), others free (" << (subset->free_every_dof ? "every dof, with G" : "λ S ζ = K ζ, S = M_aa − M_ab M_bb⁻¹ M_ba")
-                << "): " << omegas(subset->free) << "\n";
+                << "\n  omega (rad/s), others held: " << omegas(subset->held) << "   (λ M_aa ζ = K ζ)"
+                << "\n  omega (rad/s), others free: " << omegas(subset->free)
+                << (subset->free_every_dof ? "   (every joint, with G: λ M ζ = (K ⊕ 0 + G) ζ)" : "   (λ S ζ = K ζ, S = M_aa − M_ab M_bb⁻¹ M_ba)");
+      if (!subset->free_every_dof) {
+        std::cout << "\n  free/held ω ratio, modes paired in ascending order: ";
+        for (int i = 0; i < subset->held.omega.size(); ++i) {
+          std::cout << (i ? ", " : "") << number(subset->free.omega[i] / subset->held.omega[i], 6);
+        }
+      }
+      std::cout << "\n";
     }
   }
   std::cout << "\nsingle frequency" << (subset ? " (others " + o.others + ")" : std::string()) << ": "

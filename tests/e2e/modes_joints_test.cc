@@ -45,7 +45,8 @@ TEST(ModesJoints, ScaledInertiaOnTheDistalJointIsOneFrequencyOnlyWhenTheRestIsHe
   ASSERT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("other joints: joint1, free without springs"), std::string::npos) << text.output;
   EXPECT_NE(text.output.find("inertial coupling to them"), std::string::npos) << text.output;
-  EXPECT_NE(text.output.find("others held (λ M_aa ζ = K ζ):"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("others held: 7.071068"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("free/held ω ratio, modes paired in ascending order: 2.07"), std::string::npos) << text.output;
 }
 
 // A 3-link chain: K = λ·M_aa on two joints coupled to a free third is not single-frequency;
