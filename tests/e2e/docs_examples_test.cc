@@ -370,5 +370,23 @@ TEST_F(DocsExamples, EveryBlockRunsOrIsMarked) {
   fs::remove_all(yaml_dir_);
 }
 
+// The scenario files under docs/ that the pages point to (docs/render_examples/) run too; the
+// shell scripts beside them (docs/examples/) need GNU parallel or Slurm and are not run here
+// (CI's cluster stage runs them: scripts/slurm_check.sh).
+TEST(DocsExampleFiles, EveryScenarioUnderDocsRuns) {
+  const fs::path out = test::TempDir("docs_files");
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(test::SourcePath("docs"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const test::CliResult r =
+        test::RunCliBounded("run " + entry.path().string() + " --out " + out.string() + " --jobs 2", kCommandSeconds);
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << ":\n" << r.output;
+    ++files;
+  }
+  std::cout << "docs examples: " << files << " scenario files under docs/ run\n";
+  EXPECT_GT(files, 0);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace xstiff
