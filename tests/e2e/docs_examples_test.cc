@@ -7,8 +7,11 @@
 //                                      and run through `xstiff check`: it loads and its
 //                                      expectations hold
 //   ```yaml without one                 a fragment: its top-level keys replace those of a small
-//                                      double-pendulum scenario (kFragmentBase), which must load
-//                                      and run (`xstiff run`, 1 s)
+//                                      double-pendulum scenario (kFragmentBase), or of the file a
+//                                      `base:` marker names, which must load and run (`xstiff
+//                                      run`; 1 s with kFragmentBase)
+//   Every YAML block loads in process first; one with an optimal-control or robot run (Ipopt
+//   solves, seconds each) is loaded only.
 //   any other block                     its lines are commands: `build/bin/xstiff ...` and
 //                                      `xstiff ...` run with the built CLI and must exit 0;
 //                                      every other line (ctest, cmake, `bash scripts/...`, whose
@@ -41,6 +44,7 @@
 #include <sstream>
 
 #include "markdown_blocks.h"
+#include "scenario/scenario.h"
 #include "test_support.h"
 
 namespace xstiff {
@@ -65,7 +69,7 @@ variants:
 constexpr int kCommandSeconds = 180;  // a guard against a hang, not a measurement
 
 struct Tally {
-  int blocks_run = 0, blocks_same_as = 0, blocks_marked = 0;
+  int blocks_run = 0, blocks_loaded_only = 0, blocks_same_as = 0, blocks_marked = 0;
   int commands_run = 0, lines_marked = 0;
   std::vector<std::string> marked;  // where and why, for the summary
 };
@@ -224,7 +228,7 @@ std::string JoinLines(const std::vector<std::string>& lines) {
 }
 
 // The fragment's top-level keys replace the base's.
-std::string MergeIntoBase(const std::string& fragment) {
+std::string MergeInto(const std::string& base_text, const std::string& fragment) {
   static const std::regex key(R"(^([A-Za-z_][A-Za-z0-9_.]*)\s*:.*)");
   std::set<std::string> replaced;
   std::istringstream in(fragment);
@@ -234,7 +238,7 @@ std::string MergeIntoBase(const std::string& fragment) {
   }
   std::string merged;
   bool keep = true;
-  std::istringstream base(kFragmentBase);
+  std::istringstream base(base_text);
   for (std::string l; std::getline(base, l);) {
     if (std::regex_match(l, m, key)) keep = !replaced.count(m[1]);
     if (keep) merged += l + "\n";
@@ -250,25 +254,45 @@ class DocsExamples : public ::testing::Test {
     fs::create_directory_symlink(test::SourcePath("models"), yaml_dir_ / "models");
   }
 
+  // Loads the block in process (every check the loader makes, the model's included), then runs
+  // it with the CLI if every run is a free simulation; an optimal-control or virtual-coupling
+  // run (Ipopt solves, a robot) is loaded only, and counted so.
   void RunYaml(const test::MarkdownBlock& block) {
     const std::string text = JoinLines(block.lines);
     const bool complete = std::regex_search(text, std::regex(R"((^|\n)model\s*:)"));
-    const std::string first = LogicalLines(block).empty() ? "" : LogicalLines(block).front();
-    if (!complete && first.rfind("- ", 0) == 0) {
+    const std::vector<std::string> lines = LogicalLines(block);
+    if (!complete && !lines.empty() && lines.front().rfind("- ", 0) == 0) {
       ADD_FAILURE() << block.Where() << ": a YAML list cannot be merged into a scenario: mark it "
                     << "<!-- not run: reason -->";
       return;
     }
-    const fs::path file = yaml_dir_ / "scenarios" /
-                          (fs::path(block.file).stem().string() + "_L" + std::to_string(block.line) + ".yaml");
-    test::WriteText(file, complete ? text : MergeIntoBase(text));
+    const std::string base = block.base.empty() ? kFragmentBase : test::ReadText(test::SourcePath(block.base));
+    EXPECT_FALSE(base.empty()) << block.Where() << ": base " << block.base << ": no such file";
+    const std::string scenario = complete ? text : MergeInto(base, text);
+    // as if it were a file of scenarios/ (where the page's model paths point from)
+    const std::string name = fs::path(block.file).stem().string() + "_L" + std::to_string(block.line);
+    bool free_simulation = true;
+    try {
+      for (const Scenario& s : LoadScenarioText(scenario, test::SourcePath("scenarios/" + name + ".yaml")).variants) {
+        free_simulation &= !s.optimal_control() && !s.virtual_coupling();
+      }
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << block.Where() << ": the " << (complete ? "scenario" : "fragment, merged,")
+                    << " does not load: " << e.what() << "\n" << scenario;
+      return;
+    }
+    ++tally_.blocks_run;
+    if (!free_simulation) {
+      ++tally_.blocks_loaded_only;
+      tally_.marked.push_back(block.Where() + ": loaded, not run: an optimal-control or robot run");
+      return;
+    }
+    const fs::path file = yaml_dir_ / "scenarios" / (name + ".yaml");
+    test::WriteText(file, scenario);
     const std::string verb = complete ? "check " : "run ";
     const test::CliResult r = test::RunCliBounded(
         verb + file.string() + " --out " + (yaml_dir_ / "out").string() + " --jobs 2", kCommandSeconds);
-    EXPECT_EQ(r.exit_code, 0) << block.Where() << ": the " << (complete ? "scenario" : "fragment, merged,")
-                              << " fails `xstiff " << verb << "`:\n"
-                              << test::ReadText(file) << r.output;
-    ++tally_.blocks_run;
+    EXPECT_EQ(r.exit_code, 0) << block.Where() << ": fails `xstiff " << verb << "`:\n" << scenario << r.output;
   }
 
   void RunCommands(test::MarkdownBlock block, CommandRunner& runner) {  // a copy: it counts the markers' lines
@@ -362,7 +386,8 @@ TEST_F(DocsExamples, EveryBlockRunsOrIsMarked) {
   ASSERT_GT(blocks, 20) << "the pages' code blocks were not found";
 
   std::cout << "docs examples: " << blocks << " blocks in " << pages.size() << " pages: " << tally_.blocks_run
-            << " run (" << tally_.commands_run << " commands and the YAML blocks), " << tally_.blocks_same_as
+            << " run (" << tally_.commands_run << " commands, and YAML blocks of which " << tally_.blocks_loaded_only
+            << " loaded only), " << tally_.blocks_same_as
             << " checked against the file they quote, " << tally_.blocks_marked << " marked not run, "
             << tally_.lines_marked << " more lines marked not run:\n";
   for (const std::string& m : tally_.marked) std::cout << "  not run: " << m << "\n";

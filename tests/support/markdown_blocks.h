@@ -7,6 +7,7 @@
 //                                       run (`build/bin/` is ignored on both sides)
 //   <!-- same as: PATH -->              the block is the text of PATH (from the repository root),
 //                                       checked instead of run
+//   <!-- base: PATH -->                 a YAML fragment of the scenario file PATH: merged into it
 // A marker without a reason is an error, as is a `not run` prefix that matches no line.
 #pragma once
 
@@ -31,6 +32,7 @@ struct MarkdownBlock {
   std::vector<std::string> lines;
   std::vector<NotRunMarker> not_run;
   std::string same_as;
+  std::string base;  // a YAML fragment's scenario file
   std::vector<std::string> errors;  // malformed markers, an unclosed fence
 
   bool WholeBlockNotRun() const {
@@ -57,6 +59,7 @@ inline std::string Trim(const std::string& s) {
 inline void ParseMarker(const std::string& comment, MarkdownBlock& block) {
   static const std::regex not_run(R"(^not run(?: `([^`]+)`)?:\s*(.*)$)");
   static const std::regex same_as(R"(^same as:\s*(\S*)\s*$)");
+  static const std::regex base(R"(^base:\s*(\S*)\s*$)");
   std::smatch m;
   if (std::regex_match(comment, m, not_run)) {
     if (Trim(m[2]).empty()) block.errors.push_back("a `not run` marker without a reason");
@@ -64,7 +67,10 @@ inline void ParseMarker(const std::string& comment, MarkdownBlock& block) {
   } else if (std::regex_match(comment, m, same_as)) {
     if (m[1].str().empty()) block.errors.push_back("a `same as` marker without a path");
     block.same_as = m[1];
-  } else if (comment.rfind("not run", 0) == 0 || comment.rfind("same as", 0) == 0) {
+  } else if (std::regex_match(comment, m, base)) {
+    if (m[1].str().empty()) block.errors.push_back("a `base` marker without a path");
+    block.base = m[1];
+  } else if (comment.rfind("not run", 0) == 0 || comment.rfind("same as", 0) == 0 || comment.rfind("base", 0) == 0) {
     block.errors.push_back("malformed marker <!-- " + comment + " -->");
   }
 }
