@@ -2,21 +2,19 @@
 // (found at run time, so a new page or block is never left out) is run, checked against the
 // file it quotes, or carries a marker with its reason (tests/support/markdown_blocks.h):
 //
-//   ```yaml with a top-level `model:`  a complete scenario: written to scenarios/ of a
-//                                      temporary tree (models/ beside it, as in the repository)
-//                                      and run through `xstiff check`: it loads and its
-//                                      expectations hold
+//   ```yaml with a top-level `model:`  a complete scenario: loaded in process, then run through
+//                                      `xstiff check` as a file of scenarios/ in a temporary tree
+//                                      (models/ beside it): it loads and its expectations hold
 //   ```yaml without one                 a fragment: its top-level keys replace those of a small
-//                                      double-pendulum scenario (kFragmentBase), or of the file a
-//                                      `base:` marker names, which must load and run (`xstiff
-//                                      run`; 1 s with kFragmentBase)
-//   Every YAML block loads in process first; one with an optimal-control or robot run (Ipopt
-//   solves, seconds each) is loaded only.
+//                                      double-pendulum scenario (kFragmentBase, 1 s), or of the
+//                                      file a `base:` marker names; loaded, then `xstiff run`
 //   any other block                     its lines are commands: `build/bin/xstiff ...` and
 //                                      `xstiff ...` run with the built CLI and must exit 0;
 //                                      every other line (ctest, cmake, `bash scripts/...`, whose
 //                                      scripts install, build or run for minutes, and are not
 //                                      run here) must be covered by a `not run` marker
+// A YAML block with an optimal-control or robot run (Ipopt solves, seconds each) is loaded only,
+// and counted so.
 //
 // The commands of one page run in order in one temporary working folder, so a command may read
 // what an earlier one wrote (`batch --out X`, then `report X`). How a documented command is
@@ -28,9 +26,10 @@
 //   - ~/mujoco_menagerie/ (docs/byo.md's checkout) is tests/menagerie/, the published files
 //     in the same layout
 // A line with ; | & $ ( ) or backticks is refused: run it as separate lines or mark it.
-// Tier: e2e (it starts the CLI and writes files; docs/testing.md). Every whole-paper-set run
-// (check or batch of scenarios/, bench, view) is marked in the docs, not run here, so the test
-// stays well under a minute and the paper tier remains Cli.ShippedPaperScenariosPassCheck alone.
+// Tier: e2e (it starts the CLI and writes files; docs/testing.md): 19 s on two cores at load ~2
+// (2026-12-24). What would take minutes is marked in the docs, not run here: the whole paper set
+// (check or batch of scenarios/: the paper tier's Cli.ShippedPaperScenariosPassCheck), --render
+// (software GL, 2-3 min a scenario), bench, and view (a display and a person).
 #include <glob.h>
 #include <gtest/gtest.h>
 
