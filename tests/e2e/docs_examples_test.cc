@@ -25,7 +25,8 @@
 //   - `xstiff run` without --out gets `--out renders` (its default, but in the working folder)
 //   - ~/mujoco_menagerie/ (docs/byo.md's checkout) is tests/menagerie/, the published files
 //     in the same layout
-// A line with ; | & $ ( ) or backticks is refused: run it as separate lines or mark it.
+// A line with ; | & $ ( ) or backticks is refused: run it as separate lines or mark it. An
+// xstiff command in an indented (unfenced) code block fails the test: fence it.
 // Tier: e2e (it starts the CLI and writes files; docs/testing.md): 19 s on two cores at load ~2
 // (2026-12-24). What would take minutes is marked in the docs, not run here: the whole paper set
 // (check or batch of scenarios/: the paper tier's Cli.ShippedPaperScenariosPassCheck), --render
@@ -366,7 +367,9 @@ TEST_F(DocsExamples, EveryBlockRunsOrIsMarked) {
   for (const std::string& page : pages) {
     const fs::path work = test::TempDir("docs_" + fs::path(page).stem().string());
     CommandRunner runner(work);
-    for (const test::MarkdownBlock& block : test::ParseMarkdownBlocks(page, test::ReadText(test::SourcePath(page)))) {
+    std::vector<int> unfenced;
+    for (const test::MarkdownBlock& block :
+         test::ParseMarkdownBlocks(page, test::ReadText(test::SourcePath(page)), &unfenced)) {
       ++blocks;
       for (const std::string& e : block.errors) ADD_FAILURE() << block.Where() << ": " << e;
       if (block.WholeBlockNotRun()) {
@@ -379,6 +382,9 @@ TEST_F(DocsExamples, EveryBlockRunsOrIsMarked) {
       } else {
         RunCommands(block, runner);
       }
+    }
+    for (int line : unfenced) {
+      ADD_FAILURE() << page << ":" << line << ": a command in an indented code block is not run: put it in a fence";
     }
     fs::remove_all(work);
   }

@@ -75,8 +75,12 @@ inline void ParseMarker(const std::string& comment, MarkdownBlock& block) {
   }
 }
 
-inline std::vector<MarkdownBlock> ParseMarkdownBlocks(const std::string& file, const std::string& text) {
+// `unfenced`, if given, gets the line numbers of commands in indented code blocks (four spaces
+// or a tab, outside any fence), which would otherwise escape the test: fence them.
+inline std::vector<MarkdownBlock> ParseMarkdownBlocks(const std::string& file, const std::string& text,
+                                                      std::vector<int>* unfenced = nullptr) {
   static const std::regex open(R"(^\s*```\s*([A-Za-z0-9_+-]*)\s*$)");
+  static const std::regex indented_command(R"(^(    |\t)\s*(build/bin/)?xstiff\s.*)");
   static const std::regex comment(R"(^\s*<!--\s*(.*?)\s*-->\s*$)");
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -85,6 +89,7 @@ inline std::vector<MarkdownBlock> ParseMarkdownBlocks(const std::string& file, c
   std::vector<MarkdownBlock> blocks;
   for (size_t i = 0; i < lines.size(); ++i) {
     std::smatch m;
+    if (unfenced && std::regex_match(lines[i], indented_command)) unfenced->push_back(static_cast<int>(i) + 1);
     if (!std::regex_match(lines[i], m, open)) continue;
     MarkdownBlock block;
     block.file = file;
