@@ -27,10 +27,11 @@
 //     in the same layout
 // A line with ; | & $ ( ) or backticks is refused: run it as separate lines or mark it. An
 // xstiff command in an indented (unfenced) code block fails the test: fence it.
-// Tier: e2e (it starts the CLI and writes files; docs/testing.md): 19 s on two cores at load ~2
-// (2026-12-24). What would take minutes is marked in the docs, not run here: the whole paper set
-// (check or batch of scenarios/: the paper tier's Cli.ShippedPaperScenariosPassCheck), --render
-// (software GL, 2-3 min a scenario), bench, and view (a display and a person).
+// Tier: e2e (it starts the CLI and writes files; docs/testing.md): 16-29 s on two cores (alone,
+// and inside `ctest -L 'unit|e2e' -j2` beside other builds; 2026-12-24). What would take
+// minutes is marked in the docs, not run here: the whole paper set (check or batch of
+// scenarios/: the paper tier's Cli.ShippedPaperScenariosPassCheck), --render (software GL,
+// 2-3 min a scenario), bench, and view (a display and a person).
 #include <glob.h>
 #include <gtest/gtest.h>
 
