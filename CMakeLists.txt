@@ -113,8 +113,8 @@ target_link_libraries(xstiff_cli PRIVATE xstiff CLI11::CLI11)
 
 # tests/: a GoogleTest binary per tier, each test a ctest labelled with its tier (docs/testing.md).
 #   unit   tests/unit/<lib folder>/*_test.cc, laid out as lib/ is: in the test process only, no
-#          file written, no process started. `ctest -L unit -j2`: 10.5 s on two cores
-#          (156 tests, measured 2026-12-24 at load ~1; 20 s with two builds running beside it).
+#          file written, no process started. `ctest -L unit -j2`: about 10 s on two cores
+#          (195 tests, docs/testing.md has the current count and time).
 #   e2e    tests/e2e/*_test.cc: the CLI, batches, worker processes, files and renders on disk,
 #          Xvfb, forked children.
 #   paper  Cli.ShippedPaperScenariosPassCheck (e2e binary): every paper scenario through
