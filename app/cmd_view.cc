@@ -4,6 +4,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include <optional>
+
+#include "batch/output_lock.h"
 #include "commands.h"
 #include "common/errors.h"
 #include "path_checks.h"
@@ -37,6 +40,9 @@ Command AddView(CLI::App& app) {
     }
     ViewerWindowOptions options;
     if (!script->empty()) options.script = ReadInputScript(*script);
+    // trials are written into --record as `run` writes: one writer at a time (docs/batch.md)
+    std::optional<OutputLock> lock;
+    if (!record->empty()) lock.emplace(*record);
     ViewerSession session(variants, start, *record);  // refuses other run kinds (exit 2)
     if (const std::string problem = DisplayProblem(); !problem.empty()) {
       std::cerr << "error: xstiff view needs a display: " << problem << ".\n"

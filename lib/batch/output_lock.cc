@@ -39,7 +39,7 @@ OutputLock::OutputLock(const std::string& dir) {
     ::close(fd_);
     fd_ = -1;
     if (error == EWOULDBLOCK) {
-      throw InputError(dir + ": another xstiff command (run, check, batch, merge or report) is writing into this output "
+      throw InputError(dir + ": another xstiff command (run, check, batch, merge, report or view) is writing into this output "
                        "folder; two writers would mix their runs' files. Wait for it to finish, or give another --out");
     }
     throw InputError(dir + ": cannot lock the output folder: " + std::strerror(error));

@@ -1,4 +1,4 @@
-// One writer per output folder. `run`, `check --out`, `batch`, `merge` and `report` hold an advisory lock
+// One writer per output folder. `run`, `check --out`, `batch`, `merge`, `report` and `view --record` hold an advisory lock
 // (flock, exclusive) on the --out folder itself for as long as they write into it; a second
 // command given the same folder does not wait: it exits 2 at once with a message naming the
 // folder, before it writes anything (docs/batch.md, "One writer per output folder"). The lock

@@ -23,13 +23,22 @@ TEST(OneWriter, ASecondWriterExitsTwoWhileTheFolderIsLocked) {
   for (const std::string verb : {"run", "check", "batch"}) {
     const test::CliResult r = test::RunCliBounded(verb + " " + (dir / "s.yaml").string() + " --out " + (dir / "out").string(), 30);
     EXPECT_EQ(r.exit_code, 2) << verb << ": " << r.output;
-    EXPECT_NE(r.output.find("another xstiff command (run, check, batch, merge or report) is writing into this output folder"),
+    EXPECT_NE(r.output.find("another xstiff command (run, check, batch, merge, report or view) is writing into this output folder"),
               std::string::npos)
         << r.output;
   }
   const test::CliResult merge = test::RunCliBounded("merge " + (dir / "s.yaml").string() + " --shards " + dir.string() +
                                                     " --out " + (dir / "out").string(), 30);
   EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  // report and view --record write into their folder too
+  const test::CliResult report = test::RunCliBounded("report " + (dir / "out").string() + " --scenarios " +
+                                                     (dir / "s.yaml").string(), 30);
+  EXPECT_EQ(report.exit_code, 2) << report.output;
+  EXPECT_NE(report.output.find("another xstiff command"), std::string::npos) << report.output;
+  const test::CliResult view = test::RunCliBounded("view " + test::SourcePath("scenarios/fig03_04_push.yaml") +
+                                                   " --record " + (dir / "out").string(), 30);
+  EXPECT_EQ(view.exit_code, 2) << view.output;
+  EXPECT_NE(view.output.find("another xstiff command"), std::string::npos) << view.output;
   EXPECT_TRUE(fs::is_empty(dir / "out"));  // nothing written by any of them
   EXPECT_THROW(OutputLock((dir / "out").string()), InputError);  // a second lock in one process too
 }
