@@ -126,18 +126,17 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     // MuJoCo accumulates time; the step count is the exact clock
     d->time = step * dt;
     ThrowIfInterrupted(d->time);
-    constraints.Observe(m, d, d->time);
+    constraints.Observe(d, d->time);
     const std::string reason = DivergenceReason(m, d);
     if (!reason.empty()) {
       out.diverged = true;
-      const std::string acting = constraints.ActingNear(d->time, 10 * dt);
-      out.reason = acting.empty() ? reason : reason + "; constraints acting just before: " + acting;
+      out.reason = constraints.WithActingBefore(m, reason, d->time, 10 * dt);
       break;
     }
     if (step % steps_per_sample == 0) sample();
   }
   out.stop_time = d->time;
-  out.constraints = constraints.Activity();
+  out.constraints = constraints.Activity(m);
   out.x_final.resize(3 * n);
   for (int i = 0; i < n; ++i) {
     out.x_final[i] = d->act[act_adr[i]];

@@ -1,5 +1,6 @@
 #include "sim/constraint_log.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,7 +9,9 @@ namespace {
 
 // More contact pairs than this are counted together under "(other pairs)": a model dragged
 // along a floor touches hundreds of geom pairs and metrics.json stays readable.
-constexpr size_t kMaxSources = 64;
+constexpr size_t kMaxContactPairs = 64;
+constexpr int kContact = mjCNSTR_CONTACT_FRICTIONLESS;  // the three contact types count as one
+constexpr int kOtherPairs = -2;                          // the id of the lumped pairs
 
 std::string Named(const mjModel* m, int type, int id, const char* what) {
   const char* name = mj_id2name(m, type, id);
@@ -39,19 +42,15 @@ std::string EqualityName(const mjModel* m, int eq) {
   return out;
 }
 
-// the source of constraint row i: (kind, name)
-std::pair<std::string, std::string> SourceOf(const mjModel* m, const mjData* d, int i) {
-  const int id = d->efc_id[i];
-  switch (d->efc_type[i]) {
+// (kind, name) of a source
+std::pair<std::string, std::string> Describe(const mjModel* m, int group, int id, int id2) {
+  switch (group) {
     case mjCNSTR_EQUALITY: return {"equality", EqualityName(m, id)};
     case mjCNSTR_FRICTION_DOF: return {"dof_friction", Named(m, mjOBJ_JOINT, m->dof_jntid[id], "joint")};
     case mjCNSTR_FRICTION_TENDON: return {"tendon_friction", Named(m, mjOBJ_TENDON, id, "tendon")};
     case mjCNSTR_LIMIT_JOINT: return {"joint_limit", Named(m, mjOBJ_JOINT, id, "joint")};
     case mjCNSTR_LIMIT_TENDON: return {"tendon_limit", Named(m, mjOBJ_TENDON, id, "tendon")};
-    default: {
-      const mjContact& c = d->contact[id];
-      return {"contact", GeomName(m, c.geom1) + "/" + GeomName(m, c.geom2)};
-    }
+    default: return {"contact", id == kOtherPairs ? "(other pairs)" : GeomName(m, id) + "/" + GeomName(m, id2)};
   }
 }
 
@@ -71,42 +70,49 @@ std::string Describe(const ConstraintActivity& a) {
 
 }  // namespace
 
-void ConstraintLog::Observe(const mjModel* m, const mjData* d, double t) {
-  std::map<std::pair<std::string, std::string>, double> now;  // this step's |force| per source
+void ConstraintLog::Observe(const mjData* d, double t) {
+  std::map<Source, double> now;  // this step's |force| per source
+  size_t pairs = 0;
+  for (const auto& [source, tally] : sources_) pairs += std::get<0>(source) == kContact ? 1 : 0;
   for (int i = 0; i < d->nefc; ++i) {
     if (d->efc_force[i] == 0) continue;
-    std::pair<std::string, std::string> source = SourceOf(m, d, i);
-    if (source.first == "contact" && !sources_.count(source) && !now.count(source) && sources_.size() >= kMaxSources) {
-      source.second = "(other pairs)";
+    const int type = d->efc_type[i], id = d->efc_id[i];
+    Source source{type, id, -1};
+    if (type >= mjCNSTR_CONTACT_FRICTIONLESS) {
+      source = {kContact, d->contact[id].geom1, d->contact[id].geom2};
+      if (!sources_.count(source) && !now.count(source) && pairs >= kMaxContactPairs) source = {kContact, kOtherPairs, -1};
+      if (!sources_.count(source) && !now.count(source)) ++pairs;
     }
     now[source] += std::abs(d->efc_force[i]);
   }
   for (const auto& [source, force] : now) {
-    ConstraintActivity& a = sources_[source];
-    if (a.steps == 0) {
-      a.kind = source.first;
-      a.name = source.second;
-      a.first_time = t;
-    }
+    Tally& a = sources_[source];
+    if (a.steps == 0) a.first_time = t;
     ++a.steps;
     a.last_time = t;
     if (!(force <= a.peak_force)) a.peak_force = force;  // a NaN force is kept: it says something
   }
 }
 
-std::vector<ConstraintActivity> ConstraintLog::Activity() const {
+std::vector<ConstraintActivity> ConstraintLog::Activity(const mjModel* m) const {
   std::vector<ConstraintActivity> out;
-  for (const auto& [source, a] : sources_) out.push_back(a);
+  for (const auto& [source, t] : sources_) {
+    const auto [kind, name] = Describe(m, std::get<0>(source), std::get<1>(source), std::get<2>(source));
+    out.push_back({kind, name, t.steps, t.first_time, t.last_time, t.peak_force});
+  }
+  std::sort(out.begin(), out.end(), [](const ConstraintActivity& a, const ConstraintActivity& b) {
+    return std::tie(a.kind, a.name) < std::tie(b.kind, b.name);
+  });
   return out;
 }
 
-std::string ConstraintLog::ActingNear(double t, double window) const {
-  std::string out;
-  for (const auto& [source, a] : sources_) {
+std::string ConstraintLog::WithActingBefore(const mjModel* m, const std::string& reason, double t, double window) const {
+  std::string acting;
+  for (const ConstraintActivity& a : Activity(m)) {
     if (a.last_time < t - window) continue;
-    out += (out.empty() ? "" : ", ") + Describe(a);
+    acting += (acting.empty() ? "" : ", ") + Describe(a);
   }
-  return out;
+  return acting.empty() ? reason : reason + "; constraints acting just before: " + acting;
 }
 
 std::string ConstraintWarning(const std::vector<ConstraintActivity>& activity) {

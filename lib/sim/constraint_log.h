@@ -6,7 +6,7 @@
 
 #include <map>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -17,18 +17,25 @@ namespace xstiff {
 
 class ConstraintLog {
  public:
-  // after a step (or mj_forward): the constraint rows d->efc_* of that evaluation, at time t
-  void Observe(const mjModel* m, const mjData* d, double t);
+  // after a step (or mj_forward): the constraint rows d->efc_* of that evaluation, at time t.
+  // Per step it only sums forces by integer ids; names are made when the log is read.
+  void Observe(const mjData* d, double t);
 
   // every source that acted, sorted by kind then name
-  std::vector<ConstraintActivity> Activity() const;
+  std::vector<ConstraintActivity> Activity(const mjModel* m) const;
 
-  // "joint limit 'elbow' (peak 3.2), contact 'hand/floor' (peak 41)": the sources that acted
-  // within `window` s before t; "" when none did
-  std::string ActingNear(double t, double window) const;
+  // `reason` followed by "; constraints acting just before: joint limit 'elbow' (peak force 3.2), …",
+  // the sources that acted within `window` s before t; `reason` alone when none did
+  std::string WithActingBefore(const mjModel* m, const std::string& reason, double t, double window) const;
 
  private:
-  std::map<std::pair<std::string, std::string>, ConstraintActivity> sources_;
+  struct Tally {
+    long steps = 0;
+    double first_time = 0, last_time = 0, peak_force = 0;
+  };
+  // (mjtConstraint group, object id, second id: a contact's second geom, else -1)
+  using Source = std::tuple<int, int, int>;
+  std::map<Source, Tally> sources_;
 };
 
 // One line per source that hit something (IsHit), for a run's warnings; "" when none did.

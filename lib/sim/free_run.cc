@@ -40,11 +40,11 @@ RunResult RunFreeSimulation(const Scenario& s) {
   // that shows the blow-up is kept as the last row
   const double scale = EnergyScale(sim.model(), e0);
   ConstraintLog constraints;
-  constraints.Observe(sim.model(), sim.data(), 0);
+  constraints.Observe(sim.data(), 0);
   for (long step = 1; step <= steps; ++step) {
     sim.Step();
     ThrowIfInterrupted(sim.time());
-    constraints.Observe(sim.model(), sim.data(), step * s.timestep);
+    constraints.Observe(sim.data(), step * s.timestep);
     std::string reason = sim.DivergenceReason();
     if (reason.empty() && step % steps_per_sample == 0) {
       const Simulation::Energies e = Sample(sim, site, row);
@@ -56,13 +56,13 @@ RunResult RunFreeSimulation(const Scenario& s) {
       result.stop_time = step * s.timestep;  // not sim.time(): a bad qacc made MuJoCo reset it
       // a limit or contact this stiff is the usual cause: name what was pushing (within two
       // samples, the energy check's resolution)
-      const std::string acting = constraints.ActingNear(result.stop_time, std::max(10 * s.timestep, 2.0 / s.record.rate));
-      result.reason = acting.empty() ? reason : reason + "; constraints acting just before: " + acting;
+      result.reason = constraints.WithActingBefore(sim.model(), reason, result.stop_time,
+                                                   std::max(10 * s.timestep, 2.0 / s.record.rate));
       break;
     }
   }
   if (!result.diverged()) result.stop_time = sim.time();
-  result.constraints = constraints.Activity();
+  result.constraints = constraints.Activity(sim.model());
   for (int w = 0; w < mjNWARNING; ++w) {
     const int count = sim.data()->warning[w].number;
     if (count > 0) {

@@ -251,12 +251,11 @@ bool VirtualCouplingLoop::Pass(bool last) {
   }
   mj_step2(m, d);
   ThrowIfInterrupted(d->time);
-  x.constraints.Observe(m, d, d->time);
+  x.constraints.Observe(d, d->time);
 
   result.reason = DivergenceReason(m, d);
   if (!result.reason.empty()) {
-    const std::string acting = x.constraints.ActingNear(d->time, 10 * m->opt.timestep);
-    if (!acting.empty()) result.reason += "; constraints acting just before: " + acting;
+    result.reason = x.constraints.WithActingBefore(m, result.reason, d->time, 10 * m->opt.timestep);
     result.ending = RunEnding::kDiverged;
     x.ended = true;
     return false;
@@ -275,7 +274,7 @@ RunResult VirtualCouplingLoop::Finish(const std::vector<InteractionSpec>& added)
   VirtualRunFacts& facts = x.facts;
   const std::vector<std::unique_ptr<Interaction>>& interactions = x.interactions;
   result.stop_time = x.d->time;
-  result.constraints = x.constraints.Activity();
+  result.constraints = x.constraints.Activity(x.m);
 
   // the free-motion window starts when the last interaction let go
   facts.free_from = vc.virtual_system.free_from;
