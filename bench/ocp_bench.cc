@@ -13,12 +13,14 @@
 #include "dynamics/rigid_body.h"
 #include "model/model.h"
 #include "ocp/elastic_dynamics.h"
+#include "ocp/kkt_linear_solver.h"
 #include "ocp/solve_throw.h"
 
 namespace xstiff {
 namespace {
 
-ThrowProblem Fig10(const mjModel* m, bool coupled, ObjectiveKind objective, bool exact) {
+ThrowProblem Fig10(const mjModel* m, bool coupled, ObjectiveKind objective, bool exact,
+                   LinearSolverKind solver = LinearSolverKind::kLdlt) {
   ThrowProblem p;
   p.model = m;
   p.q0 = Eigen::VectorXd::Zero(m->nv);
@@ -29,6 +31,22 @@ ThrowProblem Fig10(const mjModel* m, bool coupled, ObjectiveKind objective, bool
   p.exact_derivatives = exact;
   p.initial_guess = InitialGuessKind::kRandom;
   p.seed = 1;
+  p.linear_solver = solver;
+  return p;
+}
+
+// Fig. 12's problem (scenarios/fig12_13_shoulder_throw.yaml), start `start` of its multistart
+ThrowProblem Fig12(const mjModel* m, bool coupled, int start, LinearSolverKind solver) {
+  ThrowProblem p;
+  p.model = m;
+  p.q0 = Eigen::Vector3d(0, 0, M_PI / 2);
+  DataPtr d = MakeData(m);
+  p.K = coupled ? Eigen::MatrixXd(75 * MassMatrix(m, d.get(), p.q0))
+                : Eigen::MatrixXd(75 * Eigen::MatrixXd::Identity(m->nv, m->nv));
+  p.T = 0.75;
+  p.initial_guess = InitialGuessKind::kRandom;
+  p.seed = 1 + start;
+  p.linear_solver = solver;
   return p;
 }
 
@@ -40,6 +58,7 @@ void ThrowSolve(benchmark::State& state, bool coupled, ObjectiveKind objective, 
   state.counters["iterations"] = r.stats.iterations;
   state.counters["status"] = r.stats.status;
   state.counters["ee_speed"] = r.stats.ee_speed;
+  state.counters["factorisations"] = KktLinearSolverCounts().factorisations;
 }
 
 BENCHMARK_CAPTURE(ThrowSolve, coupled_speed2_exact, true, ObjectiveKind::kSpeedSquared, true)->Unit(benchmark::kMillisecond);
@@ -48,6 +67,22 @@ BENCHMARK_CAPTURE(ThrowSolve, uncoupled_speed2_exact, false, ObjectiveKind::kSpe
 BENCHMARK_CAPTURE(ThrowSolve, uncoupled_speed2_fd, false, ObjectiveKind::kSpeedSquared, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ThrowSolve, coupled_speed_exact, true, ObjectiveKind::kSpeed, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ThrowSolve, coupled_speed_fd, true, ObjectiveKind::kSpeed, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ThrowSolve, uncoupled_speed_exact, false, ObjectiveKind::kSpeed, true)->Unit(benchmark::kMillisecond);
+
+void ShoulderStart(benchmark::State& state, bool coupled, int start, LinearSolverKind solver) {
+  const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/shoulder_arm.xml");
+  const ThrowProblem p = Fig12(m.get(), coupled, start, solver);
+  ThrowResult r;
+  for (auto _ : state) r = SolveThrow(p);
+  state.counters["iterations"] = r.stats.iterations;
+  state.counters["status"] = r.stats.status;
+  state.counters["ee_speed"] = r.stats.ee_speed;
+  state.counters["factorisations"] = KktLinearSolverCounts().factorisations;
+}
+BENCHMARK_CAPTURE(ShoulderStart, coupled_1_ldlt, true, 1, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ShoulderStart, coupled_1_mumps, true, 1, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ShoulderStart, uncoupled_5_ldlt, false, 5, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ShoulderStart, uncoupled_5_mumps, false, 5, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace xstiff

@@ -12,6 +12,7 @@
 
 #include "common/cancellation.h"
 #include "common/errors.h"
+#include "ocp/kkt_linear_solver.h"
 #include "ocp/throw_nlp.h"
 #include "ocp/trajectory_rollout.h"
 
@@ -60,12 +61,18 @@ SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcript
   // process at a time. Held for the application's whole life, MUMPS's included.
   static std::mutex ipopt_mutex;
   const std::lock_guard<std::mutex> lock(ipopt_mutex);
+  ReleaseKktFactorisations();  // the previous solve's, its application gone
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner
   app->Options()->SetIntegerValue("print_level", problem.print_level);
   app->Options()->SetNumericValue("tol", problem.tol);
   app->Options()->SetIntegerValue("max_iter", problem.max_iter);
-  app->Options()->SetStringValue("linear_solver", "mumps");
+  if (problem.linear_solver == LinearSolverKind::kLdlt) {
+    RegisterKktLinearSolver();
+    app->Options()->SetStringValue("linear_solver", "ma27");  // the entry points kkt_linear_solver.h registers
+  } else {
+    app->Options()->SetStringValue("linear_solver", "mumps");
+  }
   app->Options()->SetStringValue("hessian_approximation",
                                  problem.hessian == HessianKind::kLimitedMemory
                                      ? "limited-memory" : "exact");

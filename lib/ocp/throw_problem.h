@@ -27,6 +27,11 @@ enum class HessianKind {
   kLimitedMemory,     // Ipopt's L-BFGS
 };
 
+enum class LinearSolverKind {
+  kLdlt,   // xstiff's sparse LDLᵀ with static pivots (sparse_ldlt.h, kkt_linear_solver.h)
+  kMumps,  // Debian's MUMPS, as Ipopt ships it
+};
+
 enum class InitialGuessKind {
   kRest,    // x ≡ x(0), u ≡ 0: Ipopt stays at the trivial stationary point (speed 0)
   kRandom,  // random seeded control, states from integrating Eq. (12): starts from motion
@@ -59,6 +64,7 @@ struct ThrowProblem {
   // exact derivatives of the dynamics and objective where the model allows them
   // (exact_derivatives.h), else finite differences on MuJoCo; false: finite differences always
   bool exact_derivatives = true;
+  LinearSolverKind linear_solver = LinearSolverKind::kLdlt;
   InitialGuessKind initial_guess = InitialGuessKind::kRandom;
   std::uint64_t seed = 1;       // random guesses: start s uses seed + s
   Trajectory guess;             // for kGiven (same grid)

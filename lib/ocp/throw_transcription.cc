@@ -43,6 +43,7 @@ ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
   if (problem.q_max.size() == n) q_max_ = problem.q_max;
   qd_max_ = problem.qd_max.size() == n ? problem.qd_max : Eigen::VectorXd::Constant(n, kInf);
 
+  if (model.exact_derivatives) taped_ = std::make_unique<TapedAcceleration>(model.tree, model.K);
   points_.resize(layout_.NumPoints());
   hess_blocks_.resize(layout_.NumPoints());
 }
@@ -128,10 +129,13 @@ void ThrowTranscription::EvaluatePoints(const double* z, bool with_jacobian) {
     PointDynamics& p = points_[j];
     p.xdot.resize(3 * n);
     if (with_jacobian) {
-      Eigen::VectorXd a;
-      AccelerationJacobian(model_, data_, w, a, p.A);
+      if (taped_) {
+        taped_->Jacobian(w, a_, p.A);
+      } else {
+        AccelerationJacobian(model_, data_, w, a_, p.A);
+      }
       p.xdot << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
-          Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n), a;
+          Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n), a_;
     } else {
       Dynamics(model_, data_, w, w + 3 * n, p.xdot.data());
     }
@@ -160,7 +164,11 @@ void ThrowTranscription::HessianValues(const double* z, double sigma, const doub
                                        double* values) {
   const std::vector<Eigen::VectorXd> mu = AccelerationWeights(layout_, h_, lambda);
   for (int j = 0; j < layout_.NumPoints(); ++j) {
-    AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+    if (taped_) {
+      taped_->Hessian(z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+    } else {
+      AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+    }
   }
   if (sigma != 0) AddObjectiveHessian(z, sigma, hess_blocks_[2 * problem_.N]);
   HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);

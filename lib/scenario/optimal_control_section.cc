@@ -11,7 +11,7 @@ namespace {
 
 const std::vector<std::string> kKeys = {"T",     "N",          "theta_dot_max", "objective", "direction",
                                         "hessian", "guess",    "seed",          "multistart", "q_min",
-                                        "q_max", "link_velocity_max", "tol",    "max_iter"};
+                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver"};
 constexpr double kNoBound = 1e20;  // Ipopt reads |bound| ≥ 1e19 as none
 
 // a whole number in [lo, hi]
@@ -51,6 +51,9 @@ class SectionParser {
       }
     }
     if (node["hessian"]) spec.hessian = r_.Enum(node["hessian"], Path("hessian"), kOcpHessianNames);
+    if (node["linear_solver"]) {
+      spec.linear_solver = r_.Enum(node["linear_solver"], Path("linear_solver"), kOcpLinearSolverNames);
+    }
     if (node["guess"]) spec.guess = r_.Enum(node["guess"], Path("guess"), kOcpGuessNames);
     if (node["seed"]) spec.seed = static_cast<std::uint64_t>(Integer(r_, node["seed"], Path("seed"), 0, 9007199254740992.0));
     if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
@@ -153,6 +156,7 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   out << YAML::Key << "direction" << YAML::Value;
   Numbers(out, spec.direction);
   out << YAML::Key << "hessian" << YAML::Value << NameOf(kOcpHessianNames, spec.hessian);
+  out << YAML::Key << "linear_solver" << YAML::Value << NameOf(kOcpLinearSolverNames, spec.linear_solver);
   out << YAML::Key << "guess" << YAML::Value << NameOf(kOcpGuessNames, spec.guess);
   out << YAML::Key << "seed" << YAML::Value << spec.seed;
   out << YAML::Key << "multistart" << YAML::Value << spec.multistart;

@@ -19,6 +19,10 @@ inline constexpr EnumName<OcpObjective> kOcpObjectiveNames[] = {
 // exact (second differences on MuJoCo) | lbfgs (Ipopt's L-BFGS)
 enum class OcpHessian { kExact, kLbfgs };
 inline constexpr EnumName<OcpHessian> kOcpHessianNames[] = {{OcpHessian::kExact, "exact"}, {OcpHessian::kLbfgs, "lbfgs"}};
+// the KKT systems' solver: ldlt (xstiff's sparse LDLᵀ, ocp/sparse_ldlt.h) | mumps (Debian's MUMPS)
+enum class OcpLinearSolver { kLdlt, kMumps };
+inline constexpr EnumName<OcpLinearSolver> kOcpLinearSolverNames[] = {{OcpLinearSolver::kLdlt, "ldlt"},
+                                                                      {OcpLinearSolver::kMumps, "mumps"}};
 // rest (stays at the trivial stationary point) | random
 enum class OcpGuess { kRest, kRandom };
 inline constexpr EnumName<OcpGuess> kOcpGuessNames[] = {{OcpGuess::kRest, "rest"}, {OcpGuess::kRandom, "random"}};
@@ -32,6 +36,7 @@ struct OptimalControlSpec {
   std::vector<double> direction = {1, 0, 0};  // world frame, for objective direction
 
   OcpHessian hessian = OcpHessian::kExact;
+  OcpLinearSolver linear_solver = OcpLinearSolver::kLdlt;
   OcpGuess guess = OcpGuess::kRandom;
   std::uint64_t seed = 1;         // random guesses: start s uses seed + s
   int multistart = 1;             // Ipopt runs; the best successful local optimum is kept

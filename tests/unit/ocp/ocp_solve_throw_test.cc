@@ -179,6 +179,20 @@ TEST_F(SolveThrowTest, LimitedMemoryHessianReachesTheSameOptimum) {
   EXPECT_NEAR(r.stats.ee_speed, result_->stats.ee_speed, 1e-4);
 }
 
+// xstiff's LDLᵀ (the default) and MUMPS solve the same KKT systems: the same local optimum,
+// to Ipopt's tolerance, on both the coupled and the uncoupled throw
+TEST_F(SolveThrowTest, BothLinearSolversReachTheSameOptimum) {
+  EXPECT_EQ(problem_->linear_solver, LinearSolverKind::kLdlt);
+  for (bool coupled : {true, false}) {
+    ThrowProblem ldlt = Fig10Problem(coupled), mumps = ldlt;
+    mumps.linear_solver = LinearSolverKind::kMumps;
+    const ThrowResult a = SolveThrow(ldlt), b = SolveThrow(mumps);
+    ASSERT_TRUE(a.success() && b.success()) << a.stats.status_name << " " << b.stats.status_name;
+    EXPECT_NEAR(a.stats.ee_speed, b.stats.ee_speed, 1e-7 * b.stats.ee_speed) << coupled;
+    EXPECT_LT((a.trajectory.u - b.trajectory.u).cwiseAbs().maxCoeff(), 1e-4) << coupled;
+  }
+}
+
 TEST_F(SolveThrowTest, GivenGuessFromTheSolutionConvergesAtOnce) {
   ThrowProblem p = *problem_;
   p.initial_guess = InitialGuessKind::kGiven;

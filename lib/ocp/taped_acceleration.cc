@@ -1,0 +1,50 @@
+// Recording a(x) on the tape, and its derivatives (see taped_acceleration.h).
+#include "ocp/taped_acceleration.h"
+
+#include "common/errors.h"
+#include "dynamics/tree_dynamics.h"
+
+namespace xstiff {
+
+TapedAcceleration::TapedAcceleration(const KinematicTree& tree, const Eigen::MatrixXd& K) : n_(tree.n) {
+  const int n = n_;
+  XSTIFF_CHECK(K.rows() == n && K.cols() == n);
+  {
+    ExpressionTape::RecordingScope scope(tape_);
+    VectorX<Traced> theta(n), q(n), qd(n);
+    for (int i = 0; i < n; ++i) {
+      theta[i] = tape_.Input(i);
+      q[i] = tape_.Input(n + i);
+      qd[i] = tape_.Input(2 * n + i);
+    }
+    const TreePose<Traced> pose = PoseTree<Traced>(tree, q.data());
+    const MatrixX<Traced> M = TreeMassMatrix<Traced>(tree, pose);
+    VectorX<Traced> r = TreeBias<Traced>(tree, pose, qd.data());
+    for (int i = 0; i < n; ++i) {
+      r[i] = -r[i];
+      for (int j = 0; j < n; ++j) r[i] -= Traced(K(i, j)) * (q[j] - theta[j]);  // K's zeros fold away
+    }
+    const VectorX<Traced> acc = SolveSymmetric<Traced>(M, r);
+    tape_.SetOutputs(std::vector<Traced>(acc.data(), acc.data() + n));
+  }
+  for (int d = n; d < 3 * n; ++d) directions_.push_back(d);
+}
+
+void TapedAcceleration::Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A) {
+  a.resize(n_);
+  tape_.Jacobian(x, a.data(), A);
+}
+
+void TapedAcceleration::Hessian(const double* x, const double* mu, Eigen::MatrixXd& H) {
+  const int n = n_;
+  tape_.Hessian(x, mu, directions_, columns_);
+  H.setZero(3 * n, 3 * n);
+  H.rightCols(2 * n) = columns_;
+  H.block(0, n, n, 2 * n) = columns_.topRows(n);
+  H.block(n, 0, 2 * n, n) = columns_.topRows(n).transpose();
+  // the [q, q̇] block is symmetric to round-off; make it exactly so, as Ipopt reads one triangle
+  const Eigen::MatrixXd lower = H.bottomRightCorner(2 * n, 2 * n);
+  H.bottomRightCorner(2 * n, 2 * n) = 0.5 * (lower + lower.transpose());
+}
+
+}  // namespace xstiff
