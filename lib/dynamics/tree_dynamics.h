@@ -1,6 +1,6 @@
 // M(q), h(q, q̇) = C(q, q̇)q̇ + g(q) and the site velocity on a KinematicTree, for any scalar
-// type T: doubles, or Eigen's AutoDiffScalar for exact first and second derivatives (the
-// elastic-joint optimal control, ocp/exact_derivatives.h). Same conventions as MuJoCo
+// type T: doubles, or a scalar that records them for automatic differentiation (the
+// elastic-joint optimal control, ocp/expression_tape.h). Same conventions as MuJoCo
 // (kinematic_tree.h); tests check every value against MuJoCo's mj_crb, mj_rne and mj_jacSite.
 //
 // Spatial vectors are in world coordinates about the world origin (Featherstone 2008, ch. 2):
@@ -145,7 +145,7 @@ MatrixX<T> TreeMassMatrix(const KinematicTree& tree, const TreePose<T>& pose) {
     parent.rotational += sum.rotational;
   }
   MatrixX<T> M = MatrixX<T>::Zero(tree.n, tree.n);
-  // typed T: an AutoDiffScalar sum returned as auto would refer to destroyed temporaries
+  // typed T: an expression-template scalar's sum returned as auto would refer to destroyed temporaries
   auto dot = [](const Motion<T>& s, const Motion<T>& f) -> T { return s.w.dot(f.w) + s.v.dot(f.v); };
   for (int j = 0; j < tree.n; ++j) {
     const Motion<T> f = composite[tree.dof_body[j]].Apply(pose.axis[j]);

@@ -4,7 +4,6 @@
 #include "common/errors.h"
 #include "dynamics/rigid_body.h"
 #include "dynamics/tree_dynamics.h"
-#include "ocp/exact_derivatives.h"
 
 namespace xstiff {
 namespace {
@@ -58,12 +57,12 @@ ElasticJointModel MakeElasticJointModel(const mjModel* m, const Eigen::MatrixXd&
                                 "' in the MJCF; add <site name=\"" + site + "\"/> at the tip");
   }
   model.tree = ReadKinematicTree(m, model.site, &model.derivatives_note);
-  if (model.derivatives_note.empty() && model.n > kMaxExactJoints) {
-    model.derivatives_note = std::to_string(model.n) + " joints, above the " +
-                             std::to_string(kMaxExactJoints) + " of the exact derivatives";
-  }
   if (model.derivatives_note.empty()) model.derivatives_note = TreeMismatch(m, model.tree);
   model.exact_derivatives = model.derivatives_note.empty();
+  if (model.exact_derivatives) {
+    model.taped_acceleration = std::make_shared<const TapedAcceleration>(model.tree, model.K);
+    model.taped_site = std::make_shared<const TapedSiteVelocity>(model.tree);
+  }
   return model;
 }
 
@@ -119,7 +118,9 @@ void Dynamics(const ElasticJointModel& model, ElasticJointData& data, const doub
 
 void AccelerationJacobian(const ElasticJointModel& model, ElasticJointData& data,
                           const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A) {
-  if (model.exact_derivatives) return ExactAccelerationJacobian(model.tree, model.K, x, a, A);
+  if (model.exact_derivatives && model.taped_acceleration) {
+    return model.taped_acceleration->Jacobian(x, a, A, data.tape_work);
+  }
   const int n = model.n;
   const double eps = model.fd_step;
   A.resize(n, 3 * n);
@@ -165,6 +166,9 @@ void AccelerationJacobian(const ElasticJointModel& model, ElasticJointData& data
 
 void AccelerationHessian(const ElasticJointModel& model, ElasticJointData& data,
                          const double* x, const double* mu, Eigen::MatrixXd& H) {
+  if (model.exact_derivatives && model.taped_acceleration) {
+    return model.taped_acceleration->Hessian(x, mu, H, data.tape_work);
+  }
   const int n = model.n;
   const double dq = model.fd2_step;
   const double dv = 1e-2;  // a is quadratic in q̇: its second differences are exact at any step

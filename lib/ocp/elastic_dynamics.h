@@ -12,15 +12,16 @@
 // (its own springs, damping) are NOT part of h: mj_passive is never called, so a stiffness
 // plugin installed in mjcb_passive does not leak in; the spring is the K of this struct.
 //
-// First derivatives are exact (exact_derivatives.h: automatic differentiation of the same
-// rigid-body terms, checked against MuJoCo when the model is made) wherever the tree allows it:
-// hinge and slide joints, at most kMaxExactJoints. The Hessian, and the first derivatives
-// otherwise or on request, are finite differences on MuJoCo, exploiting the structure of Eq. (12):
+// The Jacobian and the Hessian are exact (taped_acceleration.h: automatic differentiation of
+// the same rigid-body terms on a tape, the tree checked against MuJoCo when the model is made)
+// wherever the tree allows it: hinge and slide joints. Otherwise, or on request, they are
+// finite differences on MuJoCo, exploiting the structure of Eq. (12):
 //   ∂a/∂θ = M(q)⁻¹ K exactly (a is affine in θ),
 //   ∂a/∂q̇ central differences (a is quadratic in q̇, so they are exact up to round-off),
 //   ∂a/∂q central differences (the only truncation error; bounded by a test).
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Dense>
@@ -28,6 +29,7 @@
 
 #include "dynamics/kinematic_tree.h"
 #include "model/model.h"
+#include "ocp/taped_acceleration.h"
 
 namespace xstiff {
 
@@ -42,6 +44,10 @@ struct ElasticJointModel {
   KinematicTree tree;          // the same model for automatic differentiation
   bool exact_derivatives = false;   // the tree stands for m (checked); false: finite differences
   std::string derivatives_note;     // why finite differences, when they are used
+  // the tree's a(x) and site velocity on tapes (taped_acceleration.h), made with the model
+  // when the tree stands for m; read-only, shared by copies of the model
+  std::shared_ptr<const TapedAcceleration> taped_acceleration;
+  std::shared_ptr<const TapedSiteVelocity> taped_site;
 };
 
 // mutable: MuJoCo's scratch and ours; one per thread
@@ -52,6 +58,7 @@ struct ElasticJointData {
   Eigen::VectorXd a;        // rad/s² (n)
   Eigen::MatrixXd MinvK;    // 1/s² (n x n) M(q)⁻¹ K at the current configuration
   Eigen::MatrixXd jacp;     // (3 x n) site translational Jacobian, row-major copy from MuJoCo
+  TapeWork tape_work;       // the tapes' sweeps
 };
 
 // checks the model (hinge/slide joints only, site exists, K is n x n) and throws

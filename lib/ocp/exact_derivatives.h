@@ -1,13 +1,15 @@
-// Exact derivatives of Eq. (12) and of the end-effector velocity of Eq. (14), by forward-mode
-// automatic differentiation (Eigen's AutoDiffScalar; nested for second order) of the rigid-body
-// terms in dynamics/tree_dynamics.h. They replace the finite differences on MuJoCo of
-// elastic_dynamics.h, whose noise (about 1e-8 in ∂a/∂q) kept Ipopt's dual infeasibility above
-// its tolerance. The values themselves still come from MuJoCo; tests hold the two to round-off.
+// Exact derivatives of Eq. (12) and of the end-effector velocity of Eq. (14) for a kinematic
+// tree, by automatic differentiation on expression tapes (taped_acceleration.h) of the
+// rigid-body terms in dynamics/tree_dynamics.h. They replace the finite differences on MuJoCo
+// of elastic_dynamics.h, whose noise (about 1e-8 in ∂a/∂q) kept Ipopt's dual infeasibility
+// above its tolerance. The values themselves still come from MuJoCo; tests hold the two to
+// round-off.
 //
 //   a(x) = M(q)⁻¹(−h(q, q̇) − K(q − θ)),  x = [θ, q, q̇]
-//   Jacobian  A = ∂a/∂x (n x 3n): one forward sweep with the 2n directions [q, q̇]; ∂a/∂θ = M⁻¹K
+//   Jacobian  A = ∂a/∂x (n x 3n)
 //   site      v = J(q)q̇ (3), ∂v/∂[q, q̇] (3 x 2n)
-// The Hessian of the Lagrangian stays second differences on MuJoCo (elastic_dynamics.h).
+// These record a tape per call, for checks and one-off uses; the throw's iterations use the
+// tapes an ElasticJointModel keeps (elastic_dynamics.h).
 #pragma once
 
 #include <Eigen/Dense>
@@ -15,9 +17,6 @@
 #include "dynamics/kinematic_tree.h"
 
 namespace xstiff {
-
-// one fixed-size instantiation per joint count (no allocation per operation)
-constexpr int kMaxExactJoints = 8;
 
 void ExactAccelerationJacobian(const KinematicTree& tree, const Eigen::MatrixXd& K, const double* x,
                                Eigen::VectorXd& a, Eigen::MatrixXd& A);

@@ -157,33 +157,34 @@ void ExpressionTape::SetOutputs(const std::vector<Traced>& outputs) {
   recorded_.clear();
   outputs_.clear();
   for (const Traced& y : outputs) outputs_.push_back(renumber[y.id]);
-  value_.assign(ops_.size(), 0.0);
-  aux_.assign(ops_.size(), 0.0);
-  adjoint_.assign(ops_.size(), 0.0);
 }
 
-void ExpressionTape::Values(const double* x) {
+void ExpressionTape::Values(const double* x, TapeWork& work) const {
   const int size = static_cast<int>(ops_.size());
+  work.value.resize(size);
+  work.aux.resize(size);
+  std::vector<double>& value = work.value;
+  std::vector<double>& aux = work.aux;
   for (int i = 0; i < size; ++i) {
     const TapeOp& op = ops_[i];
-    double& v = value_[i];
+    double& v = value[i];
     switch (op.kind) {
       case TapeOp::kConstant: v = op.value; break;
       case TapeOp::kInput: v = x[static_cast<int>(op.value)]; break;
-      case TapeOp::kAdd: v = value_[op.a] + value_[op.b]; break;
-      case TapeOp::kSub: v = value_[op.a] - value_[op.b]; break;
-      case TapeOp::kMul: v = value_[op.a] * value_[op.b]; break;
-      case TapeOp::kDiv: v = value_[op.a] / value_[op.b]; break;
-      case TapeOp::kNeg: v = -value_[op.a]; break;
-      case TapeOp::kSin: v = std::sin(value_[op.a]); aux_[i] = std::cos(value_[op.a]); break;
-      case TapeOp::kCos: v = std::cos(value_[op.a]); aux_[i] = std::sin(value_[op.a]); break;
+      case TapeOp::kAdd: v = value[op.a] + value[op.b]; break;
+      case TapeOp::kSub: v = value[op.a] - value[op.b]; break;
+      case TapeOp::kMul: v = value[op.a] * value[op.b]; break;
+      case TapeOp::kDiv: v = value[op.a] / value[op.b]; break;
+      case TapeOp::kNeg: v = -value[op.a]; break;
+      case TapeOp::kSin: v = std::sin(value[op.a]); aux[i] = std::cos(value[op.a]); break;
+      case TapeOp::kCos: v = std::cos(value[op.a]); aux[i] = std::sin(value[op.a]); break;
     }
   }
 }
 
-void ExpressionTape::Forward(const double* x, double* y) {
-  Values(x);
-  for (size_t k = 0; k < outputs_.size(); ++k) y[k] = value_[outputs_[k]];
+void ExpressionTape::Forward(const double* x, double* y, TapeWork& work) const {
+  Values(x, work);
+  for (size_t k = 0; k < outputs_.size(); ++k) y[k] = work.value[outputs_[k]];
 }
 
 namespace {
@@ -216,11 +217,13 @@ inline void TangentRule(const TapeOp& op, const std::vector<double>& value, cons
 
 }  // namespace
 
-void ExpressionTape::Jacobian(const double* x, double* y, Eigen::MatrixXd& J) {
-  Values(x);
+void ExpressionTape::Jacobian(const double* x, double* y, Eigen::MatrixXd& J, TapeWork& work) const {
+  Values(x, work);
+  const std::vector<double>& value = work.value;
+  const std::vector<double>& aux = work.aux;
   const int size = static_cast<int>(ops_.size()), D = num_inputs_;
-  tangent_.resize(static_cast<size_t>(size) * D);
-  double* t = tangent_.data();
+  work.tangent.resize(static_cast<size_t>(size) * D);
+  double* t = work.tangent.data();
   for (int i = 0; i < size; ++i) {
     const TapeOp& op = ops_[i];
     if (op.kind == TapeOp::kInput) {
@@ -228,39 +231,42 @@ void ExpressionTape::Jacobian(const double* x, double* y, Eigen::MatrixXd& J) {
       for (int k = 0; k < D; ++k) ti[k] = 0;
       ti[static_cast<int>(op.value)] = 1;
     } else {
-      TangentRule(op, value_, aux_, i, D, t);
+      TangentRule(op, value, aux, i, D, t);
     }
   }
   J.resize(outputs(), D);
   for (int r = 0; r < outputs(); ++r) {
-    y[r] = value_[outputs_[r]];
+    y[r] = value[outputs_[r]];
     for (int k = 0; k < D; ++k) J(r, k) = t[static_cast<size_t>(outputs_[r]) * D + k];
   }
 }
 
 void ExpressionTape::Hessian(const double* x, const double* w, const std::vector<int>& directions,
-                             Eigen::MatrixXd& H) {
-  Values(x);
+                             Eigen::MatrixXd& H, TapeWork& work) const {
+  Values(x, work);
+  const std::vector<double>& value = work.value;
+  const std::vector<double>& aux = work.aux;
+  std::vector<double>& adjoint = work.adjoint;
   const int size = static_cast<int>(ops_.size()), D = static_cast<int>(directions.size());
-  tangent_.resize(static_cast<size_t>(size) * D);
-  adjoint_tangent_.assign(static_cast<size_t>(size) * D, 0.0);
-  std::fill(adjoint_.begin(), adjoint_.end(), 0.0);
-  double* t = tangent_.data();
+  work.tangent.resize(static_cast<size_t>(size) * D);
+  work.adjoint_tangent.assign(static_cast<size_t>(size) * D, 0.0);
+  adjoint.assign(size, 0.0);
+  double* t = work.tangent.data();
   for (int i = 0; i < size; ++i) {  // forward: tangents along the directions
     const TapeOp& op = ops_[i];
     if (op.kind == TapeOp::kInput) {
       double* ti = t + static_cast<size_t>(i) * D;
       for (int k = 0; k < D; ++k) ti[k] = directions[k] == static_cast<int>(op.value) ? 1 : 0;
     } else {
-      TangentRule(op, value_, aux_, i, D, t);
+      TangentRule(op, value, aux, i, D, t);
     }
   }
-  for (int r = 0; r < outputs(); ++r) adjoint_[outputs_[r]] += w[r];
-  double* at = adjoint_tangent_.data();
+  for (int r = 0; r < outputs(); ++r) adjoint[outputs_[r]] += w[r];
+  double* at = work.adjoint_tangent.data();
   H.setZero(num_inputs_, D);
   for (int i = size - 1; i >= 0; --i) {  // reverse: adjoints and their tangents
     const TapeOp& op = ops_[i];
-    const double A = adjoint_[i];
+    const double A = adjoint[i];
     const double* Ai = at + static_cast<size_t>(i) * D;
     if (op.kind == TapeOp::kInput) {
       for (int k = 0; k < D; ++k) H(static_cast<int>(op.value), k) += Ai[k];
@@ -274,8 +280,8 @@ void ExpressionTape::Hessian(const double* x, const double* w, const std::vector
       case TapeOp::kSub: {
         const double sign = op.kind == TapeOp::kAdd ? 1 : -1;
         double* Ab = at + static_cast<size_t>(op.b) * D;
-        adjoint_[op.a] += A;
-        adjoint_[op.b] += sign * A;
+        adjoint[op.a] += A;
+        adjoint[op.b] += sign * A;
         for (int k = 0; k < D; ++k) {
           Aa[k] += Ai[k];
           Ab[k] += sign * Ai[k];
@@ -285,9 +291,9 @@ void ExpressionTape::Hessian(const double* x, const double* w, const std::vector
       case TapeOp::kMul: {
         double* Ab = at + static_cast<size_t>(op.b) * D;
         const double* tb = t + static_cast<size_t>(op.b) * D;
-        const double va = value_[op.a], vb = value_[op.b];
-        adjoint_[op.a] += A * vb;
-        adjoint_[op.b] += A * va;
+        const double va = value[op.a], vb = value[op.b];
+        adjoint[op.a] += A * vb;
+        adjoint[op.b] += A * va;
         for (int k = 0; k < D; ++k) {
           Aa[k] += Ai[k] * vb + A * tb[k];
           Ab[k] += Ai[k] * va + A * ta[k];
@@ -298,9 +304,9 @@ void ExpressionTape::Hessian(const double* x, const double* w, const std::vector
         double* Ab = at + static_cast<size_t>(op.b) * D;
         const double* tb = t + static_cast<size_t>(op.b) * D;
         const double* tf = t + static_cast<size_t>(i) * D;
-        const double vb = value_[op.b], f = value_[i];
-        adjoint_[op.a] += A / vb;
-        adjoint_[op.b] -= A * f / vb;
+        const double vb = value[op.b], f = value[i];
+        adjoint[op.a] += A / vb;
+        adjoint[op.b] -= A * f / vb;
         for (int k = 0; k < D; ++k) {
           Aa[k] += Ai[k] / vb - A * tb[k] / (vb * vb);
           Ab[k] -= Ai[k] * f / vb + A * (tf[k] * vb - f * tb[k]) / (vb * vb);
@@ -308,18 +314,18 @@ void ExpressionTape::Hessian(const double* x, const double* w, const std::vector
         break;
       }
       case TapeOp::kNeg:
-        adjoint_[op.a] -= A;
+        adjoint[op.a] -= A;
         for (int k = 0; k < D; ++k) Aa[k] -= Ai[k];
         break;
       case TapeOp::kSin: {  // ∂ = cos a, ∂² = −sin a
-        const double c = aux_[i], s = value_[i];
-        adjoint_[op.a] += A * c;
+        const double c = aux[i], s = value[i];
+        adjoint[op.a] += A * c;
         for (int k = 0; k < D; ++k) Aa[k] += Ai[k] * c - A * s * ta[k];
         break;
       }
       case TapeOp::kCos: {  // ∂ = −sin a, ∂² = −cos a
-        const double s = aux_[i], c = value_[i];
-        adjoint_[op.a] -= A * s;
+        const double s = aux[i], c = value[i];
+        adjoint[op.a] -= A * s;
         for (int k = 0; k < D; ++k) Aa[k] += -Ai[k] * s - A * c * ta[k];
         break;
       }

@@ -8,7 +8,8 @@
 //   Hessian       ∇²(wᵀy) along chosen inputs: forward over reverse (Griewank & Walther,
 //                 "Evaluating Derivatives", 2008, ch. 5), one reverse sweep carrying the
 //                 tangents of the adjoints
-// Exact to round-off, with no per-call allocation: the work arrays belong to the tape.
+// Exact to round-off. The tape is read-only once recorded and may be shared between threads;
+// each caller brings its own TapeWork (the sweeps' arrays, sized once).
 #pragma once
 
 #include <cstdint>
@@ -53,6 +54,11 @@ inline Traced& operator-=(Traced& a, const Traced& b) { return a = a - b; }
 inline Traced& operator*=(Traced& a, const Traced& b) { return a = a * b; }
 inline Traced& operator/=(Traced& a, const Traced& b) { return a = a / b; }
 
+// the arrays one caller's sweeps write (reused from call to call: no allocation per point)
+struct TapeWork {
+  std::vector<double> value, aux, tangent, adjoint, adjoint_tangent;
+};
+
 class ExpressionTape {
  public:
   // Records into this tape while alive (one recording per thread at a time).
@@ -72,12 +78,13 @@ class ExpressionTape {
   int size() const { return static_cast<int>(ops_.size()); }
 
   // y = f(x)
-  void Forward(const double* x, double* y);
+  void Forward(const double* x, double* y, TapeWork& work) const;
   // y = f(x) and J = ∂y/∂x (outputs x inputs)
-  void Jacobian(const double* x, double* y, Eigen::MatrixXd& J);
+  void Jacobian(const double* x, double* y, Eigen::MatrixXd& J, TapeWork& work) const;
   // H = ∂²(wᵀf)/∂x ∂x_d for the inputs d in `directions`: H(i, k) = ∂²(wᵀf)/∂x_i ∂x_{directions[k]}
   // (inputs x directions.size())
-  void Hessian(const double* x, const double* w, const std::vector<int>& directions, Eigen::MatrixXd& H);
+  void Hessian(const double* x, const double* w, const std::vector<int>& directions, Eigen::MatrixXd& H,
+               TapeWork& work) const;
 
   // appends op, or returns the op already recorded with the same kind and operands (common
   // subexpressions: the tree's terms repeat products like R·axis many times)
@@ -85,13 +92,12 @@ class ExpressionTape {
   const TapeOp& op(int id) const { return ops_[id]; }
 
  private:
-  void Values(const double* x);  // value_, and aux_ (cos for sin, sin for cos)
+  void Values(const double* x, TapeWork& work) const;  // value, and aux (cos for sin, sin for cos)
 
   std::vector<TapeOp> ops_;
   std::unordered_map<std::uint64_t, int> recorded_;  // (kind, a, b) of an operation -> its op
   std::vector<int> outputs_;
   int num_inputs_ = 0;
-  std::vector<double> value_, aux_, tangent_, adjoint_, adjoint_tangent_;
 };
 
 }  // namespace xstiff

@@ -1,4 +1,4 @@
-// Recording a(x) on the tape, and its derivatives (see taped_acceleration.h).
+// Recording the rigid-body functions on tapes, and their derivatives (see taped_acceleration.h).
 #include "ocp/taped_acceleration.h"
 
 #include "common/errors.h"
@@ -30,21 +30,39 @@ TapedAcceleration::TapedAcceleration(const KinematicTree& tree, const Eigen::Mat
   for (int d = n; d < 3 * n; ++d) directions_.push_back(d);
 }
 
-void TapedAcceleration::Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A) {
+void TapedAcceleration::Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A, TapeWork& work) const {
   a.resize(n_);
-  tape_.Jacobian(x, a.data(), A);
+  tape_.Jacobian(x, a.data(), A, work);
 }
 
-void TapedAcceleration::Hessian(const double* x, const double* mu, Eigen::MatrixXd& H) {
+void TapedAcceleration::Hessian(const double* x, const double* mu, Eigen::MatrixXd& H, TapeWork& work) const {
   const int n = n_;
-  tape_.Hessian(x, mu, directions_, columns_);
+  Eigen::MatrixXd columns;  // (3n x 2n) along q and q̇
+  tape_.Hessian(x, mu, directions_, columns, work);
   H.setZero(3 * n, 3 * n);
-  H.rightCols(2 * n) = columns_;
-  H.block(0, n, n, 2 * n) = columns_.topRows(n);
-  H.block(n, 0, 2 * n, n) = columns_.topRows(n).transpose();
+  H.rightCols(2 * n) = columns;
+  H.block(n, 0, 2 * n, n) = columns.topRows(n).transpose();
   // the [q, q̇] block is symmetric to round-off; make it exactly so, as Ipopt reads one triangle
   const Eigen::MatrixXd lower = H.bottomRightCorner(2 * n, 2 * n);
   H.bottomRightCorner(2 * n, 2 * n) = 0.5 * (lower + lower.transpose());
+}
+
+TapedSiteVelocity::TapedSiteVelocity(const KinematicTree& tree) {
+  const int n = tree.n;
+  ExpressionTape::RecordingScope scope(tape_);
+  VectorX<Traced> q(n), qd(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = tape_.Input(i);
+    qd[i] = tape_.Input(n + i);
+  }
+  const TreePose<Traced> pose = PoseTree<Traced>(tree, q.data());
+  const Vector3<Traced> v = TreeSiteVelocity<Traced>(tree, pose, qd.data());
+  tape_.SetOutputs({v[0], v[1], v[2]});
+}
+
+void TapedSiteVelocity::Jacobian(const double* y, Eigen::Vector3d& v, Eigen::MatrixXd& jacobian,
+                                 TapeWork& work) const {
+  tape_.Jacobian(y, v.data(), jacobian, work);
 }
 
 }  // namespace xstiff

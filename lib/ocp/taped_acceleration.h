@@ -1,11 +1,14 @@
-// Eq. (12)'s link acceleration a(x) = M(q)⁻¹(−h(q, q̇) − K(q − θ)), x = [θ, q, q̇], recorded
-// once on an expression tape (expression_tape.h) from the rigid-body terms of
-// dynamics/tree_dynamics.h, with this problem's K folded in. Its Jacobian and the Hessian of
-// μᵀa are exact, and cost a few sweeps of a tape a few hundred operations long: the
-// derivatives the throw's Ipopt iterations take at every collocation point.
-//   Jacobian  A = ∂a/∂x (n x 3n)
-//   Hessian   ∇²(μᵀa) (3n x 3n, symmetric); its θθ and θq̇ blocks are zero (a is affine in
-//             θ with the coefficient M⁻¹K), so only the q and q̇ directions are swept
+// The rigid-body functions the throw differentiates, recorded once on expression tapes
+// (expression_tape.h) from dynamics/tree_dynamics.h, with this problem's K folded in:
+//   TapedAcceleration    Eq. (12)'s a(x) = M(q)⁻¹(−h(q, q̇) − K(q − θ)), x = [θ, q, q̇]
+//     Jacobian  A = ∂a/∂x (n x 3n)
+//     Hessian   ∇²(μᵀa) (3n x 3n, symmetric); its θθ and θq̇ blocks are zero (a is affine in
+//               θ with the coefficient M⁻¹K), so only the q and q̇ directions are swept
+//   TapedSiteVelocity    Eq. (14)'s v = J(q) q̇ of the end-effector site, y = [q, q̇]
+//     Jacobian  ∂v/∂y (3 x 2n)
+// Exact, and a few sweeps of a tape a few hundred operations long per collocation point: the
+// derivatives every Ipopt iteration of a throw takes (docs/optimal_control.md, "Speed").
+// Read-only once made: share them between threads, each with its own TapeWork.
 #pragma once
 
 #include <vector>
@@ -21,15 +24,25 @@ class TapedAcceleration {
  public:
   TapedAcceleration(const KinematicTree& tree, const Eigen::MatrixXd& K);
 
-  void Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A);
-  void Hessian(const double* x, const double* mu, Eigen::MatrixXd& H);
+  void Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A, TapeWork& work) const;
+  void Hessian(const double* x, const double* mu, Eigen::MatrixXd& H, TapeWork& work) const;
   int tape_size() const { return tape_.size(); }
 
  private:
   int n_ = 0;
   ExpressionTape tape_;
   std::vector<int> directions_;  // the inputs q and q̇
-  Eigen::MatrixXd columns_;      // (3n x 2n) Hessian columns along the directions
+};
+
+class TapedSiteVelocity {
+ public:
+  explicit TapedSiteVelocity(const KinematicTree& tree);
+
+  // v (3) and ∂v/∂[q, q̇] (3 x 2n) at y = [q, q̇]
+  void Jacobian(const double* y, Eigen::Vector3d& v, Eigen::MatrixXd& jacobian, TapeWork& work) const;
+
+ private:
+  ExpressionTape tape_;
 };
 
 }  // namespace xstiff

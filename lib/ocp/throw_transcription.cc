@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "common/errors.h"
-#include "ocp/exact_derivatives.h"
 
 namespace xstiff {
 
@@ -43,7 +42,6 @@ ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
   if (problem.q_max.size() == n) q_max_ = problem.q_max;
   qd_max_ = problem.qd_max.size() == n ? problem.qd_max : Eigen::VectorXd::Constant(n, kInf);
 
-  if (model.exact_derivatives) taped_ = std::make_unique<TapedAcceleration>(model.tree, model.K);
   points_.resize(layout_.NumPoints());
   hess_blocks_.resize(layout_.NumPoints());
 }
@@ -78,21 +76,21 @@ double ThrowTranscription::ObjectiveAt(const Eigen::VectorXd& qqd) {
 }
 
 bool ThrowTranscription::ExactObjectiveGradient(const Eigen::VectorXd& qqd, Eigen::VectorXd& grad) {
-  if (!model_.exact_derivatives) return false;
-  const int n = layout_.n;
-  const SiteVelocityDerivatives v = ExactSiteVelocity(model_.tree, qqd.data(), qqd.data() + n);
+  if (!model_.exact_derivatives || !model_.taped_site) return false;
+  Eigen::Vector3d v;
+  model_.taped_site->Jacobian(qqd.data(), v, site_jacobian_, data_.tape_work);
   Eigen::Vector3d g;  // ∇s over v
   switch (problem_.objective) {
     case ObjectiveKind::kSpeed: {
-      const double speed = v.v.norm();
+      const double speed = v.norm();
       if (!(speed > 1e-12)) return false;  // at rest ‖v‖ has no gradient
-      g = v.v / speed;
+      g = v / speed;
       break;
     }
-    case ObjectiveKind::kSpeedSquared: g = 2 * v.v; break;
+    case ObjectiveKind::kSpeedSquared: g = 2 * v; break;
     case ObjectiveKind::kDirection: g = problem_.direction; break;
   }
-  grad = -v.jacobian.transpose() * g;  // J = −s(v(y)): ∇J = −vᵧᵀ ∇s
+  grad = -site_jacobian_.transpose() * g;  // J = −s(v(y)): ∇J = −vᵧᵀ ∇s
   return true;
 }
 
@@ -129,11 +127,7 @@ void ThrowTranscription::EvaluatePoints(const double* z, bool with_jacobian) {
     PointDynamics& p = points_[j];
     p.xdot.resize(3 * n);
     if (with_jacobian) {
-      if (taped_) {
-        taped_->Jacobian(w, a_, p.A);
-      } else {
-        AccelerationJacobian(model_, data_, w, a_, p.A);
-      }
+      AccelerationJacobian(model_, data_, w, a_, p.A);
       p.xdot << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
           Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n), a_;
     } else {
@@ -164,11 +158,7 @@ void ThrowTranscription::HessianValues(const double* z, double sigma, const doub
                                        double* values) {
   const std::vector<Eigen::VectorXd> mu = AccelerationWeights(layout_, h_, lambda);
   for (int j = 0; j < layout_.NumPoints(); ++j) {
-    if (taped_) {
-      taped_->Hessian(z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
-    } else {
-      AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
-    }
+    AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
   }
   if (sigma != 0) AddObjectiveHessian(z, sigma, hess_blocks_[2 * problem_.N]);
   HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);

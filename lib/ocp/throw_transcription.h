@@ -8,14 +8,12 @@
 //   Hessian    σ ∇²J + Σ_j ∇²(μ_jᵀ a(x_j)), μ_j from the multipliers (AccelerationWeights)
 #pragma once
 
-#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "ocp/elastic_dynamics.h"
 #include "ocp/hermite_simpson.h"
-#include "ocp/taped_acceleration.h"
 #include "ocp/throw_problem.h"
 
 namespace xstiff {
@@ -69,8 +67,7 @@ class ThrowTranscription {
   std::vector<PointDynamics> points_;
   std::vector<Eigen::MatrixXd> hess_blocks_;
   Eigen::VectorXd a_;  // work: one point's acceleration
-  // exact Jacobian and Hessian where the model has exact derivatives; else differences on MuJoCo
-  std::unique_ptr<TapedAcceleration> taped_;
+  Eigen::MatrixXd site_jacobian_;  // work: ∂v/∂[q, q̇] at the final point
 };
 
 }  // namespace xstiff

@@ -27,7 +27,8 @@ TEST(ExpressionTape, ValuesAndDerivativesEqualTheHandDerivatives) {
   const double x0 = x[0], x1 = x[1], x2 = x[2];
   double y[2];
   Eigen::MatrixXd J;
-  r.tape.Jacobian(x, y, J);
+  TapeWork work;
+  r.tape.Jacobian(x, y, J, work);
   EXPECT_NEAR(y[0], std::sin(x0) * x1 / x2 + std::cos(x0 * x1) - x2, 1e-15);
   EXPECT_NEAR(y[1], -x0 * x0 + 3, 1e-15);
   const double s = std::sin(x0 * x1);
@@ -40,7 +41,7 @@ TEST(ExpressionTape, ValuesAndDerivativesEqualTheHandDerivatives) {
   // ∇²(w0 f0 + w1 f1) along x0 and x2
   const double w[2] = {0.5, -2.0};
   Eigen::MatrixXd H;
-  r.tape.Hessian(x, w, {0, 2}, H);
+  r.tape.Hessian(x, w, {0, 2}, H, work);
   const double c = std::cos(x0 * x1);
   const double f00 = -std::sin(x0) * x1 / x2 - c * x1 * x1, f01 = std::cos(x0) / x2 - s - c * x0 * x1;
   const double f02 = -std::cos(x0) * x1 / (x2 * x2), f12 = -std::sin(x0) / (x2 * x2);
@@ -68,7 +69,8 @@ TEST(ExpressionTape, ConstantsFoldAndRepeatedSubexpressionsAreRecordedOnce) {
   EXPECT_EQ(tape.size(), 7);
   const double x[2] = {0.4, 2.0};
   double y[2];
-  tape.Forward(x, y);
+  TapeWork work;
+  tape.Forward(x, y, work);
   EXPECT_DOUBLE_EQ(y[0], 2 * (0.8 + std::sin(0.4)));
   EXPECT_EQ(y[1], 0.0);
 }

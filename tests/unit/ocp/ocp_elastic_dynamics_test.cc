@@ -157,7 +157,8 @@ double WorstHessianError(const ElasticJointModel& model) {
 }
 
 TEST_F(ElasticDynamicsTest, FiniteDifferenceHessianIsAccurate) {
-  const ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  ElasticJointModel model = MakeElasticJointModel(model_.get(), kCrossK);
+  model.exact_derivatives = false;  // the taped Hessian: taped_acceleration_test.cc
   const double worst = WorstHessianError(model);
   RecordProperty("worst_relative_error", Scientific(worst));
   EXPECT_LT(worst, 1e-5);
