@@ -59,19 +59,27 @@ void SparseLdlt::Analyse(int n, int nnz, const int* row, const int* col) {
   }
   Ax_.assign(Ai_.size(), 0.0);
 
-  // elimination tree and the nonzeros of each column of L (Davis 2006, Sec. 4.1)
+  // elimination tree, the nonzeros of each column of L, and the pattern of each row of L: the
+  // columns row k's triangular solve reaches (Davis 2006, Sec. 4.1), computed once here so
+  // the numeric factorisation only follows it
   parent_.assign(n, -1);
   flag_.assign(n, -1);
   lnz_.assign(n, 0);
+  row_start_.assign(n + 1, 0);
+  row_cols_.clear();
   for (int k = 0; k < n; ++k) {
     flag_[k] = k;
+    const size_t first = row_cols_.size();
     for (int p = Ap_[k]; p < Ap_[k + 1]; ++p) {
       for (int i = Ai_[p]; i < k && flag_[i] != k; i = parent_[i]) {
         if (parent_[i] == -1) parent_[i] = k;
         ++lnz_[i];
         flag_[i] = k;
+        row_cols_.push_back(i);
       }
     }
+    std::sort(row_cols_.begin() + first, row_cols_.end());  // ascending is a topological order
+    row_start_[k + 1] = static_cast<int>(row_cols_.size());
   }
   Lp_.assign(n + 1, 0);
   for (int k = 0; k < n; ++k) Lp_[k + 1] = Lp_[k] + lnz_[k];
@@ -79,7 +87,6 @@ void SparseLdlt::Analyse(int n, int nnz, const int* row, const int* col) {
   Lx_.assign(Lp_[n], 0.0);
   D_.assign(n, 0.0);
   y_.assign(n, 0.0);
-  pattern_.assign(n, 0);
   work_.assign(n, 0.0);
 }
 
@@ -96,25 +103,13 @@ bool SparseLdlt::Factorise(const double* value, double pivot_floor) {
   negative_ = 0;
   perturbed_ = 0;
   // row k of L from the triangular solve with the columns before it (Davis 2006, Sec. 4.4)
+  std::fill(lnz_.begin(), lnz_.end(), 0);
   for (int k = 0; k < n; ++k) {
-    y_[k] = 0;
-    int top = n;
-    flag_[k] = k;
-    lnz_[k] = 0;
-    for (int p = Ap_[k]; p < Ap_[k + 1]; ++p) {
-      int i = Ai_[p];
-      y_[i] += Ax_[p];
-      int len = 0;
-      for (; flag_[i] != k; i = parent_[i]) {
-        pattern_[len++] = i;
-        flag_[i] = k;
-      }
-      while (len > 0) pattern_[--top] = pattern_[--len];
-    }
+    for (int p = Ap_[k]; p < Ap_[k + 1]; ++p) y_[Ai_[p]] += Ax_[p];
     double d = y_[k];
     y_[k] = 0;
-    for (; top < n; ++top) {
-      const int i = pattern_[top];
+    for (int r = row_start_[k]; r < row_start_[k + 1]; ++r) {
+      const int i = row_cols_[r];
       const double yi = y_[i];
       y_[i] = 0;
       const int end = Lp_[i] + lnz_[i];

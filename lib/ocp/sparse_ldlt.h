@@ -40,10 +40,11 @@ class SparseLdlt {
   std::vector<int> slot_;      // slot_[k]: where input entry k goes in Ax_
   std::vector<double> Ax_;
   std::vector<int> parent_, Lp_, Li_;  // elimination tree; L's columns
+  std::vector<int> row_start_, row_cols_;  // the pattern of each row of L, ascending (symbolic)
   std::vector<double> Lx_, D_;
   mutable std::vector<double> work_;
   std::vector<double> y_;
-  std::vector<int> flag_, pattern_, lnz_;
+  std::vector<int> flag_, lnz_;
   int negative_ = 0;
   int perturbed_ = 0;
 };
