@@ -1,14 +1,26 @@
-// One Ipopt solve of the Fig. 10 throw (double pendulum, N = 100, T = 1 s, |u| ≤ 2 rad/s,
-// one random start, seed 1), with exact derivatives (ocp/exact_derivatives.h) against the
-// finite differences on MuJoCo, measured in the same run. Counters: iterations, Ipopt status
-// (0 = Solve_Succeeded, 1 = acceptable) and the speed reached. The CasADi + Ipopt reference
-// of issue 14 (this machine kind, malloc-tuned: 0.249 s coupled, 0.341 s uncoupled) is not
-// run here; docs/optimal_control.md divides by it.
+// Ipopt solves of the paper's throws, one start each, and the derivatives at one point.
 //
-//   build/bin/xstiff_bench --benchmark_filter=ThrowSolve --benchmark_min_time=2
+// Fig10Start/<variant>/<solver>: one start of the Fig. 10 throw (double pendulum, N = 100,
+// T = 1 s, |u| ≤ 2 rad/s, objective speed, seed 1), the problem the issue timed CasADi on.
+// Counters: ipopt_s (median OptimizeTNLP wall time over the benchmark's repetitions), casadi_s
+// (CasADi 3.6.7 + the same Debian Ipopt 3.11.9/MUMPS, SX, exact Hessian, malloc-tuned, measured
+// on this machine kind side by side with xstiff and recorded: 0.238 s coupled, 0.343 s
+// uncoupled), x_casadi = casadi_s / ipopt_s (the issue's goal: ≥ 5), and the optimum reached
+// (ee_speed, iterations, status, factorisations of the KKT matrix). The `mumps` rows are the
+// previous linear solver in the same run. Against the previous main's binary:
+// scripts/bench_vs_previous.sh.
+//
+// ThrowSolve/*: the older rows (objective ‖v‖² and finite differences too), kept under their
+// names so that previous binaries can be run side by side. ShoulderStart/*: Fig. 12's problem,
+// the best start of each variant. PandaStart/*: a 7-joint throw (models/panda.xml from its
+// home keyframe, K = 50·M(q0) or diag(50), N = 100, T = 0.5 s), the issue's ≤ 10 s goal.
+//
+//   build/bin/xstiff_bench --benchmark_filter='Fig10Start|ShoulderStart|PandaStart' --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "dynamics/rigid_body.h"
 #include "model/model.h"
@@ -69,15 +81,71 @@ BENCHMARK_CAPTURE(ThrowSolve, coupled_speed_exact, true, ObjectiveKind::kSpeed, 
 BENCHMARK_CAPTURE(ThrowSolve, coupled_speed_fd, true, ObjectiveKind::kSpeed, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ThrowSolve, uncoupled_speed_exact, false, ObjectiveKind::kSpeed, true)->Unit(benchmark::kMillisecond);
 
-void ShoulderStart(benchmark::State& state, bool coupled, int start, LinearSolverKind solver) {
-  const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/shoulder_arm.xml");
-  const ThrowProblem p = Fig12(m.get(), coupled, start, solver);
-  ThrowResult r;
-  for (auto _ : state) r = SolveThrow(p);
+// median of the solves' own Ipopt wall times
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void CountSolve(benchmark::State& state, const ThrowResult& r, const std::vector<double>& ipopt_times) {
   state.counters["iterations"] = r.stats.iterations;
   state.counters["status"] = r.stats.status;
   state.counters["ee_speed"] = r.stats.ee_speed;
   state.counters["factorisations"] = KktLinearSolverCounts().factorisations;
+  state.counters["ipopt_s"] = Median(ipopt_times);
+}
+
+void Fig10Start(benchmark::State& state, bool coupled, LinearSolverKind solver) {
+  const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/double_pendulum.xml");
+  const ThrowProblem p = Fig10(m.get(), coupled, ObjectiveKind::kSpeed, true, solver);
+  ThrowResult r;
+  std::vector<double> times;
+  for (auto _ : state) {
+    r = SolveThrow(p);
+    times.push_back(r.stats.wall_time);
+  }
+  CountSolve(state, r, times);
+  const double casadi_s = coupled ? 0.238 : 0.343;  // issue 27, side by side on this machine kind
+  state.counters["casadi_s"] = casadi_s;
+  state.counters["x_casadi"] = casadi_s / Median(times);
+}
+BENCHMARK_CAPTURE(Fig10Start, coupled_ldlt, true, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Fig10Start, uncoupled_ldlt, false, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Fig10Start, coupled_mumps, true, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Fig10Start, uncoupled_mumps, false, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);
+
+void PandaStart(benchmark::State& state, bool coupled) {
+  const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/panda.xml");
+  ThrowProblem p;
+  p.model = m.get();
+  p.q0.resize(7);
+  p.q0 << 0, 0, 0, -1.57079, 0, 1.57079, -0.7853;  // the model's `home` keyframe
+  DataPtr d = MakeData(m.get());
+  p.K = coupled ? Eigen::MatrixXd(50 * MassMatrix(m.get(), d.get(), p.q0))
+                : Eigen::MatrixXd(50 * Eigen::MatrixXd::Identity(7, 7));
+  p.T = 0.5;
+  p.seed = 1;
+  ThrowResult r;
+  std::vector<double> times;
+  for (auto _ : state) {
+    r = SolveThrow(p);
+    times.push_back(r.stats.wall_time);
+  }
+  CountSolve(state, r, times);
+}
+BENCHMARK_CAPTURE(PandaStart, coupled, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PandaStart, uncoupled, false)->Unit(benchmark::kMillisecond);
+
+void ShoulderStart(benchmark::State& state, bool coupled, int start, LinearSolverKind solver) {
+  const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/shoulder_arm.xml");
+  const ThrowProblem p = Fig12(m.get(), coupled, start, solver);
+  ThrowResult r;
+  std::vector<double> times;
+  for (auto _ : state) {
+    r = SolveThrow(p);
+    times.push_back(r.stats.wall_time);
+  }
+  CountSolve(state, r, times);
 }
 BENCHMARK_CAPTURE(ShoulderStart, coupled_1_ldlt, true, 1, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ShoulderStart, coupled_1_mumps, true, 1, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);

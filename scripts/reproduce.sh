@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
-bash scripts/build.sh
+bash scripts/build.sh xstiff_cli  # the CLI alone: a reproduction runs no test binary
 status=0
 # the paper scenarios gate the exit status; the other shipped folders run into the same report:
 # scenarios/sensing/ sweeps the torque-estimate noise up to where the claims break (some runs
