@@ -51,9 +51,12 @@ Command AddView(CLI::App& app) {
       return 2;
     }
     const ViewerStats stats = RunViewerWindow(session, options);
-    std::fprintf(stderr, "view: %ld frames in %.1f s (%.1f ms drawing each), %.2f s simulated: real-time factor %.2f, behind in %ld frames\n",
+    // drawing and stepping measured apart: which of the two a slow machine ran out of
+    std::fprintf(stderr, "view: %ld frames in %.1f s (%.1f ms drawing each, %ld skipped for the physics), %.2f s simulated "
+                 "(%.3f s of stepping a simulated s): real-time factor %.2f, behind in %ld frames\n",
                  stats.frames, stats.wall_seconds, stats.frames ? 1e3 * stats.draw_seconds / stats.frames : 0.0,
-                 stats.simulated_seconds, stats.real_time_factor(), stats.behind_frames);
+                 stats.skipped_frames, stats.simulated_seconds, stats.physics_cost, stats.real_time_factor(),
+                 stats.behind_frames);
     for (const std::string& dir : session.written()) {
       std::cout << "trial written: " << dir << "/  (replay: xstiff run " << dir << "/scenario.yaml)\n";
     }

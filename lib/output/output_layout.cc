@@ -1,5 +1,6 @@
 #include "output/output_layout.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "common/errors.h"
@@ -26,6 +27,11 @@ std::string VariantFolder::Parts(const std::string& part) const { return File((p
 
 std::string ScenarioFolder::ComparisonJson() const { return (fs::path(dir_) / "comparison.json").string(); }
 std::string ScenarioFolder::ComparisonMd() const { return (fs::path(dir_) / "comparison.md").string(); }
+std::string ScenarioFolder::PictureSeries(int figure, const std::string& variant) const {
+  char stem[16];
+  std::snprintf(stem, sizeof stem, "fig%02d_series_", figure);
+  return (fs::path(dir_) / Component(dir_, "figure name", stem + variant + ".png")).string();
+}
 std::string ScenarioFolder::PhaseCompare() const { return (fs::path(dir_) / "phase_compare.png").string(); }
 std::string ScenarioFolder::CompareFrames() const { return (fs::path(dir_) / "compare" / "frames").string(); }
 std::string ScenarioFolder::CompareVideo() const { return (fs::path(dir_) / "compare" / "video.mp4").string(); }

@@ -3,7 +3,8 @@
 //   DIR/report.md, report.html                    the reproduction report (lib/report)
 //   DIR/<scenario>/                               ScenarioFolder: comparison.json, comparison.md,
 //                                                 phase_compare.png, sweep_<metric>.png, compare/,
-//                                                 the paper-layout figure figNN_MM.svg/.pdf/.png
+//                                                 the paper-layout figure figNN_MM.svg/.pdf/.png,
+//                                                 picture series figNN_series_<variant>.png
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
 //                                                 scenario.yaml, the figures, frames/, video.mp4,
@@ -62,6 +63,9 @@ class ScenarioFolder {
   std::string SweepPlot(const std::string& metric) const;  // sweep_<metric>.png
   // the paper-layout figure, e.g. fig03_04.svg (stem "fig03_04", extension "svg")
   std::string PaperFigure(const std::string& stem, const std::string& extension) const;
+  // a paper picture series (Figs. 7, 11, 13: render/picture_series.h), one strip per variant:
+  // fig07_series_<variant>.png
+  std::string PictureSeries(int figure, const std::string& variant) const;
   std::string CompareFrames() const;   // compare/frames/ (layout: compare, --render)
   std::string CompareVideo() const;    // compare/video.mp4
 

@@ -38,10 +38,15 @@ std::string InputsHash(const Scenario& s, const std::string& tool_version) {
   const std::string model = InputsHash(PreparedModelOf(s)->files, tool_version);
   // the other files a scenario names: a replay's rows as read (the resolved scenario keeps
   // only the file's name). Without one, the hash is the model's alone, as before.
+  // only the file's name). Each by the name its run's folder keeps it under, not by where it
+  // was read from: a moved trial folder replays to the same provenance.
   std::string replays;
   if (const VirtualCouplingSpec* v = s.virtual_coupling()) {
+    size_t index = 0;
     for (const InteractionSpec& spec : v->interactions) {
-      if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) replays += "replay " + p->file + "\n" + ReplayFileText(p->rows);
+      if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) {
+        replays += "replay " + ReplayFileName(index++) + "\n" + ReplayFileText(p->rows);
+      }
     }
   }
   return replays.empty() ? model : HashHex(model + "\n" + replays);

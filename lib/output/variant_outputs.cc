@@ -9,6 +9,7 @@
 #include "output/completion_marker.h"
 #include "output/outcome_json.h"
 #include "output/provenance.h"
+#include "scenario/replay_file.h"
 #include "record/atomic_file.h"
 #include "record/csv_writer.h"
 
@@ -26,6 +27,15 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   fs::remove(folder.Timeseries(!o.run.diverged()), ignored);
   WriteFileAtomic(folder.Timeseries(o.run.diverged()), RecordingCsv(o.run.recording));
   WriteFileAtomic(folder.ScenarioYaml(), ResolvedScenarioYaml(o.scenario));
+  // the hands it replays, beside the scenario.yaml that names them: the folder runs again as it is
+  if (const VirtualCouplingSpec* v = o.scenario.virtual_coupling()) {
+    size_t index = 0;
+    for (const InteractionSpec& spec : v->interactions) {
+      if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) {
+        WriteFileAtomic((fs::path(folder.dir()) / ReplayFileName(index++)).string(), ReplayFileText(p->rows));
+      }
+    }
+  }
 
   Json j;
   j["scenario"] = o.scenario.name;

@@ -174,6 +174,7 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
     out << YAML::EndSeq;
   };
   out << YAML::Key << "interactions" << YAML::Value << YAML::BeginSeq;
+  size_t replays = 0;
   for (const InteractionSpec& spec : interactions) {
     out << YAML::BeginMap;
     if (const PushSpec* p = std::get_if<PushSpec>(&spec)) {
@@ -209,7 +210,8 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
       out << YAML::Key << "damping" << YAML::Value << h->damping << YAML::Key << "ramp" << YAML::Value << h->ramp;
     } else if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) {
       out << YAML::Key << "replay" << YAML::Value << YAML::BeginMap;
-      out << YAML::Key << "file" << YAML::Value << p->file;
+      // the copy kept in the run's folder, beside this file (replay_file.h ReplayFileName)
+      out << YAML::Key << "file" << YAML::Value << ReplayFileName(replays++);
     }
     out << YAML::EndMap << YAML::EndMap;
   }

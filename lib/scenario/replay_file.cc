@@ -109,6 +109,8 @@ std::string ReplayFileText(const std::vector<ReplayRow>& rows) {
   return text;
 }
 
+std::string ReplayFileName(size_t index) { return index == 0 ? "hand.csv" : "hand" + std::to_string(index + 1) + ".csv"; }
+
 // `- replay: {file}` (interactions_section.cc): n the replay's map; dir the folder a relative
 // file name resolves from ("" = the working folder)
 ReplaySpec ParseReplay(const YamlReader& r, const YAML::Node& n, const std::string& path, const mjModel* m,

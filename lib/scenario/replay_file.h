@@ -16,6 +16,12 @@ namespace xstiff {
 
 inline constexpr const char* kReplayHeader = "time,body,point:x,point:y,point:z,f_ext:x,f_ext:y,f_ext:z";
 
+// The name a run's folder keeps its index-th replay under (0-based among the replays, in
+// interaction order): hand.csv, hand2.csv, … The resolved scenario written beside the run names
+// it so (`- replay: {file: hand.csv}`) and output/variant_outputs.cc writes the rows there; a
+// resolved scenario's replay files resolve from its own folder, so the folder can be moved.
+std::string ReplayFileName(size_t index);
+
 // The rows as a replay file's text (full precision: the file replays bit for bit).
 std::string ReplayFileText(const std::vector<ReplayRow>& rows);
 

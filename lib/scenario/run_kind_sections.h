@@ -24,7 +24,7 @@ struct KindSectionInput {
   const std::string& label;              // " (variant NAME)" or ""
   const mjModel* m;                      // the scenario's model, prepared
   const std::vector<std::string>& names; // the model's scalar joints
-  const std::string& dir;                // the scenario file's folder
+  const std::string& dir;                // the folder replay files resolve from (VariantContext::replay_dir)
 };
 
 struct RunKindSection {

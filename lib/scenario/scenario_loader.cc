@@ -226,7 +226,8 @@ ScenarioFile ParseScenarioFile(YamlReader& r, const YAML::Node& root, const std:
 
   // a resolved run's render.compare names variants of its source, not of this file
   const VariantContext context{r, resolved ? "" : fs::path(path).parent_path().string(),
-                               resolved ? std::vector<std::string>{} : variant_names, resolved};
+                               resolved ? std::vector<std::string>{} : variant_names, resolved,
+                               fs::path(path).parent_path().string()};
 
   // the variants as written: (name, document merged over the base)
   std::vector<std::pair<std::string, YAML::Node>> documents;

@@ -197,7 +197,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   ParseStiffness(r, doc["stiffness"], label, m.get(), names, c.resolved, law_on_joints ? s.joints : names, s);
   if (doc["metrics"]) ParseMetrics(r, doc["metrics"], label, s);
   // the run kind: at most one section naming it (run_kind_sections.h)
-  ParseRunKindSection({r, doc, label, m.get(), names, c.dir}, s);
+  ParseRunKindSection({r, doc, label, m.get(), names, c.replay_dir}, s);
   if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known

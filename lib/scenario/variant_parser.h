@@ -22,6 +22,9 @@ struct VariantContext {
   std::string dir;                         // folder relative paths resolve from; "" = the working folder
   std::vector<std::string> variant_names;  // the file's, in file order, for render.compare; empty = not known
   bool resolved = false;                   // a resolved scenario: its empty lists are defaults written out
+  // folder a replay file resolves from: the scenario file's own, a resolved scenario's too (its
+  // replays are the copies kept beside it, replay_file.h ReplayFileName)
+  std::string replay_dir;
 };
 
 // s carries name, variant and source; the rest is filled from doc and validated against the model.

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 
 #include "common/errors.h"
 #include "output/completion_marker.h"
@@ -31,6 +30,7 @@ ViewerSession::ViewerSession(std::vector<Scenario> variants, size_t start, std::
 
 void ViewerSession::Start(const Scenario& s) {
   loop_ = std::make_unique<VirtualCouplingLoop>(s, /*open_ended=*/true);
+  ++runs_;
   auto hand = std::make_unique<LiveHand>();
   hand_ = hand.get();
   loop_->AddInteraction(std::move(hand));
@@ -77,12 +77,17 @@ void ViewerSession::StepOnce() {
 void ViewerSession::Advance(double wall_seconds, const std::function<void(double)>& before_step) {
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
-  double simulated = 0;
+  double simulated = 0, dropped = 0;
   if (!paused_ && loop_->ended()) {
     session_time_ += wall_seconds * speed_;  // nothing steps, the script's clock runs on
   } else if (!paused_) {
-    // whole steps of the wall time times the speed; the fraction carries over to the next call
+    // whole steps of the wall time times the speed; the rest is owed to the next calls
     owed_ += wall_seconds * speed_;
+    if (owed_ > kMaxLag * speed_) {
+      // caught up on later, it would show the robot further and further behind the hand: dropped
+      dropped = owed_ - kMaxLag * speed_;
+      owed_ = kMaxLag * speed_;
+    }
     while (!paused_ && !loop_->ended()) {
       const double timestep = loop_->scenario().timestep;  // a switch may change it
       if (owed_ < timestep) break;
@@ -93,26 +98,9 @@ void ViewerSession::Advance(double wall_seconds, const std::function<void(double
       owed_ -= timestep;
       simulated += timestep;
     }
-    // what could not be stepped in the budget is dropped, not caught up later: behind says so
-    behind_ = owed_ >= loop_->scenario().timestep;
-    if (behind_ || paused_ || loop_->ended()) owed_ = 0;
+    if (paused_ || loop_->ended()) owed_ = 0;
   }
-  window_.emplace_back(wall_seconds, simulated);
-  double wall = 0;
-  for (const auto& w : window_) wall += w.first;
-  while (window_.size() > 1 && wall - window_.front().first >= 1.0) {
-    wall -= window_.front().first;
-    window_.pop_front();
-  }
-}
-
-double ViewerSession::real_time_factor() const {
-  double wall = 0, simulated = 0;
-  for (const auto& [w, s] : window_) {
-    wall += w;
-    simulated += s;
-  }
-  return wall > 0 ? simulated / wall : std::numeric_limits<double>::quiet_NaN();
+  pace_.AddAdvance(wall_seconds, simulated, std::chrono::duration<double>(Clock::now() - begin).count(), dropped);
 }
 
 void ViewerSession::Reset() {
@@ -162,7 +150,9 @@ void ViewerSession::EndTrial() {
     folder = layout.VariantDir(trial);
   } while (fs::exists(folder.dir()));
   fs::create_directories(folder.dir());
-  const std::string hand_file = fs::absolute(fs::path(folder.dir()) / "hand.csv").lexically_normal().string();
+  // hand.csv beside scenario.yaml, which names it relative to its own folder (replay_file.h
+  // ReplayFileName): the trial folder can be moved and still replays
+  const std::string hand_file = (fs::path(folder.dir()) / ReplayFileName(0)).string();
   WriteFileAtomic(hand_file, ReplayFileText(rows));
   // the person's interactions as a scripted run lists them: the hand's replay, then the holds
   std::vector<InteractionSpec> added = {ReplaySpec{hand_file, rows}};
@@ -173,6 +163,9 @@ void ViewerSession::EndTrial() {
   // after the pass's mj_step2, which a run's last pass skips), one pass later
   trial.duration = (k + (run.diverged() ? 1 : 0)) * trial.timestep;
   if (trial.metrics.skip >= trial.duration) trial.metrics.skip = 0;  // a trial shorter than the skip
+  // the variant's expectations are about its scripted push over its whole duration, not about
+  // what a person did for a while: a trial carries none, and its replay judges nothing
+  trial.expect.clear();
   auto& interactions = std::get<VirtualCouplingSpec>(trial.kind).interactions;
   interactions.insert(interactions.end(), added.begin(), added.end());
   // the trial as `run` will see it: its scenario.yaml loaded back (its expectations are then

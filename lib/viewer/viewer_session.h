@@ -5,14 +5,17 @@
 //
 // Real time: Advance(w) steps the physics until its time has moved by w·speed (speed 1, or
 // kSlowMotion), at the run's own timestep, but stops stepping after kStepBudget seconds of wall
-// time in one call; what is left is dropped and counted: the session is then behind, and says so
-// (behind(), real_time_factor() = simulated / wall seconds over the last second).
+// time in one call; what is left is owed and stepped by the next calls (owes(): the window skips
+// drawing meanwhile). Only what is owed beyond kMaxLag of the clock is dropped: the session is
+// then behind, and pace() says whether physics or drawing is the cause (viewer_pace.h).
 //
 // Trials: a trial runs from the start, a reset or a variant switch to the next reset, switch or
 // the end. With a record folder each trial is written as a run of `run` is (output/
 // variant_outputs.h): DIR/<scenario>/<variant>-trial<N>/{timeseries.csv, metrics.json,
-// scenario.yaml} and hand.csv, the hand's replay file; scenario.yaml names it in
-// `interactions: - replay: {file: …}`, so `xstiff run …/scenario.yaml` replays the trial.
+// scenario.yaml} and hand.csv, the hand's replay file; scenario.yaml names it relative to its
+// own folder, `interactions: - replay: {file: hand.csv}`, so `xstiff run …/scenario.yaml`
+// replays the trial wherever the folder was moved. A trial carries no expectations (the
+// variant's are about its scripted push over its whole duration).
 #pragma once
 
 #include <deque>
@@ -24,6 +27,7 @@
 
 #include "scenario/scenario.h"
 #include "viewer/live_hand.h"
+#include "viewer/viewer_pace.h"
 #include "virtual/virtual_coupling_run.h"
 
 namespace xstiff {
@@ -64,10 +68,17 @@ class ViewerSession {
   const Scenario& variant() const { return variants_[current_]; }
   const std::vector<Scenario>& variants() const { return variants_; }
   size_t variant_index() const { return current_; }
+  long runs() const { return runs_; }  // runs started so far: a reset or switch adds one
   bool paused() const { return paused_; }
   double speed() const { return speed_; }
-  bool behind() const { return behind_; }
-  double real_time_factor() const;  // simulated s per wall s over the last second; NaN before
+  // simulated time was dropped in the last second, or stepping alone cannot keep up
+  bool behind() const { return pace_.dropped() || pace_.limit(speed_) == PaceLimit::kPhysics; }
+  // physics owes simulated time it has not stepped yet: the window draws less often meanwhile
+  bool owes() const { return !paused_ && !loop_->ended() && owed_ >= loop_->scenario().timestep; }
+  double real_time_factor() const { return pace_.real_time_factor(); }  // last second; NaN before
+  const ViewerPace& pace() const { return pace_; }
+  void Drew(double seconds) { pace_.AddDraw(seconds); }  // the window drew a frame in that long
+  void Skipped() { pace_.AddSkip(); }                    // the window skipped a frame (owes())
   // simulated seconds stepped since the session began, over every trial (the script's clock;
   // after a run ended early, an abort or a divergence, it runs on with the wall clock)
   double session_time() const { return session_time_; }
@@ -86,12 +97,13 @@ class ViewerSession {
   std::unique_ptr<VirtualCouplingLoop> loop_;
   LiveHand* hand_ = nullptr;  // owned by loop_
   std::vector<LiveHold*> holds_;  // owned by loop_, in the order they were added
-  bool paused_ = false, behind_ = false, finished_ = false;
+  bool paused_ = false, finished_ = false;
   double speed_ = 1;
   double session_time_ = 0;
   double owed_ = 0;  // s of simulated time the clock asked for and no step has taken yet
   int trial_ = 0;
-  std::deque<std::pair<double, double>> window_;  // (wall, simulated) seconds per Advance, last second
+  long runs_ = 0;
+  ViewerPace pace_;  // the last second's wall, simulated, stepping and drawing seconds
   std::vector<std::string> written_, not_written_;
 };
 

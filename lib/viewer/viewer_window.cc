@@ -7,10 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "common/errors.h"
 #include "render/image.h"
+#include "render/plot.h"
 #include "render/png_io.h"
+#include "viewer/panel_axes.h"
 
 namespace xstiff {
 namespace {
@@ -92,13 +95,25 @@ class Window {
       session_.Advance(now - last, [this](double t) { DispatchScript(t); });
       last = now;
       DispatchScript(session_.session_time());  // events due while paused
+      // physics that owes time steps on before the next frame (drawing is what a slow machine
+      // can give up without losing simulated time), but a frame comes at least every
+      // kMaxDrawGap; when stepping alone cannot keep up, skipping frames would not help
+      const bool physics_bound = session_.pace().limit(session_.speed()) == PaceLimit::kPhysics;
+      if (session_.owes() && !physics_bound && now - last_draw_ < kMaxDrawGap && !quit_) {
+        session_.Skipped();
+        ++stats.skipped_frames;
+        continue;
+      }
       const double draw = glfwGetTime();
       Draw();
       glfwSwapBuffers(window_);
-      stats.draw_seconds += glfwGetTime() - draw;
+      last_draw_ = glfwGetTime();
+      session_.Drew(last_draw_ - draw);
+      stats.draw_seconds += last_draw_ - draw;
       ++stats.frames;
       stats.behind_frames += session_.behind();
     }
+    stats.physics_cost = session_.pace().physics_cost();
     stats.wall_seconds = glfwGetTime() - begin;
     stats.simulated_seconds = session_.session_time() - session_begin;
     return stats;
@@ -251,59 +266,73 @@ class Window {
     DrawText(viewport);
   }
 
-  // phase panels of the active joints: (q − q̂0, q̇) over the last kPanelSpan samples
+  // phase panels of the active joints: (q − q̂0, q̇) over the last kPanelSpan samples, each
+  // joint in its own colour (named in its panel's legend), on the axes of panel_axes.h: the
+  // same ±L on every panel, only widened when the run goes past them, never rescaled per frame
   void DrawPanels(const mjrRect& viewport) {
     const Recording& rec = session_.loop().recording();
     const std::vector<ScalarJoint>& active = session_.loop().active_joints();
+    if (session_.runs() != axes_run_) {  // a new run (reset, switch): the axes start again
+      axes_ = PanelAxes();
+      axes_run_ = session_.runs();
+    }
     if (active.empty() || rec.rows() == 0) return;
     const int n = static_cast<int>(std::min<size_t>(active.size(), 4));
     const int w = viewport.width / 5, h = std::min((viewport.height - kHelpHeight) / n, w);
     const size_t first = rec.rows() > kPanelSpan ? rec.rows() - kPanelSpan : 0;
     const size_t stride = std::max<size_t>(1, (rec.rows() - first + kPanelPoints - 1) / kPanelPoints);
+    // the axes first, from every joint's points, so that all panels of a frame share them
     for (int j = 0; j < n; ++j) {
       const int qc = rec.Find("q:" + active[j].name), vc = rec.Find("qd:" + active[j].name);
       if (qc < 0 || vc < 0) continue;
-      mjvFigure fig;
-      mjv_defaultFigure(&fig);
-      std::snprintf(fig.title, sizeof fig.title, "%s", active[j].name.c_str());
-      std::snprintf(fig.xformat, sizeof fig.xformat, "%%.2g");
-      std::snprintf(fig.yformat, sizeof fig.yformat, "%%.2g");
-      fig.gridsize[0] = 2;  // the ends of the range: x = q − q̂0 (rad), y = q̇ (rad/s)
-      fig.gridsize[1] = 3;
-      fig.flg_extend = 0;
-      fig.figurergba[3] = 0.5f;
-      int points = 0;
-      double ax = 1e-3, ay = 1e-3;
       const double q0 = session_.loop().q_hat0()[j];
-      for (size_t r = first; r < rec.rows() && points < kPanelPoints; r += stride, ++points) {
+      for (size_t r = first; r < rec.rows(); r += stride) {
         const double x = rec.at(r, qc) - q0, y = rec.at(r, vc);
+        if (Plottable(x) && Plottable(y)) axes_.Cover(std::abs(x), std::abs(y));
+      }
+    }
+    const Axis x_axis = NiceAxis(-axes_.q, axes_.q, 3), y_axis = NiceAxis(-axes_.qd, axes_.qd, 3);
+    for (int j = 0; j < n; ++j) {
+      const int qc = rec.Find("q:" + active[j].name), vc = rec.Find("qd:" + active[j].name);
+      if (qc < 0 || vc < 0) continue;
+      mjvFigure& fig = *figure_;
+      PaperStyle(fig, /*in_frame=*/true);
+      fig.figurergba[3] = 0.8f;  // the scene shows through a little
+      char title[128];
+      // single spaces only: MuJoCo splits a title at two or more spaces into subplot titles
+      std::snprintf(title, sizeof title, "%s: qdot [rad/s]", active[j].name.c_str());
+      SetAxes(fig, x_axis, y_axis, title, "q - q0 [rad]");
+      const float* rgb = kPalette[j % kPaletteSize];
+      const double q0 = session_.loop().q_hat0()[j];
+      int points = 0;
+      for (size_t r = first; r < rec.rows() && points < kPanelPoints; r += stride) {
+        const double x = rec.at(r, qc) - q0, y = rec.at(r, vc);
+        if (!Plottable(x) || !Plottable(y)) continue;
         fig.linedata[0][2 * points] = static_cast<float>(x);
         fig.linedata[0][2 * points + 1] = static_cast<float>(y);
-        ax = std::max(ax, std::abs(x));
-        ay = std::max(ay, std::abs(y));
+        ++points;
       }
       fig.linepnt[0] = points;
-      fig.range[0][0] = static_cast<float>(-1.1 * ax);
-      fig.range[0][1] = static_cast<float>(1.1 * ax);
-      fig.range[1][0] = static_cast<float>(-1.1 * ay);
-      fig.range[1][1] = static_cast<float>(1.1 * ay);
+      for (int c = 0; c < 3; ++c) fig.linergb[0][c] = rgb[c];
+      std::snprintf(fig.linename[0], sizeof fig.linename[0], "%s", active[j].name.c_str());
+      fig.flg_legend = 1;
+      const size_t last = rec.rows() - 1;
+      SetMarker(fig, 1, rec.at(last, qc) - q0, rec.at(last, vc), x_axis, y_axis, kMarkerRgb);
+      fig.linename[1][0] = 0;
       mjr_figure({viewport.width - w, viewport.height - (j + 1) * h, w, h}, &fig, &con_);
     }
   }
 
   void DrawText(const mjrRect& viewport) {
-    const double rtf = session_.real_time_factor();
     char labels[256], values[512];
     std::snprintf(labels, sizeof labels, "variant\ntime\nreal time\nhand\nhold");
-    char clock[160];
+    char clock[240];
     if (session_.loop().ended()) {
       std::snprintf(clock, sizeof clock, "run ended: %.100s  (r: reset)", session_.loop().end_reason().c_str());
     } else if (session_.paused()) {
       std::snprintf(clock, sizeof clock, "PAUSED");
-    } else if (session_.behind()) {
-      std::snprintf(clock, sizeof clock, "BEHIND: x%.2f of real time (physics cannot keep up)", rtf);
     } else {
-      std::snprintf(clock, sizeof clock, "x%.2f%s", rtf, session_.speed() != 1 ? "  (slow motion)" : "");
+      std::snprintf(clock, sizeof clock, "%s", PaceText(session_.pace(), session_.speed()).c_str());
     }
     const Eigen::Vector3d& f = session_.hand().last_force();
     const std::string held = session_.held_joint();
@@ -339,6 +368,10 @@ class Window {
   mjData* vis_ = nullptr;
   bool panels_ = true, quit_ = false, right_ = false;
   double cx_ = 0, cy_ = 0;  // cursor, pixels from the top left
+  double last_draw_ = 0;    // glfwGetTime() when the last frame was drawn
+  std::unique_ptr<mjvFigure> figure_ = NewFigure();  // ~800 kB: one, reused by every panel
+  PanelAxes axes_;          // the panels' axes for the run session_.runs() (panel_axes.h)
+  long axes_run_ = -1;
 };
 
 }  // namespace

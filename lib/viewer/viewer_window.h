@@ -25,10 +25,11 @@ struct ViewerWindowOptions {
 // glfwInit failed (its own message).
 std::string DisplayProblem();
 
-// What a session measured: frames drawn, wall and simulated seconds, time spent drawing.
+// What a session measured: frames drawn and skipped, wall and simulated seconds, time spent drawing;
+// physics_cost: wall seconds of stepping per simulated second over the last second (NaN: none).
 struct ViewerStats {
-  long frames = 0, behind_frames = 0;
-  double wall_seconds = 0, simulated_seconds = 0, draw_seconds = 0;
+  long frames = 0, skipped_frames = 0, behind_frames = 0;
+  double wall_seconds = 0, simulated_seconds = 0, draw_seconds = 0, physics_cost = 0;
   double real_time_factor() const { return wall_seconds > 0 ? simulated_seconds / wall_seconds : 0; }
 };
 

@@ -46,10 +46,11 @@ TEST(Replay, ARecordedPushReplaysToTheSameCsvBitForBit) {
 
   // the same scenario with the push replaced by its replay file, written and loaded again
   const auto dir = test::TempDir("replay_push");
-  test::WriteText(dir / "push.csv", ReplayFileText(rows));
+  // the resolved scenario names its replay by the name a run's folder keeps it under, beside it
+  test::WriteText(dir / ReplayFileName(0), ReplayFileText(rows));
   Scenario replayed = pushed;
   auto& vc = std::get<VirtualCouplingSpec>(replayed.kind);
-  vc.interactions = {ReplaySpec{(dir / "push.csv").string(), {}}};
+  vc.interactions = {ReplaySpec{(dir / ReplayFileName(0)).string(), {}}};
   test::WriteText(dir / "replayed.yaml", ResolvedScenarioYaml(replayed));
   const ScenarioFile loaded = LoadScenarioFile((dir / "replayed.yaml").string());
   ASSERT_EQ(loaded.variants.size(), 1u);

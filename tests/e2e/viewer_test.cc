@@ -36,14 +36,17 @@ const std::string kPush = "scenarios/fig03_04_push.yaml";
 
 std::vector<Scenario> PushVariants() { return LoadScenarioFile(test::SourcePath(kPush)).variants; }
 
-// The bytes of a recorded trial's file and of the same file written by `run` of its scenario.yaml.
+// The bytes of a recorded trial's file and of the same file written by `run` of its scenario.yaml;
+// the replay judges nothing (a trial carries no expectations: not the scripted push's).
 void ExpectReplaysBitForBit(const fs::path& trial, const fs::path& out) {
   const test::CliResult r = test::RunCliBounded("run " + (trial / "scenario.yaml").string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("FAIL"), std::string::npos) << r.output;
   const fs::path replayed = out / trial.parent_path().filename() / trial.filename();
-  for (const char* file : {"timeseries.csv", "metrics.json", "scenario.yaml"}) {
+  for (const char* file : {"timeseries.csv", "metrics.json", "scenario.yaml", "hand.csv"}) {
     EXPECT_EQ(test::ReadText(trial / file), test::ReadText(replayed / file)) << trial / file;
   }
+  EXPECT_NE(test::ReadText(trial / "metrics.json").find("\"expectations\": []"), std::string::npos);
 }
 
 TEST(Viewer, AHandGuidedTrialIsARunThatRunReplaysToTheSameBytes) {
@@ -70,6 +73,10 @@ TEST(Viewer, AHandGuidedTrialIsARunThatRunReplaysToTheSameBytes) {
   EXPECT_TRUE(session.not_written().empty());
 
   const fs::path first = session.written()[0];
+  // the hand is named relative to the trial's own folder: no absolute path, no folder above it
+  const std::string yaml = test::ReadText(first / "scenario.yaml");
+  EXPECT_NE(yaml.find("file: hand.csv"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find(dir.string()), std::string::npos) << yaml;
   const std::string metrics = test::ReadText(first / "metrics.json");
   EXPECT_NE(metrics.find("hand takes hold"), std::string::npos);
   EXPECT_NE(metrics.find("hold joint2 grabs"), std::string::npos);
@@ -78,6 +85,33 @@ TEST(Viewer, AHandGuidedTrialIsARunThatRunReplaysToTheSameBytes) {
   EXPECT_NE(test::ReadText(first / "timeseries.csv").find("f_ext:x"), std::string::npos);
   ExpectReplaysBitForBit(first, dir / "replay");
   ExpectReplaysBitForBit(session.written()[1], dir / "replay");
+
+  // the trial folder moved elsewhere still replays, to the same bytes
+  const fs::path moved = dir / "elsewhere" / first.parent_path().filename() / first.filename();
+  fs::create_directories(moved.parent_path());
+  fs::rename(first, moved);
+  ExpectReplaysBitForBit(moved, dir / "replay_moved");
+}
+
+// A slow frame (the window drew for half a second) costs frames, not simulated time: physics owes
+// the time and steps it in the next Advances; only what is owed beyond kMaxLag is dropped, and
+// then the session says it is behind.
+TEST(Viewer, PhysicsCatchesUpAfterASlowFrameAndDropsOnlyBeyondTheLag) {
+  ViewerSession session(PushVariants(), 0, "");
+  const double dt = session.loop().scenario().timestep;
+  session.Advance(0.5);
+  for (int i = 0; i < 10000 && session.owes(); ++i) session.Advance(0);
+  EXPECT_FALSE(session.owes());
+  EXPECT_NEAR(session.session_time(), 0.5, dt + 1e-9);
+  EXPECT_FALSE(session.pace().dropped());
+
+  ViewerSession stalled(PushVariants(), 0, "");
+  stalled.Advance(kMaxLag + 2);  // a stall of three seconds: two are dropped
+  EXPECT_TRUE(stalled.pace().dropped());
+  EXPECT_TRUE(stalled.behind());
+  EXPECT_EQ(PaceText(stalled.pace(), 1).rfind("BEHIND", 0), 0u) << PaceText(stalled.pace(), 1);
+  for (int i = 0; i < 10000 && stalled.owes(); ++i) stalled.Advance(0);
+  EXPECT_NEAR(stalled.session_time(), kMaxLag, dt + 1e-9);
 }
 
 TEST(Viewer, WithoutADisplayItSaysSoAndPointsToRunRender) {
