@@ -58,6 +58,7 @@ Command AddBatch(CLI::App& app) {
     options.render_frames = o->render || o->video;
     options.video = o->video;
     options.live_progress = Progress::TerminalWantsLive();
+    options.live_frames = options.render_frames && options.live_progress;  // the frames line (progress.h)
     options.worker_executable = SelfExecutable();  // Ipopt solves in parallel processes
     if (shard->count() > 0) {
       const auto [k, n] = ParseShard(o->shard);

@@ -54,6 +54,8 @@ Command AddRun(CLI::App& app) {
     options.jobs = *jobs;
     options.render_frames = *render || *video;
     options.video = *video;
+    // frames take minutes: a line that counts them on a terminal, nothing in logs and pipes
+    options.live_frames = options.render_frames && Progress::TerminalWantsLive();
     const BatchResult result = RunAndReport(LoadScenarioFiles(*files, *variant), options);
     std::cout << "outputs in " << *out << "/\n";
     // `run` reports expectations, `check` gates on them; a run that diverged or errored failed

@@ -64,7 +64,7 @@ class BatchExecution {
  public:
   BatchExecution(const std::vector<ScenarioFile>& files, const std::vector<RunRef>& runs, const BatchOptions& options)
       : files_(files), runs_(runs), options_(options), outcomes_(runs.size()), kept_(runs.size()), splits_(runs.size()),
-        progress_(runs.size(), options.live_progress) {
+        progress_(runs.size(), options.live_progress, options.live_frames) {
     result_.rows.resize(runs.size());
     for (size_t i = 0; i < runs.size(); ++i) result_.rows[i] = {S(i).name, S(i).variant, RunStatus::kNotRun, 0, ""};
     if (options.out_dir) out_.emplace(*options.out_dir);
@@ -139,7 +139,13 @@ class BatchExecution {
 
  private:
   const Scenario& S(size_t i) const { return files_[runs_[i].file].variants[runs_[i].variant]; }
-  RenderRequest Render() const { return {options_.render_frames || options_.video, options_.video}; }
+  RenderRequest Render() {
+    RenderRequest request{options_.render_frames || options_.video, options_.video, {}};
+    if (progress_.live_frames()) {
+      request.progress = [this](const std::string& what, size_t done, size_t total) { progress_.Frames(what, done, total); };
+    }
+    return request;
+  }
   bool InWorker(size_t i) const {
     return KindOf(S(i)).child_process && jobs_ > 1 && !options_.worker_executable.empty();
   }
@@ -392,10 +398,20 @@ void WriteBatchSummary(const OutputLayout& out, const BatchResult& result) {
 
 std::string BatchSummaryTable(const BatchResult& result, size_t slowest) {
   std::ostringstream out;
-  out << std::left << std::setw(34) << "scenario" << std::setw(30) << "variant" << std::setw(10) << "status"
+  // each column as wide as its longest entry and two spaces: a long variant name (a sweep point,
+  // "gravity_aware_small_lambda=30") never runs into its status
+  size_t scenario = std::string("scenario").size(), variant = std::string("variant").size();
+  size_t status = std::string("status").size();
+  for (const BatchRow& r : result.rows) {
+    scenario = std::max(scenario, r.scenario.size());
+    variant = std::max(variant, r.variant.size());
+    status = std::max(status, std::string(RunStatusName(r.status)).size());
+  }
+  const int ws = static_cast<int>(scenario + 2), wv = static_cast<int>(variant + 2), wt = static_cast<int>(status + 2);
+  out << std::left << std::setw(ws) << "scenario" << std::setw(wv) << "variant" << std::setw(wt) << "status"
       << "wall s   detail\n";
   for (const BatchRow& r : result.rows) {
-    out << std::left << std::setw(34) << r.scenario << std::setw(30) << r.variant << std::setw(10)
+    out << std::left << std::setw(ws) << r.scenario << std::setw(wv) << r.variant << std::setw(wt)
         << RunStatusName(r.status) << std::right << std::fixed << std::setprecision(2) << std::setw(6) << r.wall_seconds
         << "   " << r.detail << "\n";
   }

@@ -19,6 +19,7 @@ struct BatchOptions {
   bool resume = false;                 // skip runs with complete, not stale outputs (LoadRecordedOutcome)
   bool comparisons = true;             // write DIR/<scenario>/comparison.* (off for shards: `merge` writes them)
   bool live_progress = false;          // terminal bar instead of one line per run
+  bool live_frames = false;            // with --render on a terminal: the frames line (progress.h)
   bool render_frames = false;          // --render: video frames as each render: section says (lib/render)
   bool video = false;                  // --video: frames, then video.mp4 where ffmpeg is installed
   // The xstiff binary: with more than one worker, optimal-control runs go to child processes

@@ -18,6 +18,7 @@
 #include "output/paper_figures.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
+#include "render/picture_series.h"
 #include "render/plot.h"
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
@@ -182,12 +183,15 @@ std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec, con
 // then the video where asked for and possible.
 // Returns a note for the console when the video could not be made ("" otherwise).
 std::string WriteSequence(const std::string& folder, const std::string& video_path, double fps, const RenderRequest& request,
-                          const std::function<size_t(const SequenceOptions&)>& render) {
+                          const std::string& what, const std::function<size_t(const SequenceOptions&)>& render) {
   std::error_code ignored;
   fs::remove_all(folder, ignored);
   SequenceOptions options;
   options.folder = folder;
   options.fps = fps;
+  if (request.progress) {
+    options.progress = [&request, what](size_t done, size_t total) { request.progress(what, done, total); };
+  }
   render(options);
   if (!request.video) return "";
   const VideoResult video = EncodeVideo(folder, fps, video_path);
@@ -224,12 +228,23 @@ std::string WriteCompareFrames(const OutputLayout& out, const ScenarioFolder& fo
     FrameRenderer renderer(lm->get(), SettingsOf(spec));
     RenderView lv(lm->get(), left.full, ViewOf(spec, *ls, left.force));
     RenderView rv(rm->get(), right.full, ViewOf(spec, *rs, right.force));
-    return WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request,
+    return WriteSequence(folder.CompareFrames(), folder.CompareVideo(), spec.fps, request, file.name + "/compare",
                          [&](const SequenceOptions& o) { return RenderCompareFrames(renderer, lv, rv, o); });
   } catch (const std::exception& e) {
     for (const Scenario* s : {ls, rs}) RecordRenderFailure(out.VariantDir(*s), std::string("compare frames: ") + e.what());
     throw;
   }
+}
+
+// The picture series of paper figure `figure` for one variant: kSeriesInstants snapshots evenly
+// over its run, from the trajectory kept for phase_compare.png (the same samples whether the
+// run is in memory or read back from its CSV, so the same bytes either way).
+void WritePictureSeries(const ScenarioFolder& folder, const Scenario& s, const RenderKeep& keep, int figure) {
+  const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);
+  const StateTrajectory& traj = keep.phase;
+  const std::vector<double> times = SeriesTimes(traj.time.front(), traj.time.back(), kSeriesInstants);
+  WritePng(folder.PictureSeries(figure, s.variant), PictureSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times),
+           PngOptions::Figures());
 }
 
 // A variant this batch did not run (resumed, or another shard's): its CSV read back, which
@@ -276,7 +291,7 @@ RenderKeep DrawRunRenders(const VariantFolder& folder, const VariantOutcome& out
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
     RenderView view(m, traj, ViewOf(spec, s, ForceOf(outcome.run.recording)));
-    video_note = WriteSequence(folder.Frames(), folder.Video(), spec.fps, request,
+    video_note = WriteSequence(folder.Frames(), folder.Video(), spec.fps, request, s.name + "/" + s.variant,
                                [&](const SequenceOptions& o) { return RenderFrames(renderer, view, o); });
   }
 
@@ -342,6 +357,18 @@ std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std
         WritePaperFigures(out, file, &notes);
         return notes;
       });
+    }
+
+    // the paper's picture series the file declares in `report: figures:` (7, 11, 13), a strip
+    // per variant; a sweep's points are not the paper's series
+    for (const int figure : file.report.figures) {
+      if (!IsPictureSeriesFigure(figure) || !file.sweep.empty()) continue;
+      for (size_t v = 0; v < keeps.size(); ++v) {
+        tasks.push_back([=, &file] {
+          WritePictureSeries(folder, file.variants[v], *keeps[v], figure);
+          return std::vector<std::string>{};
+        });
+      }
     }
 
     if (!request.frames && !request.video) continue;

@@ -2,6 +2,7 @@
 //   DIR/<scenario>/<variant>/phase_portrait.png, ee_path.png, timeseries.png   every run
 //   DIR/<scenario>/<variant>/frames/frame_00000.png …, video.mp4     --render / --video
 //   DIR/<scenario>/phase_compare.png                                   after all runs
+//   DIR/<scenario>/figNN_series_<variant>.png                          after all runs: Figs. 7, 11, 13
 //   DIR/<scenario>/compare/frames/…, compare/video.mp4      layout: compare with --render
 //
 // Each worker thread keeps one GL context and one figure renderer (thread_local) for all its
@@ -9,6 +10,7 @@
 // what the scenario-level pictures need (RenderKeep), so its recording can be dropped.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,9 +20,14 @@
 
 namespace xstiff {
 
+// Frames drawn so far of a sequence (`what`: "<scenario>/<variant>" or "<scenario>/compare"),
+// after each frame; called from the drawing threads. The console's live line (batch/progress.h).
+using FrameProgress = std::function<void(const std::string& what, size_t done, size_t total)>;
+
 struct RenderRequest {
   bool frames = false;  // --render: video frames as the scenario's render: section says
   bool video = false;   // --video: frames, then video.mp4 through ffmpeg where installed
+  FrameProgress progress;  // empty: nothing told (no TTY, a worker process, tests)
 };
 
 constexpr int kFigureWidth = 800;   // pixels of every still figure

@@ -69,6 +69,7 @@ size_t RunFrames(FrameRenderer& renderer, double t0, double t1, const SequenceOp
       }
     }
     QueueFrame(renderer, queue, FramePath(options.folder, k), std::move(image));
+    if (options.progress) options.progress(k + 1, frames);
   }
   queue.Finish();
   return frames;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 #include "render/frame_renderer.h"
@@ -22,6 +23,8 @@ struct SequenceOptions {
   PngOptions png = PngOptions::Frames();
   int png_workers = 1;     // one: the other core is busy rasterising (llvmpipe threads)
   size_t queue_capacity = 4;  // frames in flight, 2.7 MB each at 1280x720
+  // after each frame drawn: (frames done, frames in all); empty = none (the frames are the same)
+  std::function<void(size_t, size_t)> progress;
 };
 
 // Queues the frame `renderer` drew last, read back bottom-up into `bottom_up`, to be finished
