@@ -11,6 +11,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void ViewerPace::AddAdvance(double wall, double simulated, double physics, double dropped) {
   window_.push_back({wall, simulated, physics, dropped, 0, 0, 0});
+  physics_total_ += physics;
+  simulated_total_ += simulated;
   Trim();
 }
 
@@ -52,6 +54,10 @@ double ViewerPace::physics_cost() const {
     simulated += s.simulated;
   }
   return simulated > 0 ? physics / simulated : kNaN;
+}
+
+double ViewerPace::physics_cost_total() const {
+  return simulated_total_ > 0 ? physics_total_ / simulated_total_ : kNaN;
 }
 
 double ViewerPace::draw_seconds() const {

@@ -34,6 +34,7 @@ class ViewerPace {
 
   double real_time_factor() const;   // simulated / wall seconds, last second; NaN before any
   double physics_cost() const;       // wall seconds stepping per simulated second; NaN before any step
+  double physics_cost_total() const;  // the same over the whole session
   double draw_seconds() const;       // per frame drawn, last second; NaN before any
   double frames_per_second() const;  // frames drawn per wall second, last second
   bool dropped() const;              // simulated time was dropped in the last second
@@ -51,6 +52,7 @@ class ViewerPace {
   void Trim();
   std::deque<Sample> window_;  // the last second of Advances, each with the frames drawn after it
   long skipped_ = 0;
+  double physics_total_ = 0, simulated_total_ = 0;  // s, over the session
 };
 
 // The status line's real-time value: "x1.00", "x1.00  4 fps: drawing 250 ms a frame, frames

@@ -78,6 +78,8 @@ void ViewerSession::Advance(double wall_seconds, const std::function<void(double
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
   double simulated = 0, dropped = 0;
+  double physics = 0;  // s of wall time in the steps alone: not the input run before them (a
+                       // scripted screenshot draws), so "physics" is never charged with drawing
   if (!paused_ && loop_->ended()) {
     session_time_ += wall_seconds * speed_;  // nothing steps, the script's clock runs on
   } else if (!paused_) {
@@ -94,13 +96,15 @@ void ViewerSession::Advance(double wall_seconds, const std::function<void(double
       if (std::chrono::duration<double>(Clock::now() - begin).count() > kStepBudget) break;
       if (before_step) before_step(session_time_);
       if (paused_ || loop_->ended()) break;  // the input just paused it, or the run is over
+      const auto step = Clock::now();
       StepOnce();
+      physics += std::chrono::duration<double>(Clock::now() - step).count();
       owed_ -= timestep;
       simulated += timestep;
     }
     if (paused_ || loop_->ended()) owed_ = 0;
   }
-  pace_.AddAdvance(wall_seconds, simulated, std::chrono::duration<double>(Clock::now() - begin).count(), dropped);
+  pace_.AddAdvance(wall_seconds, simulated, physics, dropped);
 }
 
 void ViewerSession::Reset() {

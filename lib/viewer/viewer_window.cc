@@ -113,7 +113,7 @@ class Window {
       ++stats.frames;
       stats.behind_frames += session_.behind();
     }
-    stats.physics_cost = session_.pace().physics_cost();
+    stats.physics_cost = session_.pace().physics_cost_total();
     stats.wall_seconds = glfwGetTime() - begin;
     stats.simulated_seconds = session_.session_time() - session_begin;
     return stats;

@@ -26,7 +26,7 @@ struct ViewerWindowOptions {
 std::string DisplayProblem();
 
 // What a session measured: frames drawn and skipped, wall and simulated seconds, time spent drawing;
-// physics_cost: wall seconds of stepping per simulated second over the last second (NaN: none).
+// physics_cost: wall seconds of stepping per simulated second over the session (NaN: none).
 struct ViewerStats {
   long frames = 0, skipped_frames = 0, behind_frames = 0;
   double wall_seconds = 0, simulated_seconds = 0, draw_seconds = 0, physics_cost = 0;

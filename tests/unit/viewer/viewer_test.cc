@@ -88,6 +88,8 @@ TEST(Viewer, ThePaceLooksBackOneSecond) {
   EXPECT_EQ(pace.limit(1), PaceLimit::kNone);
   EXPECT_FALSE(pace.dropped());
   EXPECT_NEAR(pace.real_time_factor(), 1, 1e-12);
+  // the session's whole cost keeps the bad second: 1.25·0.8 + 0.001·2 s of stepping over 2.8 s
+  EXPECT_NEAR(pace.physics_cost_total(), (1.25 * 0.8 + 120 * 0.001) / 2.8, 1e-9);
   EXPECT_TRUE(std::isnan(ViewerPace().real_time_factor()));
   EXPECT_EQ(PaceText(ViewerPace(), 1), "x-");
 }
