@@ -119,7 +119,16 @@ std::string PaceText(const ViewerPace& pace, double speed) {
                       factor, pace.frames_per_second(), 1e3 * pace.draw_seconds(), slow);
       }
       break;
-    case PaceLimit::kNone: std::snprintf(text, sizeof text, "%s%s", factor, slow); break;
+    case PaceLimit::kNone:
+      // real time kept, but a person sees few frames: say what they cost, so a slow drawing is
+      // never taken for slow physics
+      if (pace.frames_per_second() > 0 && pace.frames_per_second() < kFewFramesPerSecond) {
+        std::snprintf(text, sizeof text, "%s  %.0f fps: drawing %.0f ms a frame%s", factor, pace.frames_per_second(),
+                      1e3 * pace.draw_seconds(), slow);
+      } else {
+        std::snprintf(text, sizeof text, "%s%s", factor, slow);
+      }
+      break;
   }
   return text;
 }

@@ -19,6 +19,7 @@ namespace xstiff {
 
 inline constexpr double kMaxLag = 1.0;       // s of simulated time physics may owe before it drops
 inline constexpr double kMaxDrawGap = 0.5;   // s of wall time between two frames at most
+inline constexpr double kFewFramesPerSecond = 10;  // below it the status line says what a frame costs
 
 // What is slow, if anything: nothing, drawing or physics.
 enum class PaceLimit { kNone, kDrawing, kPhysics };
@@ -55,8 +56,8 @@ class ViewerPace {
   double physics_total_ = 0, simulated_total_ = 0;  // s, over the session
 };
 
-// The status line's real-time value: "x1.00", "x1.00  4 fps: drawing 250 ms a frame, frames
-// skipped for the physics", "BEHIND x0.62: drawing is slow (1400 ms a frame; physics 0.07 s a
+// The status line's real-time value: "x1.00", "x1.00  5 fps: drawing 190 ms a frame" (real
+// time kept, few frames), "x1.00  4 fps: drawing 250 ms a frame, frames skipped for the physics", "BEHIND x0.62: drawing is slow (1400 ms a frame; physics 0.07 s a
 // simulated s)", "BEHIND x0.80: physics cannot keep up (1.25 s of stepping a simulated s)".
 std::string PaceText(const ViewerPace& pace, double speed);
 

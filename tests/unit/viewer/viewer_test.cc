@@ -57,6 +57,14 @@ TEST(Viewer, ThePaceNamesWhatIsSlowDrawingOrPhysics) {
   EXPECT_EQ(PaceText(quick, 1), "x1.00");
   EXPECT_EQ(PaceText(quick, kSlowMotion), "x1.00  (slow motion)");
   EXPECT_NEAR(quick.frames_per_second(), 60, 1e-9);
+  // real time kept without skipping, but few frames: the line says what a frame costs
+  ViewerPace few;
+  for (int i = 0; i < 5; ++i) {
+    few.AddAdvance(0.2, 0.2, 0.004, 0);
+    few.AddDraw(0.19);
+  }
+  EXPECT_EQ(few.limit(1), PaceLimit::kNone);
+  EXPECT_EQ(PaceText(few, 1), "x1.00  5 fps: drawing 190 ms a frame");
 
   // slow drawing, frames skipped: physics kept in real time, and the line says it was drawing
   const ViewerPace drawing = Second(0.07, 0.25, 15);
