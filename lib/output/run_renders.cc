@@ -237,12 +237,13 @@ std::string WriteCompareFrames(const OutputLayout& out, const ScenarioFolder& fo
 }
 
 // The picture series of paper figure `figure` for one variant: kSeriesInstants snapshots evenly
-// over its run, from the trajectory kept for phase_compare.png (the same samples whether the
+// over its first kSeriesSpan seconds, from the trajectory kept for phase_compare.png (the same samples whether the
 // run is in memory or read back from its CSV, so the same bytes either way).
 void WritePictureSeries(const ScenarioFolder& folder, const Scenario& s, const RenderKeep& keep, int figure) {
   const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);
   const StateTrajectory& traj = keep.phase;
-  const std::vector<double> times = SeriesTimes(traj.time.front(), traj.time.back(), kSeriesInstants);
+  const double t0 = traj.time.front(), t1 = std::min(traj.time.back(), t0 + kSeriesSpan);
+  const std::vector<double> times = SeriesTimes(t0, t1, kSeriesInstants);
   WritePng(folder.PictureSeries(figure, s.variant), PictureSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times),
            PngOptions::Figures());
 }

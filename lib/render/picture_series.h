@@ -23,6 +23,10 @@ inline constexpr int kSeriesInstants = 6;       // snapshots in a strip: the pap
 inline constexpr int kSeriesShotWidth = 400;    // pixels of one snapshot
 inline constexpr int kSeriesShotHeight = 400;
 inline constexpr int kSeriesGap = 4;            // white pixels between two snapshots
+// s: the series spans the first seconds of a run (all of it when shorter): the throws (about
+// 1 s), the hold's release, swing and grip at 1 s. Not the whole of a 10 s run: its instants
+// 2 s apart would fall on the same phase of a 2 s period and show one picture six times.
+inline constexpr double kSeriesSpan = 3.0;
 
 // The paper's figures that are picture series: 7 (the hold), 11 and 13 (the throws). A
 // scenario that lists one in `report: figures:` gets its strip.
