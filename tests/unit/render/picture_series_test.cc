@@ -1,9 +1,13 @@
 // Picture series (render/picture_series.h, Figs. 7, 11, 13): the strip's layout as a pure
 // composition of images, and the snapshots of a swinging double pendulum drawn headless: each
-// instant shows the links, the instants differ, and the bytes repeat.
+// instant shows the links, the instants differ, and the bytes repeat, on any thread.
 #include "render/picture_series.h"
 
 #include <gtest/gtest.h>
+
+#include <thread>
+
+#include "render/gl_context.h"
 
 #include "render_fixture.h"
 
@@ -71,6 +75,21 @@ TEST_F(PictureSeriesRender, EachInstantShowsTheRobotAndTheBytesRepeat) {
   EXPECT_NE(link_pixels.front(), link_pixels[kSeriesInstants / 2]);
   // same trajectory, same bytes
   EXPECT_TRUE(strip == PictureSeries(model_, swing, PendulumView(), times));
+}
+
+// A batch draws the series on its pool's threads, each with its own GL context: the bytes do
+// not depend on which thread drew them.
+TEST_F(PictureSeriesRender, AnotherThreadDrawsTheSameBytes) {
+  const StateTrajectory swing = Swing(0.5);
+  const std::vector<double> times = SeriesTimes(0, 0.5, 3);
+  const Image here = PictureSeries(model_, swing, PendulumView(), times);
+  Image there;
+  std::thread worker([&] {
+    there = PictureSeries(model_, swing, PendulumView(), times);
+    GlContext::ReleaseThread();  // the worker's context goes with it (gl_context.h on lifetimes)
+  });
+  worker.join();
+  EXPECT_TRUE(here == there);
 }
 
 }  // namespace
