@@ -287,6 +287,9 @@ TEST(Viewer, UnderXvfbAScriptedPersonDragsHoldsSwitchesAndTheTrialReplays) {
                                            " --script " + (dir / "script.txt").string() + " 2>&1 </dev/null");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("real-time factor"), std::string::npos) << r.output;
+  // drawing and stepping measured apart, so a slow machine's report names which one cost
+  EXPECT_NE(r.output.find("ms drawing each"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s of stepping a simulated s"), std::string::npos) << r.output;
 
   // the screenshots: the window's size, something drawn, and the drag moved the arm
   std::vector<Image> shots;
