@@ -244,7 +244,12 @@ void WritePictureSeries(const ScenarioFolder& folder, const Scenario& s, const R
   const StateTrajectory& traj = keep.phase;
   const double t0 = traj.time.front(), t1 = std::min(traj.time.back(), t0 + kSeriesSpan);
   const std::vector<double> times = SeriesTimes(t0, t1, kSeriesInstants);
-  WritePng(folder.PictureSeries(figure, s.variant), PictureSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times),
+  std::vector<std::string> labels;
+  for (double t : times) labels.push_back(SeriesLabel(t));
+  // a throw's run ends at T, the release its end-effector speed is maximised at (Eq. 13)
+  if (s.optimal_control() && t1 == traj.time.back()) labels.back() += " (release)";
+  WritePng(folder.PictureSeries(figure, s.variant),
+           ComposeStrip(SnapshotSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times), labels),
            PngOptions::Figures());
 }
 
