@@ -208,7 +208,7 @@ void WriteInteractions(YAML::Emitter& out, const std::vector<InteractionSpec>& i
       out << YAML::Key << "after" << YAML::Value << h->trigger.after << YAML::EndMap;
       out << YAML::Key << "duration" << YAML::Value << h->duration << YAML::Key << "stiffness" << YAML::Value << h->stiffness;
       out << YAML::Key << "damping" << YAML::Value << h->damping << YAML::Key << "ramp" << YAML::Value << h->ramp;
-    } else if (const ReplaySpec* p = std::get_if<ReplaySpec>(&spec)) {
+    } else if (std::holds_alternative<ReplaySpec>(spec)) {
       out << YAML::Key << "replay" << YAML::Value << YAML::BeginMap;
       // the copy kept in the run's folder, beside this file (replay_file.h ReplayFileName)
       out << YAML::Key << "file" << YAML::Value << ReplayFileName(replays++);

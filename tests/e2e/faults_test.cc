@@ -275,13 +275,14 @@ TEST(Faults, SigtermStopsAWorkerProcessWithExitCode143) {
   EXPECT_EQ(CountFiles(out), 0u);
 }
 
-// SIGINT while Ipopt iterates (a throw with 8 starts, many seconds undisturbed): Ipopt's
-// intermediate callback stops it; the run is not written as a failed solve.
+// SIGINT while Ipopt iterates (the uncoupled shoulder throw: 8 starts, about 770 iterations,
+// several seconds undisturbed; the Fig. 10 throw now ends within a second, before the signal):
+// Ipopt's intermediate callback stops it; the run is not written as a failed solve.
 TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
   const fs::path dir = test::TempDir("faults_signal_ocp");
   const fs::path out = dir / "out";
-  const Child c = Spawn({"run", test::SourcePath("scenarios/fig10_11_double_pendulum_throw.yaml"), "--variant",
-                         "coupled", "--out", out.string()});
+  const Child c = Spawn({"run", test::SourcePath("scenarios/fig12_13_shoulder_throw.yaml"), "--variant",
+                         "uncoupled", "--out", out.string()});
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   int status = 0;
   ASSERT_EQ(waitpid(c.pid, &status, WNOHANG), 0) << "the solve ended before the signal";
@@ -296,7 +297,7 @@ TEST(Faults, SigintDuringAnIpoptSolveStopsPromptly) {
   EXPECT_NE(f.output.find("interrupted by signal 2"), std::string::npos) << f.output;
   // the run is not written; only the starts solved before the signal are kept, whole, for
   // --resume (output/start_files.h)
-  const fs::path starts = out / "fig10_11_double_pendulum_throw" / "coupled" / "starts";
+  const fs::path starts = out / "fig12_13_shoulder_throw" / "uncoupled" / "starts";
   EXPECT_EQ(CountFiles(out), CountFiles(starts));
   if (fs::exists(starts)) {
     for (const auto& e : fs::directory_iterator(starts)) {
