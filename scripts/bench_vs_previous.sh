@@ -12,18 +12,22 @@ ref=${1:-HEAD~1}
 rounds=${2:-3}
 filter='^ThrowSolve/(coupled|uncoupled)_speed2_exact$|^ThrowSolve/coupled_speed_exact$'
 bash scripts/build.sh xstiff_bench > /dev/null
-prev_src=build-prev/src
-rm -rf "$prev_src"
-git worktree prune
-git worktree add --detach "$prev_src" "$ref" > /dev/null
-cmake -S "$prev_src" -B build-prev/build -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build-prev/build -j"$(nproc 2>/dev/null || echo 2)" --target xstiff_bench > /dev/null
-git worktree remove --force "$prev_src"
+previous=${XSTIFF_PREVIOUS_BENCH:-build-prev/build/bin/xstiff_bench}
+if [ -z "${XSTIFF_PREVIOUS_BENCH:-}" ]; then
+  prev_src=build-prev/src
+  rm -rf "$prev_src"
+  git worktree prune
+  git worktree add --detach "$prev_src" "$ref" > /dev/null
+  cmake -S "$prev_src" -B build-prev/build -DCMAKE_BUILD_TYPE=Release > /dev/null
+  cmake --build build-prev/build -j"$(nproc 2>/dev/null || echo 2)" --target xstiff_bench > /dev/null
+  git worktree remove --force "$prev_src"
+  ref=$(git rev-parse --short "$ref")
+fi
 times=$(mktemp)
 for round in $(seq "$rounds"); do
   for side in previous current; do
     bin=build/bin/xstiff_bench
-    [ "$side" = previous ] && bin=build-prev/build/bin/xstiff_bench
+    [ "$side" = previous ] && bin=$previous
     "$bin" --benchmark_filter="$filter" --benchmark_min_time=0.5 2>/dev/null |
       awk -v side="$side" '$1 ~ /^ThrowSolve\// && $3 == "ms" {print side, $1, $2}' >> "$times"
   done

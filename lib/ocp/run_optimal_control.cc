@@ -113,6 +113,10 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   run.stop_time = replay.stop_time;
   run.warnings = replay.warnings;  // the replay built the same stiffness: its warnings included
   run.constraints = replay.constraints;
+  for (size_t k = 0; k < result.starts.size(); ++k) {
+    if (result.starts[k].linear_solver_note.empty()) continue;
+    run.warnings.push_back("optimal control: start " + std::to_string(k) + ": " + result.starts[k].linear_solver_note);
+  }
   if (!result.exact_derivatives) {
     run.warnings.push_back("optimal control: finite-difference derivatives (" + result.derivatives_note +
                            "); Ipopt may stop at 'acceptable' on their noise");

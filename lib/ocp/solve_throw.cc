@@ -6,6 +6,8 @@
 #include <cmath>
 #include <mutex>
 #include <random>
+#include <sstream>
+#include <cstdlib>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -123,7 +125,23 @@ StartSolution SolveStart(const ThrowProblem& problem, ThrowTranscription& transc
     guess = RandomGuess(problem, transcription, seed);
   }
   StartSolution solution;
-  solution.stats = SolveOnce(problem, transcription, transcription.Pack(guess), solution.z);
+  const Eigen::VectorXd z0 = transcription.Pack(guess);
+  solution.stats = SolveOnce(problem, transcription, z0, solution.z);
+  if (!solution.stats.success && problem.linear_solver == LinearSolverKind::kLdlt) {
+    // The LDLᵀ pivots statically (sparse_ldlt.h): on a KKT matrix it factorises badly the
+    // inertia it reports may be wrong and Ipopt stalls. MUMPS pivots for stability; the start is
+    // solved again with it from the same guess, and the metrics say so (a warning per start).
+    ThrowIfInterrupted(" during Ipopt; the run was not written (starts already solved are kept for --resume)");
+    ThrowProblem with_mumps = problem;
+    with_mumps.linear_solver = LinearSolverKind::kMumps;
+    const SolveStats failed = solution.stats;
+    solution.stats = SolveOnce(with_mumps, transcription, z0, solution.z);
+    std::ostringstream note;
+    note << "xstiff's LDLT ended " << failed.status_name << " after " << failed.iterations
+         << " iterations; MUMPS solved the start again: " << solution.stats.status_name << " after "
+         << solution.stats.iterations << " iterations";
+    solution.stats.linear_solver_note = note.str();
+  }
   // not a failed solve; the starts solved before it stay saved (StartStore), for --resume
   ThrowIfInterrupted(" during Ipopt; the run was not written (starts already solved are kept for --resume)");
   solution.stats.seed = seed;

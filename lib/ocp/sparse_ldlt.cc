@@ -93,13 +93,12 @@ void SparseLdlt::Analyse(int n, int nnz, const int* row, const int* col) {
 bool SparseLdlt::Factorise(const double* value, double pivot_floor) {
   const int n = n_;
   std::fill(Ax_.begin(), Ax_.end(), 0.0);
-  double largest = 0;
   for (size_t k = 0; k < slot_.size(); ++k) {
     if (!std::isfinite(value[k])) return false;
     Ax_[slot_[k]] += value[k];
   }
-  for (double a : Ax_) largest = std::max(largest, std::abs(a));
-  const double floor = pivot_floor * (largest > 0 ? largest : 1.0);
+  Equilibrate();
+  const double floor = pivot_floor;
   negative_ = 0;
   perturbed_ = 0;
   // row k of L from the triangular solve with the columns before it (Davis 2006, Sec. 4.4)
@@ -131,9 +130,31 @@ bool SparseLdlt::Factorise(const double* value, double pivot_floor) {
   return true;
 }
 
+void SparseLdlt::Equilibrate() {
+  const int n = n_;
+  scale_.assign(n, 1.0);
+  std::vector<double>& row_max = y_;  // free between factorisations; left zero below
+  for (int pass = 0; pass < 3; ++pass) {
+    std::fill(row_max.begin(), row_max.end(), 0.0);
+    for (int j = 0; j < n; ++j) {
+      for (int p = Ap_[j]; p < Ap_[j + 1]; ++p) {
+        const double a = std::abs(Ax_[p]);
+        row_max[Ai_[p]] = std::max(row_max[Ai_[p]], a);
+        row_max[j] = std::max(row_max[j], a);
+      }
+    }
+    for (int i = 0; i < n; ++i) row_max[i] = row_max[i] > 0 ? 1 / std::sqrt(row_max[i]) : 1.0;
+    for (int j = 0; j < n; ++j) {
+      for (int p = Ap_[j]; p < Ap_[j + 1]; ++p) Ax_[p] *= row_max[Ai_[p]] * row_max[j];
+      scale_[j] *= row_max[j];
+    }
+  }
+  std::fill(row_max.begin(), row_max.end(), 0.0);
+}
+
 void SparseLdlt::Solve(double* x) const {
   const int n = n_;
-  for (int k = 0; k < n; ++k) work_[k] = x[perm_[k]];
+  for (int k = 0; k < n; ++k) work_[k] = scale_[k] * x[perm_[k]];
   for (int j = 0; j < n; ++j) {  // L y = b
     const double yj = work_[j];
     for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) work_[Li_[p]] -= Lx_[p] * yj;
@@ -144,7 +165,7 @@ void SparseLdlt::Solve(double* x) const {
     for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) xj -= Lx_[p] * work_[Li_[p]];
     work_[j] = xj;
   }
-  for (int k = 0; k < n; ++k) x[perm_[k]] = work_[k];
+  for (int k = 0; k < n; ++k) x[perm_[k]] = scale_[k] * work_[k];
 }
 
 }  // namespace xstiff

@@ -3,9 +3,12 @@
 // then an up-looking factorisation with 1x1 pivots in that order (Davis, "Direct Methods for
 // Sparse Linear Systems", 2006, ch. 4), reused for every matrix with the same pattern.
 //
-// No pivoting for stability: a pivot smaller than `pivot_floor` times the matrix's largest
-// entry is replaced by that floor with its sign kept (static pivoting, as Pardiso does for
-// indefinite systems; Schenk & Gärtner 2006) and counted. Ipopt's iterative refinement on
+// The matrix is first equilibrated symmetrically, S A S with S diagonal and positive, so that
+// every row's largest entry is about 1 (Ruiz 2001, three passes): Ipopt's KKT matrices mix
+// barrier terms near 1e9 with entries near 1e-3, and a pivot is only small or large against
+// its own row. No pivoting for stability: a pivot of S A S smaller than `pivot_floor` is
+// replaced by the floor with its sign kept (static pivoting, as Pardiso does for indefinite
+// systems; Schenk & Gärtner 2006) and counted. Ipopt's iterative refinement on
 // the unperturbed system removes the perturbation's error, and its inertia correction
 // handles the rest: by Sylvester's law of inertia the signs of D are the inertia of the
 // matrix factorised.
@@ -34,6 +37,8 @@ class SparseLdlt {
   long factor_nonzeros() const { return static_cast<long>(Li_.size()); }
 
  private:
+  void Equilibrate();  // Ax_ := S Ax_ S, scale_ := S
+
   int n_ = 0;
   std::vector<int> perm_;      // perm_[k]: original index of the k-th pivot
   std::vector<int> Ap_, Ai_;   // permuted upper triangle, compressed columns (rows ≤ column)
@@ -42,6 +47,7 @@ class SparseLdlt {
   std::vector<int> parent_, Lp_, Li_;  // elimination tree; L's columns
   std::vector<int> row_start_, row_cols_;  // the pattern of each row of L, ascending (symbolic)
   std::vector<double> Lx_, D_;
+  std::vector<double> scale_;  // S, by pivot position
   mutable std::vector<double> work_;
   std::vector<double> y_;
   std::vector<int> flag_, lnz_;

@@ -86,6 +86,8 @@ struct SolveStats {
   double ee_speed = 0;              // m/s, ‖J(q(T)) q̇(T)‖ at the returned point
   double constraint_violation = 0;  // max |defect| (unscaled), recomputed on the returned point
   double wall_time = 0;             // s, OptimizeTNLP only
+  // set when xstiff's LDLᵀ failed this start and MUMPS solved it again (solve_throw.cc)
+  std::string linear_solver_note;
   std::uint64_t seed = 0;
 };
 

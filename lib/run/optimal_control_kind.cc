@@ -25,6 +25,7 @@ PartResult StartJson(const StartSolution& solution) {
   j["objective"] = st.objective;
   j["ee_speed"] = st.ee_speed;
   j["constraint_violation"] = st.constraint_violation;
+  if (!st.linear_solver_note.empty()) j["linear_solver_note"] = st.linear_solver_note;
   j["z"] = std::vector<double>(solution.z.data(), solution.z.data() + solution.z.size());
   return j;
 }
@@ -42,6 +43,7 @@ std::optional<StartSolution> StartOf(const PartResult& j) {
     st.objective = j.at("objective").get<double>();
     st.ee_speed = j.at("ee_speed").get<double>();
     st.constraint_violation = j.at("constraint_violation").get<double>();
+    st.linear_solver_note = j.value("linear_solver_note", std::string());
     const std::vector<double> z = j.at("z").get<std::vector<double>>();
     solution.z = Eigen::Map<const Eigen::VectorXd>(z.data(), static_cast<Eigen::Index>(z.size()));
     return solution;

@@ -58,7 +58,9 @@ void CheckSolveAndInertia(bool indefinite) {
   int negative = 0;
   for (int i = 0; i < eig.eigenvalues().size(); ++i) negative += eig.eigenvalues()[i] < 0;
   EXPECT_EQ(ldlt.negative_pivots(), negative);  // Sylvester: D's signs are the inertia
-  if (!indefinite) EXPECT_EQ(negative, m);       // W positive definite: m negative, as Ipopt wants
+  if (!indefinite) {
+    EXPECT_EQ(negative, m);  // W positive definite: m negative, as Ipopt wants
+  }
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(nx + m, -1, 2), x = b;
   ldlt.Solve(x.data());
   EXPECT_LT((dense * x - b).norm(), 1e-10 * b.norm());
