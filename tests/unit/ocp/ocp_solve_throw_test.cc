@@ -159,6 +159,13 @@ TEST_F(SolveThrowTest, FailedSolveIsReportedNotDropped) {
   EXPECT_EQ(r.stats.status_name, "Maximum_Iterations_Exceeded");
   EXPECT_EQ(r.stats.iterations, 2);
   EXPECT_EQ(r.trajectory.x.rows(), 2 * p.N + 1);
+  // the LDLT's failure is not the last word: MUMPS solved the start again (and failed too)
+  EXPECT_EQ(r.stats.linear_solver_note,
+            "xstiff's LDLT ended Maximum_Iterations_Exceeded after 2 iterations; MUMPS solved the start "
+            "again: Maximum_Iterations_Exceeded after 2 iterations");
+  EXPECT_TRUE(result_->stats.linear_solver_note.empty());  // a start the LDLT solves carries no note
+  p.linear_solver = LinearSolverKind::kMumps;
+  EXPECT_TRUE(SolveThrow(p).stats.linear_solver_note.empty());  // MUMPS asked for: no second solve
 }
 
 TEST_F(SolveThrowTest, RestGuessStopsAtTheTrivialStationaryPoint) {
