@@ -1,5 +1,6 @@
 #include "output/output_layout.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "common/errors.h"
@@ -31,7 +32,11 @@ std::string ScenarioFolder::CompareFrames() const { return (fs::path(dir_) / "co
 std::string ScenarioFolder::CompareVideo() const { return (fs::path(dir_) / "compare" / "video.mp4").string(); }
 
 std::string ScenarioFolder::SweepPlot(const std::string& metric) const {
-  return (fs::path(dir_) / Component(dir_, "metric name", "sweep_" + metric + ".png")).string();
+  // no ':' in a file name (closure:joint2 → sweep_closure_joint2.png): it is a drive letter
+  // on Windows, and a URL scheme to a Markdown viewer
+  std::string name = metric;
+  std::replace(name.begin(), name.end(), ':', '_');
+  return (fs::path(dir_) / Component(dir_, "metric name", "sweep_" + name + ".png")).string();
 }
 
 std::string ScenarioFolder::PaperFigure(const std::string& stem, const std::string& extension) const {

@@ -1,11 +1,14 @@
 // The paper-layout figures, one builder per kind (output/paper_figures.h). Variants sit side
-// by side in columns on shared axes; rows are what the paper's figure shows.
+// by side in columns on shared axes; rows are what the paper's figure shows. Words, not ids
+// (output/paper_words.h): the legend names each variant by its law, the panels say which
+// joint; the caption, written beside the figure, says what the rows and the shading are.
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "output/paper_figures.h"
+#include "output/paper_words.h"
 
 namespace xstiff {
 namespace {
@@ -42,6 +45,26 @@ std::vector<std::string> Joints(const ScenarioFile& file, const RecordingsByRun&
   return joints;
 }
 
+// What the figure says about each variant it shows: the legend's words, the short panel
+// title and the colour, the same for a variant in every figure of the report.
+struct Side {
+  std::string run, words, short_words;
+  int style;
+};
+
+std::vector<Side> Sides(const PaperFigureSpec& spec, const ScenarioFile& file, size_t joints) {
+  std::vector<const Scenario*> scenarios;
+  for (const std::string& v : spec.variants) scenarios.push_back(PaperVariant(file, v));
+  const std::vector<int> styles = VariantStyles(scenarios);
+  std::vector<Side> sides;
+  for (size_t i = 0; i < spec.variants.size(); ++i) {
+    const Scenario* s = scenarios[i];
+    sides.push_back({spec.variants[i], s ? VariantWords(*s, joints) : spec.variants[i], s ? VariantShortWords(*s) : spec.variants[i],
+                     styles[i]});
+  }
+  return sides;
+}
+
 // Panels in the same row share their data ranges, so coupled and uncoupled compare by eye.
 void ShareRowRanges(PaperFigure& fig) {
   for (int r = 0; r < fig.rows; ++r) {
@@ -53,6 +76,7 @@ void ShareRowRanges(PaperFigure& fig) {
         for (double v : s.x) if (std::isfinite(v)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
         for (double v : s.y) if (std::isfinite(v)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
       }
+      for (double b : fig.panels[i].y_bounds) ylo = std::min(ylo, b), yhi = std::max(yhi, b);
     }
     if (!(xlo <= xhi && ylo <= yhi)) continue;
     for (int c = 0; c < fig.columns; ++c) {
@@ -63,161 +87,306 @@ void ShareRowRanges(PaperFigure& fig) {
   }
 }
 
-PaperPanel PhasePanel(const std::string& title, const Recording* r, const std::string& joint, int style,
-                      const std::string& label) {
-  PaperPanel p{title, "q (rad)", "q̇ (rad/s)", {}, false};
-  p.series.push_back({Column(r, "q:" + joint), Column(r, "qd:" + joint), label, style, false});
+// "(a) coupled, joint 1": the long title names the law, the short one fits a column's panel
+PaperPanel Titled(PaperPanel p, const Side& side, const std::string& what) {
+  p.title = side.words + (what.empty() ? "" : ", " + what);
+  p.short_title = side.short_words + (what.empty() ? "" : ", " + what);
   return p;
 }
 
-PaperPanel TimePanel(const std::string& title, const std::string& y_label) {
-  return PaperPanel{title, "t (s)", y_label, {}, false};
+PaperPanel TimePanel(const std::string& y_label) {
+  PaperPanel p = AxesPanel("t (s)", y_label);
+  p.time_axis = true;
+  return p;
 }
 
 void AddOverTime(PaperPanel& p, const Recording* r, const std::string& column, const std::string& label, int style,
-                 double factor = 1, bool from_start = false) {
+                 int dash, double factor = 1, bool from_start = false) {
   Series y = Column(r, column);
   const double start = from_start && !y.empty() ? y.front() : 0;
-  p.series.push_back({Column(r, "time"), Scaled(std::move(y), factor, start), label, style, false});
+  p.series.push_back({Column(r, "time"), Scaled(std::move(y), factor, start), label, style, false, dash});
 }
 
-double RowHeight(int rows) { return rows <= 2 ? 230 : 190; }
-
-PaperFigure Grid(const std::string& title, int rows, int columns) {
+PaperFigure Grid(const ScenarioFile& file, int rows, int columns) {
   PaperFigure fig;
-  fig.title = title;
   fig.rows = rows;
   fig.columns = columns;
-  fig.height_pt = RowHeight(rows) * rows + 30 + 30;  // the legend's row below
-  fig.legend = LegendPlace::kBelow;                   // the panels get the page's width
+  fig.width_pt = PaperWidthPt(file);
+  fig.legend = LegendPlace::kBelow;  // the panels get the page's width
   return fig;
 }
 
-// Fig. 2: one panel per variant, each joint's q against q̇ (the paper's two phase plots).
+// The stretches a person acts on the robot: pushes, the guided motion, holds (shaded in the
+// time panels). A hold that waits for an event has no time in the scenario: its earliest.
+std::vector<PaperInterval> Intervals(const ScenarioFile& file) {
+  std::vector<PaperInterval> out;
+  if (file.variants.empty()) return out;
+  const VirtualCouplingSpec* v = file.variants.front().virtual_coupling();
+  if (!v) return out;
+  for (const InteractionSpec& i : v->interactions) {
+    if (const auto* p = std::get_if<PushSpec>(&i)) out.push_back({p->start, p->start + p->duration, "push"});
+    if (const auto* g = std::get_if<GuideSpec>(&i)) {
+      const double end = g->path == GuidePath::kEllipse ? g->start + g->period * g->cycles : g->start + g->draw + g->hold;
+      out.push_back({g->start, end, "guided"});
+    }
+    if (const auto* h = std::get_if<HoldSpec>(&i)) {
+      if (h->trigger.event == TriggerEvent::kTime) out.push_back({h->trigger.after, h->trigger.after + h->duration, "hold"});
+    }
+  }
+  return out;
+}
+
+// A hold that waits for an event grabs at a time of each run's own: found in its recording as
+// the hold finds it (hold.cc): the first equilibrium crossing of the watched joint, or the
+// first speed peak, after `after`. The scenario's q_ref is the equilibrium (else q(0)).
+std::vector<PaperInterval> EventHolds(const Scenario* s, const Recording* r) {
+  std::vector<PaperInterval> out;
+  if (!s || !r || !s->virtual_coupling()) return out;
+  for (const InteractionSpec& i : s->virtual_coupling()->interactions) {
+    const auto* h = std::get_if<HoldSpec>(&i);
+    if (!h || h->trigger.event == TriggerEvent::kTime) continue;
+    const Series t = Column(r, "time"), q = Column(r, "q:" + h->trigger.joint), qd = Column(r, "qd:" + h->trigger.joint);
+    if (t.empty() || q.size() != t.size() || qd.size() != t.size()) continue;
+    double q0 = q.front();
+    const std::vector<std::string>& joints = s->stiffness.joints.empty() ? s->joints : s->stiffness.joints;
+    for (size_t k = 0; k < joints.size() && k < s->stiffness.q_ref.size(); ++k) {
+      if (joints[k] == h->trigger.joint) q0 = s->stiffness.q_ref[k];
+    }
+    double peak = 0, trough = INFINITY;
+    for (size_t k = 1; k < t.size(); ++k) {
+      if (t[k] < h->trigger.after) continue;
+      bool fire;
+      if (h->trigger.event == TriggerEvent::kZeroCrossing) {
+        fire = (q[k] - q0 > 0) != (q[k - 1] - q0 > 0);
+      } else {
+        const double v = std::fabs(qd[k]);
+        if (v < trough) trough = peak = v;
+        peak = std::max(peak, v);
+        fire = peak - trough > 1e-6 && v < 0.99 * peak;
+      }
+      if (fire) {
+        out.push_back({t[k], t[k] + h->duration, "hold"});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::string IntervalWords(const std::vector<PaperInterval>& intervals, bool event_holds = false) {
+  if (intervals.empty()) return event_holds ? " Shaded in the time panels: each run's hold, from where it grabbed." : "";
+  std::string out = " Shaded in the time panels: ";
+  char buffer[96];
+  for (size_t i = 0; i < intervals.size(); ++i) {
+    std::snprintf(buffer, sizeof(buffer), "%s%s, t = %g–%g s", i ? "; " : "", intervals[i].label.c_str(), intervals[i].t0,
+                  intervals[i].t1);
+    out += buffer;
+  }
+  return out + (event_holds ? "; each run's hold, from where it grabbed." : ".");
+}
+
+std::string LegendWords(const std::vector<Side>& sides) {
+  std::string out;
+  for (size_t i = 0; i < sides.size(); ++i) out += (i ? "; " : "") + std::string(1, static_cast<char>('a' + i)) + ") " + sides[i].words;
+  return out;
+}
+
+// Fig. 2: one panel per variant, each joint's q against q̇ (the paper's two phase plots),
+// colour for the joint, thin and solid: the orbits are dense.
 PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
   const std::vector<std::string> joints = Joints(file, runs);
-  // at most three a row (fig02_gravity: the large swing above, the small one below)
-  const int columns = std::min<int>(3, spec.variants.size());
-  const int rows = (static_cast<int>(spec.variants.size()) + columns - 1) / columns;
-  PaperFigure fig = Grid(rows == 1 ? "Fig. 2 — phase plots of the elastic double pendulum"
-                                   : "Fig. 2 under gravity — phase plots: large swing (top), small swing (bottom)",
-                         rows, columns);
-  for (const std::string& v : spec.variants) {
-    PaperPanel p{v, "q (rad)", "q̇ (rad/s)", {}, false};
+  const std::vector<Side> sides = Sides(spec, file, joints.size());
+  const int n = static_cast<int>(sides.size());
+  const int columns = std::min(n, PaperWidthPt(file) < kTextWidthPt ? 2 : 3);
+  const int rows = (n + columns - 1) / columns;
+  PaperFigure fig = Grid(file, rows, columns);
+  // more variants than columns (fig02_gravity): a column per group of laws, as they are listed
+  // (the large swing, then the small one), a row per law
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  if (rows > 1 && n == rows * columns && columns < 3) {
+    for (int i = 0; i < n; ++i) order[i] = (i % columns) * rows + i / columns;
+  }
+  for (int k = 0; k < n; ++k) {
+    const Side& side = sides[order[k]];
+    PaperPanel p = Titled(AxesPanel("q (rad)", "q̇ (rad/s)"), side, "");
     for (size_t j = 0; j < joints.size(); ++j) {
-      p.series.push_back({Column(Find(runs, v), "q:" + joints[j]), Column(Find(runs, v), "qd:" + joints[j]), joints[j],
-                          static_cast<int>(j), false});
+      p.series.push_back({Column(Find(runs, side.run), "q:" + joints[j]), Column(Find(runs, side.run), "qd:" + joints[j]),
+                          JointWords(joints[j]), 2 + static_cast<int>(j), false, 0});
     }
     fig.panels.push_back(std::move(p));
   }
   ShareRowRanges(fig);
+  fig.caption = "Fig. 2. Phase plots, q_i against q̇_i of each joint, of the elastic double pendulum" +
+                std::string(rows > 1 ? " under gravity (left column: the large swing; right: the small one)" : "") + ": " +
+                LegendWords(sides) + ".";
   return fig;
 }
 
-// a row per joint, a column per variant: q against q̇ (Figs. 3|4, 5|6, 7-8)
-void AddPhaseRows(PaperFigure& fig, const PaperFigureSpec& spec, const RecordingsByRun& runs,
+// a row per joint, a column per variant: q against q̇ (Figs. 3, 5, 7-8), colour the variant's
+void AddPhaseRows(PaperFigure& fig, const std::vector<Side>& sides, const RecordingsByRun& runs,
                   const std::vector<std::string>& joints) {
   for (const std::string& j : joints) {
-    for (size_t v = 0; v < spec.variants.size(); ++v) {
-      fig.panels.push_back(PhasePanel(spec.variants[v] + ", " + j, Find(runs, spec.variants[v]), j, v, spec.variants[v]));
+    for (const Side& side : sides) {
+      PaperPanel p = Titled(AxesPanel("q (rad)", "q̇ (rad/s)"), side, JointWords(j));
+      const Recording* r = Find(runs, side.run);
+      p.series.push_back({Column(r, "q:" + j), Column(r, "qd:" + j), side.words, side.style, false, 0});
+      fig.panels.push_back(std::move(p));
     }
   }
 }
 
-// Figs. 3|4 and 5|6: per variant a column; a row per joint (q against q̇), then the end
-// effector's path in the x-z plane and its displacement from its start over time.
-PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
+// Figs. 3|4 and 5|6: per variant a column; a row per joint (q against q̇: Fig. 3, 5), then the
+// end effector's path in the x-z plane and its displacement from its start over time (4, 6).
+PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs, int part) {
   const std::vector<std::string> joints = Joints(file, runs);
-  const bool push = spec.stem == "fig03_04";
-  PaperFigure fig = Grid(push ? "Figs. 3 | 4 — after a push in x: phase plots and end-effector position"
-                              : "Figs. 5 | 6 — guided on an ellipse: phase plots and end-effector position",
-                         joints.size() + 2, spec.variants.size());
-  AddPhaseRows(fig, spec, runs, joints);
-  // the path in the x-z plane (the push's line, the guided ellipse), equal scales
-  for (size_t v = 0; v < spec.variants.size(); ++v) {
-    const Recording* r = Find(runs, spec.variants[v]);
-    Series x = Column(r, "ee:x"), z = Column(r, "ee:z");
-    const double x0 = x.empty() ? 0 : x.front(), z0 = z.empty() ? 0 : z.front();
-    PaperPanel p{spec.variants[v] + ", end-effector path", "x − x(0) (mm)", "z − z(0) (mm)", {}, true};
-    p.series.push_back({Scaled(std::move(x), 1000, x0), Scaled(std::move(z), 1000, z0), spec.variants[v],
-                        static_cast<int>(v), false});
-    fig.panels.push_back(std::move(p));
-  }
-  for (const std::string& v : spec.variants) {
-    PaperPanel p = TimePanel(v + ", end effector", "displacement (mm)");
-    const char* axes[] = {"x", "y", "z"};
-    for (int a = 0; a < 3; ++a) {
-      AddOverTime(p, Find(runs, v), std::string("ee:") + axes[a], std::string("end effector ") + axes[a], 2 + a, 1000, true);
+  const std::vector<Side> sides = Sides(spec, file, joints.size());
+  const bool phases = part != 2, end_effector = part != 1;
+  PaperFigure fig = Grid(file, (phases ? joints.size() : 0) + (end_effector ? 2 : 0), sides.size());
+  fig.intervals = Intervals(file);
+  if (phases) AddPhaseRows(fig, sides, runs, joints);
+  if (end_effector) {
+    // the path in the x-z plane (the push's line, the guided ellipse), equal scales
+    for (const Side& side : sides) {
+      const Recording* r = Find(runs, side.run);
+      Series x = Column(r, "ee:x"), z = Column(r, "ee:z");
+      const double x0 = x.empty() ? 0 : x.front(), z0 = z.empty() ? 0 : z.front();
+      PaperPanel p = Titled(AxesPanel("x − x(0) (mm)", "z − z(0) (mm)", true), side, "path");
+      p.series.push_back({Scaled(std::move(x), 1000, x0), Scaled(std::move(z), 1000, z0), side.words, side.style, false, 0});
+      fig.panels.push_back(std::move(p));
     }
-    fig.panels.push_back(std::move(p));
+    // x, y, z over time: three sparse curves in one panel, told apart by dashes too
+    for (const Side& side : sides) {
+      PaperPanel p = Titled(TimePanel("displacement (mm)"), side, "x, y, z");
+      const char* axes[] = {"x", "y", "z"};
+      for (int a = 0; a < 3; ++a) {
+        AddOverTime(p, Find(runs, side.run), std::string("ee:") + axes[a], std::string("end effector ") + axes[a], 2 + a, a,
+                    1000, true);
+      }
+      fig.panels.push_back(std::move(p));
+    }
   }
   ShareRowRanges(fig);
+  const bool push = spec.stem == "fig03_04";
+  const std::string what = push ? "after a push in x" : "guided by the hand along an ellipse";
+  const std::string n3 = push ? "3" : "5", n4 = push ? "4" : "6";
+  const std::string phase_words = "phase plots, q against q̇, of " + [&] {
+    std::string j;
+    for (size_t k = 0; k < joints.size(); ++k) j += (k ? (k + 1 == joints.size() ? " and " : ", ") : "") + JointWords(joints[k]);
+    return j;
+  }();
+  const std::string ee_words = "the end effector's path in the x–z plane (equal scales) and its displacement from the start over time";
+  fig.caption = (part == 1   ? "Fig. " + n3 + ". " + what + ": " + phase_words
+                 : part == 2 ? "Fig. " + n4 + ". " + what + ": " + ee_words
+                             : "Figs. " + n3 + " and " + n4 + ". " + what + ": " + phase_words + " (Fig. " + n3 + "), then " +
+                                   ee_words + " (Fig. " + n4 + ")") +
+                ". Columns: " + LegendWords(sides) + "." + (end_effector ? IntervalWords(fig.intervals) : "");
   return fig;
 }
 
 // Figs. 7-8: q2 and q4 phase plots, then each joint's energy E_i over time (the transfer).
 PaperFigure EnergyTransfer(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
   const std::vector<std::string> joints = Joints(file, runs);
-  PaperFigure fig = Grid("Figs. 7-8 — energy transfer from q2 to q4: phase plots and joint energies",
-                         joints.size() + 1, spec.variants.size());
-  AddPhaseRows(fig, spec, runs, joints);
-  for (const std::string& v : spec.variants) {
-    PaperPanel p = TimePanel(v + ", joint energies E_i", "energy (J)");
+  const std::vector<Side> sides = Sides(spec, file, joints.size());
+  PaperFigure fig = Grid(file, joints.size() + 1, sides.size());
+  fig.intervals = Intervals(file);
+  AddPhaseRows(fig, sides, runs, joints);
+  for (const Side& side : sides) {
+    PaperPanel p = Titled(TimePanel("energy (J)"), side, "E_i");
+    p.intervals = EventHolds(PaperVariant(file, side.run), Find(runs, side.run));
     for (size_t j = 0; j < joints.size(); ++j) {
-      AddOverTime(p, Find(runs, v), "E_joint:" + joints[j], "energy of " + joints[j], 2 + j);
+      AddOverTime(p, Find(runs, side.run), "E_joint:" + joints[j], "energy of " + JointWords(joints[j]), 2 + j, j);
     }
     fig.panels.push_back(std::move(p));
   }
   ShareRowRanges(fig);
+  fig.caption = "Figs. 7-8. Energy transfer between the joints when one is held: phase plots, q against q̇, then each "
+                "joint's energy E_i = M_ii q̇_i²/2 + K_ii δ_i²/2 over time. Columns: " +
+                LegendWords(sides) + "." + IntervalWords(fig.intervals, !fig.panels.back().intervals.empty());
   return fig;
 }
 
-// Figs. 10 and 12: motor positions θ, link velocities q̇, link energies (kinetic per link and
-// the springs' total) and the cross-coupling energies E_cross,i (Eq. 16-17) over time.
+// |v_EE| from the recorded positions (central differences): the runs record ee:x|y|z, not the
+// velocity, so the speed is the derivative of what the other panels show.
+Series EndEffectorSpeed(const Recording* r) {
+  const Series t = Column(r, "time"), x = Column(r, "ee:x"), y = Column(r, "ee:y"), z = Column(r, "ee:z");
+  const size_t n = std::min({t.size(), x.size(), y.size(), z.size()});
+  Series v(n, 0.0);
+  for (size_t k = 0; k < n && n >= 2; ++k) {
+    const size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? k : k + 1;
+    const double dt = t[b] - t[a];
+    v[k] = dt > 0 ? std::sqrt(std::pow(x[b] - x[a], 2) + std::pow(y[b] - y[a], 2) + std::pow(z[b] - z[a], 2)) / dt : 0;
+  }
+  return v;
+}
+
+// Figs. 10 and 12: motor positions θ, the control u = θ̇ with its bounds, link velocities q̇,
+// the end effector's speed, link energies (kinetic per link and the springs' total) and the
+// cross-coupling energies E_cross,i (Eq. 16-17) over time.
 PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
   const std::vector<std::string> joints = Joints(file, runs);
-  const bool pendulum = spec.stem == "fig10_11";
-  PaperFigure fig = Grid(pendulum ? "Fig. 10 — optimal throw of the double pendulum: (a) coupled, (b) uncoupled"
-                                  : "Fig. 12 — optimal throw of the shoulder/elbow arm: (a) coupled, (b) uncoupled",
-                         4, spec.variants.size());
-  fig.width_pt = 760;
-  for (const char* row : {"theta", "qd", "link", "cross"}) {
-    for (const std::string& v : spec.variants) {
-      const Recording* r = Find(runs, v);
+  const std::vector<Side> sides = Sides(spec, file, joints.size());
+  PaperFigure fig = Grid(file, 6, sides.size());
+  for (const char* row : {"theta", "u", "qd", "speed", "link", "cross"}) {
+    for (const Side& side : sides) {
+      const Recording* r = Find(runs, side.run);
+      const Scenario* s = PaperVariant(file, side.run);
       const std::string name(row);
-      PaperPanel p = TimePanel(v + (name == "theta"  ? ", motor positions θ"
-                                    : name == "qd"   ? ", link velocities q̇"
-                                    : name == "link" ? ", link kinetic and spring energies"
-                                                     : ", E_cross,i (Eq. 16-17)"),
-                               name == "theta" ? "θ (rad)" : name == "qd" ? "q̇ (rad/s)" : "energy (J)");
+      PaperPanel p = Titled(TimePanel(name == "theta"   ? "θ (rad)"
+                                      : name == "u"     ? "u (rad/s)"
+                                      : name == "qd"    ? "q̇ (rad/s)"
+                                      : name == "speed" ? "v_EE (m/s)"
+                                                        : "energy (J)"),
+                            side,
+                            name == "theta"   ? "motor θ"
+                            : name == "u"     ? "control u"
+                            : name == "qd"    ? "link q̇"
+                            : name == "speed" ? "EE speed"
+                            : name == "link"  ? "energies"
+                                              : "E_cross,i");
       for (size_t j = 0; j < joints.size(); ++j) {
-        const std::string label = joints[j] + " / link " + std::to_string(j + 1);
-        const int style = static_cast<int>(j);
-        if (name == "theta") AddOverTime(p, r, "theta:" + joints[j], label, style);
-        if (name == "qd") AddOverTime(p, r, "qd:" + joints[j], label, style);
-        if (name == "link") AddOverTime(p, r, "E:kin:link" + std::to_string(j + 1), label, style);
-        if (name == "cross") AddOverTime(p, r, "E_cross:" + joints[j], label, style);
+        const std::string label = JointWords(joints[j]) + " / link " + std::to_string(j + 1);
+        const int style = 2 + static_cast<int>(j), dash = static_cast<int>(j);
+        if (name == "theta") AddOverTime(p, r, "theta:" + joints[j], label, style, dash);
+        if (name == "u") AddOverTime(p, r, "u:" + joints[j], label, style, dash);
+        if (name == "qd") AddOverTime(p, r, "qd:" + joints[j], label, style, dash);
+        if (name == "link") AddOverTime(p, r, "E:kin:link" + std::to_string(j + 1), label, style, dash);
+        if (name == "cross") AddOverTime(p, r, "E_cross:" + joints[j], label, style, dash);
       }
-      if (name == "link") AddOverTime(p, r, "E:spring", "spring energy, all joints", 6);
+      if (name == "u" && s && s->optimal_control()) {
+        const double b = s->optimal_control()->theta_dot_max;
+        p.y_bounds = {-b, b};
+      }
+      if (name == "speed") p.series.push_back({Column(r, "time"), EndEffectorSpeed(r), side.words, side.style, false, 0});
+      if (name == "link") AddOverTime(p, r, "E:spring", "spring energy, all joints", 6, 0);
       if (name == "cross") {
         // a diagonal K has no coupling terms: say so, or the flat line reads as a missing one
         bool zero = true;
-        for (const PaperSeries& s : p.series) for (double e : s.y) zero = zero && std::fabs(e) < 1e-12;
-        if (zero && !p.series.empty()) p.title = v + ", E_cross,i = 0 (K diagonal)";
+        for (const PaperSeries& ps : p.series) for (double e : ps.y) zero = zero && std::fabs(e) < 1e-12;
+        if (zero && !p.series.empty()) p.title = p.short_title = side.short_words + ", E_cross,i = 0";
       }
       fig.panels.push_back(std::move(p));
     }
   }
   ShareRowRanges(fig);
+  const bool pendulum = spec.stem == "fig10_11";
+  fig.caption = std::string(pendulum ? "Fig. 10. The optimal throw of the elastic double pendulum"
+                                     : "Fig. 12. The optimal throw of the shoulder/elbow arm") +
+                ", over time: motor positions θ, the control u = θ̇ (dashed grey: its bounds ±θ̇_max), link "
+                "velocities q̇, the end effector's speed v_EE = |ṗ_EE| (differentiated from the recorded positions), the links' kinetic "
+                "energies with the springs' total, and the cross-coupling energies E_cross,i (Eq. 16-17, zero for a "
+                "diagonal K). Columns: " +
+                LegendWords(sides) + ".";
   return fig;
 }
 
 }  // namespace
 
-PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
+PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs,
+                             int part) {
   switch (spec.kind) {
     case PaperKind::kPhasePlots: return PhasePlots(spec, file, runs);
-    case PaperKind::kJointPhases: return JointPhases(spec, file, runs);
+    case PaperKind::kJointPhases: return JointPhases(spec, file, runs, part);
     case PaperKind::kEnergyTransfer: return EnergyTransfer(spec, file, runs);
     case PaperKind::kThrow: return Throw(spec, file, runs);
     case PaperKind::kSlingshot: return SlingshotFigure(spec, file, runs);

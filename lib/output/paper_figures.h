@@ -25,9 +25,12 @@ enum class PaperKind {
 
 struct PaperFigureSpec {
   std::string scenario;               // the scenario file's name
-  std::string stem;                   // file name without extension
+  std::string stem;                   // file name without extension: every panel
   PaperKind kind;
   std::vector<std::string> variants;  // side by side (a sweep: the base variants, each grid point)
+  // the paper's figures of a combined stem drawn apart too (fig03_04: fig03, fig04), each
+  // legible at one column's width; part k of BuildPaperFigure is parts[k - 1]
+  std::vector<std::string> parts;
 };
 
 // Every shipped scenario with a paper-layout figure, and how it is drawn.
@@ -43,13 +46,23 @@ std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const 
 using RecordingsByRun = std::map<std::string, Recording>;
 
 // The figure from the runs' recordings; a run or column that is missing leaves its panel empty.
-PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
+// `part` 0: every panel (spec.stem); k ≥ 1: the panels of spec.parts[k - 1] alone.
+PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs,
+                             int part = 0);
 
 // The slingshot's figure (output/slingshot_figure.cc), which BuildPaperFigure calls.
 PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
 
-// Writes the file's figure in all three formats when it has one and all its runs' CSVs are in
-// `out`; returns the stems' paths written (empty: none).
+// The page width the scenario's `report: figure_width:` asks for, pt.
+double PaperWidthPt(const ScenarioFile& file);
+
+// The variant `name` of the figure (a sweep: its run at the first grid point), or nullptr.
+const Scenario* PaperVariant(const ScenarioFile& file, const std::string& name);
+
+// Writes the file's figures (spec.stem and each of spec.parts) in all three formats, with
+// the caption beside each (<stem>.caption.txt), when it has one, every variant the figure
+// shows is in `file` (`run --variant` may leave one out) and all their runs' CSVs are in
+// `out`; returns the paths written (empty: none).
 // `notes`: where a figure whose labels still crowd is reported, for the console
 std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file,
                                            std::vector<std::string>* notes = nullptr);

@@ -14,10 +14,13 @@
 #include "common/input_file.h"
 #include "common/work_pool.h"
 #include "render/frame_renderer.h"
+#include "output/comparison_plots.h"
 #include "output/outcome_json.h"
 #include "output/paper_figures.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
+#include "render/paper_plot.h"
+#include "render/phase_panels.h"
 #include "render/plot.h"
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
@@ -199,13 +202,22 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
   const std::shared_ptr<const PreparedModel> m = PreparedModelOf(file.variants.front());
   // the report's variants when it names them (its table's columns), else all; one colour each
   const std::vector<std::string>& chosen = file.report.variants;
-  std::vector<NamedTrajectory> variants;
+  std::vector<PhaseRun> runs;
   for (const RenderKeep* k : keeps) {
     const bool wanted = chosen.empty() || std::find(chosen.begin(), chosen.end(), k->variant) != chosen.end();
-    if (wanted && static_cast<int>(variants.size()) < kPaletteSize) variants.push_back({k->variant, &k->phase});
+    const Scenario* s = nullptr;
+    for (const Scenario& v : file.variants) s = v.variant == k->variant ? &v : s;
+    if (wanted && s && static_cast<int>(runs.size()) < kPaletteSize) runs.push_back({s, &k->phase});
   }
-  if (variants.empty()) return;
-  WriteFigure(folder.PhaseCompare(), ThreadFigures().PhasePortrait(m->get(), variants, file.variants.front().joints));
+  if (runs.empty()) return;
+  // the same joints as the runs' own phase portraits (the scenario's, else the first few)
+  std::vector<std::string> names;
+  std::vector<int> qposadr, dofadr;
+  for (const PhaseJoint& j : PhaseJoints(m->get(), *runs.front().traj, file.variants.front().joints, m->get()->njnt)) {
+    names.push_back(j.name), qposadr.push_back(j.qposadr), dofadr.push_back(j.dofadr);
+  }
+  if (names.empty()) return;
+  WritePaperFigure(folder.PhaseCompare(), PhaseCompareFigure(runs, names, qposadr, dofadr), FigureFormat::kPng);
 }
 
 // The compare layout's frames of two runs; when they fail, both runs' metrics.json say so.

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "output/paper_figures.h"
+#include "output/paper_words.h"
 
 namespace xstiff {
 namespace {
@@ -36,8 +37,11 @@ void AddPaths(PaperPanel& p, const Recording& r, const GuideSpec& g, const std::
   const double u[3] = {g.offset[0] / norm, g.offset[1] / norm, g.offset[2] / norm};
   const double release = g.start + g.draw + g.hold;
   const double p0[3] = {r.at(0, x), r.at(0, y), r.at(0, z)};
-  PaperSeries before{{}, {}, drawn ? "drawn by the hand (coupled)" : "", 6, false};
-  PaperSeries after{{}, {}, label + ", released", style, false};
+  // the hand's stretch a wide light band under the released motions (which run back over it):
+  // it shows on both sides of a line along it, so no curve hides another
+  PaperSeries before{{}, {}, drawn ? "drawn by the hand" : "", 8, false, 0};
+  before.width_pt = 3.5;
+  PaperSeries after{{}, {}, label + ", released", style, true, 0};
   for (size_t k = 0; k < r.rows(); ++k) {
     const double d[3] = {r.at(k, x) - p0[0], r.at(k, y) - p0[1], r.at(k, z) - p0[2]};
     const double along = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
@@ -46,7 +50,7 @@ void AddPaths(PaperPanel& p, const Recording& r, const GuideSpec& g, const std::
     into.x.push_back(-1000 * along);
     into.y.push_back(1000 * off);
   }
-  if (drawn) p.series.push_back(std::move(before));
+  if (drawn) p.series.insert(p.series.begin(), std::move(before));
   p.series.push_back(std::move(after));
 }
 
@@ -60,28 +64,36 @@ PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& fil
   }
   if (draws.empty()) draws = {""};
   if (poses.empty()) poses = {""};
+  std::vector<const Scenario*> bases;
+  for (const std::string& v : spec.variants) bases.push_back(PaperVariant(file, v));
+  const std::vector<int> styles = VariantStyles(bases);
   PaperFigure fig;
-  fig.title = "Slingshot (§3.1) — drawn back along u and released: the path along −u and off that line";
-  fig.rows = poses.size();
-  fig.columns = draws.size();
-  fig.width_pt = 1000;
-  fig.height_pt = 240.0 * fig.rows + 30;
+  // a row per draw direction, a column per pose: two columns fit a journal's column
+  fig.rows = draws.size();
+  fig.columns = poses.size();
+  fig.width_pt = PaperWidthPt(file);
   fig.legend = LegendPlace::kBelow;
-  for (const std::string& pose : poses) {
-    for (const std::string& draw : draws) {
-      PaperPanel p{"draw " + draw + ", pose " + pose, "along −u (mm)", "off the line (mm)", {}, true};
+  for (const std::string& draw : draws) {
+    for (const std::string& pose : poses) {
+      PaperPanel p = AxesPanel("along −u (mm)", "across u (mm)", true);
+      p.title = "draw " + draw + ", " + pose;
       p.y_magnitude = true;
       for (size_t v = 0; v < spec.variants.size(); ++v) {
         for (const Scenario* s : PaperFigureRuns(spec, file)) {
           if (s->base_variant != spec.variants[v] || Coordinate(*s, "draw") != draw || Coordinate(*s, "pose") != pose) continue;
           auto it = runs.find(s->variant);
           const GuideSpec* g = GuideOf(*s);
-          if (it != runs.end() && g) AddPaths(p, it->second, *g, spec.variants[v], v, v == 0);
+          const std::string words = bases[v] ? VariantWords(*bases[v]) : spec.variants[v];
+          if (it != runs.end() && g) AddPaths(p, it->second, *g, words, styles[v], v == 0);
         }
       }
       fig.panels.push_back(std::move(p));
     }
   }
+  fig.caption = "Slingshot (§3.1). The hand draws the end effector back along u, holds it and lets go; a row per draw "
+                "direction u, a column per pose. The path relative to the start, along −u and across it (mm, equal "
+                "scales, so an angle on the page is the true angle). The wide light band: drawn by the hand (coupled run); "
+                "then the released motion of each variant, a circle where it ends.";
   return fig;
 }
 

@@ -1,5 +1,6 @@
-// DIR/<scenario>/sweep_<metric>.png for a scenario file with a `sweep:`: the metric against
-// the first numeric sweep axis, one line per variant as written and value of the other axes
+// DIR/<scenario>/sweep_<metric>.png (a ':' in the metric's name becomes '_') for a scenario
+// file with a `sweep:`: the metric against the first numeric sweep axis (else the first, its
+// values named on the axis), one line per variant as written and value of the other axes
 // ("c, T=0.5"), so a trend such as directedness vs λ, coupled and uncoupled, is one picture.
 #pragma once
 
@@ -11,7 +12,7 @@
 
 namespace xstiff {
 
-// Writes one plot per SweepMetrics(file) on the calling thread's GL context; a metric without
+// Writes one plot per SweepMetrics(file) (output/comparison_plots.h SweepFigure); a metric without
 // a value anywhere is left out, and a grid needing more lines than colours writes none (a
 // note on stderr says so: the tables in comparison.md hold the numbers).
 // Returns notes for the console (a metric with more lines than colours is not drawn).

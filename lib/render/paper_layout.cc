@@ -10,7 +10,8 @@ namespace {
 constexpr double kMmPerPt = 25.4 / 72;
 constexpr double kCharWidth = 0.85;   // of h, per character of a label
 constexpr double kHalfHeight = 0.7;   // of h, a line of text around its centre
-constexpr double kTitleScale = 1.15;  // panel and figure titles
+constexpr double kTitleScale = 1.15;  // a figure title (the paper figures have none)
+constexpr double kMaxPageHeightPt = 9 * 72;  // a journal page's text height, about
 
 // Finite data range of one coordinate over a panel's series.
 void Range(const PaperPanel& p, bool x, double& lo, double& hi) {
@@ -28,10 +29,27 @@ void Range(const PaperPanel& p, bool x, double& lo, double& hi) {
   if (std::isfinite(fixed_lo) && std::isfinite(fixed_hi) && fixed_lo <= fixed_hi) lo = fixed_lo, hi = fixed_hi;
 }
 
+// A tick label's width in character heights: DejaVu Sans advances a digit 0.636 em (0.85 h),
+// '.' 0.318 em and '-' 0.361 em (0.42 h, 0.48 h); any other character counts as a digit.
+// Counting '.' and '-' as digits left a column-wide panel of q ∈ ±0.4 rad one tick.
+double TickWidth(const std::string& label) {
+  double w = 0;
+  for (size_t i = 0; i < label.size(); ++i) {
+    const unsigned char c = label[i];
+    if (c == '#' && i + 1 < label.size() && (label[i + 1] == 'u' || label[i + 1] == 'd')) {
+      ++i;
+      continue;
+    }
+    if ((c & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte
+    w += c == '.' ? 0.42 : c == '-' ? 0.48 : kCharWidth;
+  }
+  return w;
+}
+
 double LongestLabel(const TickAxis& a) {
   double n = 0;
-  for (const std::string& l : a.labels) n = std::max(n, VisibleLength(l));
-  return n;
+  for (const std::string& l : a.labels) n = std::max(n, TickWidth(l));
+  return n / kCharWidth;  // in characters of kCharWidth
 }
 
 struct Page {
@@ -43,7 +61,8 @@ struct Page {
 PlacedText Text(const Page& page, double x, double y, double just, bool vertical, double scale, std::string text,
                 const std::string& kind) {
   PlacedText t{x, y, just, vertical, scale, std::move(text), {}};
-  const double len = VisibleLength(t.text) * kCharWidth * page.h * scale;  // mm along the text
+  const bool tick = kind == "xtick" || kind == "ytick";
+  const double len = (tick ? TickWidth(t.text) : VisibleLength(t.text) * kCharWidth) * page.h * scale;  // mm along it
   const double half = kHalfHeight * page.h * scale;                         // mm across it
   if (!vertical) {
     t.box = {x - just * page.fx(len), y - page.fy(half), x + (1 - just) * page.fx(len), y + page.fy(half), t.text, kind};
@@ -53,14 +72,14 @@ PlacedText Text(const Page& page, double x, double y, double just, bool vertical
   return t;
 }
 
-// x ticks thinned until neighbouring labels keep one character height apart.
+// x ticks thinned until neighbouring labels keep half a character height apart.
 TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1) {
   TickAxis a = NiceTicks(lo, hi);
   for (int guard = 0; guard < 20; ++guard) {
     bool clear = true;
     for (size_t k = 1; k < a.values.size(); ++k) {
       const double gap = (a.values[k] - a.values[k - 1]) / (a.hi - a.lo) * (x1 - x0);
-      const double need = page.fx(kCharWidth * page.h * 0.5 * (VisibleLength(a.labels[k]) + VisibleLength(a.labels[k - 1])) + page.h);
+      const double need = page.fx(page.h * 0.5 * (TickWidth(a.labels[k]) + TickWidth(a.labels[k - 1])) + 0.5 * page.h);
       clear = clear && gap >= need;
     }
     if (clear) break;
@@ -69,14 +88,29 @@ TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1) {
   return a;
 }
 
-// y ticks thinned until neighbouring labels keep half a character height apart.
-TickAxis YTicks(const Page& page, double lo, double hi, double y0, double y1) {
-  TickAxis a = NiceTicks(lo, hi);
+// y ticks thinned until neighbouring labels keep half a character height apart. A log axis
+// (values are log10): whole powers of ten, labelled 10^k.
+TickAxis YTicks(const Page& page, double lo, double hi, double y0, double y1, bool log) {
+  TickAxis a = NiceTicks(lo, hi, 6, log ? 1 : 0);
   for (int guard = 0; guard < 20; ++guard) {
     const double gap = a.step / (a.hi - a.lo) * (y1 - y0);
     if (a.values.size() < 2 || gap >= page.fy((2 * kHalfHeight + 0.5) * page.h)) break;
     a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
   }
+  if (log) {
+    for (size_t k = 0; k < a.values.size(); ++k) a.labels[k] = "10#u" + std::to_string(std::lround(a.values[k])) + "#d";
+    a.exponent = 0;
+  }
+  return a;
+}
+
+// Categories at 1..n, each labelled with its name (a sweep's push directions, not 1.5, 2.5).
+TickAxis CategoryTicks(const std::vector<std::string>& names) {
+  TickAxis a;
+  a.lo = 0.5;
+  a.hi = names.size() + 0.5;
+  a.step = 1;
+  for (size_t k = 0; k < names.size(); ++k) a.values.push_back(k + 1.0), a.labels.push_back(names[k]);
   return a;
 }
 
@@ -84,6 +118,8 @@ struct Entry {
   std::string label;
   int style;
   bool marker;
+  int dash;
+  double width_pt;
 };
 
 std::vector<Entry> LegendEntries(const PaperFigure& fig) {
@@ -92,8 +128,8 @@ std::vector<Entry> LegendEntries(const PaperFigure& fig) {
     for (const PaperSeries& s : p.series) {
       if (s.label.empty()) continue;
       const bool seen = std::any_of(entries.begin(), entries.end(),
-                                    [&](const Entry& e) { return e.label == s.label && e.style == s.style; });
-      if (!seen) entries.push_back({s.label, s.style, s.marker});
+                                    [&](const Entry& e) { return e.label == s.label && e.style == s.style && e.dash == s.dash; });
+      if (!seen) entries.push_back({s.label, s.style, s.marker, s.dash, s.width_pt});
     }
   }
   return entries;
@@ -114,22 +150,75 @@ double VisibleLength(const std::string& text) {
   return n;
 }
 
+namespace {
+
+// An axis label with its ticks' power of ten inside the unit's parentheses, "q̇ (×10^-9 rad/s)",
+// shorter than a second pair of them (a column's panel has room for about 20 characters).
+std::string WithExponent(const std::string& label, int exponent) {
+  if (exponent == 0) return label;
+  const size_t open = label.rfind('(');
+  if (open == std::string::npos || label.empty() || label.back() != ')') return label + ExponentSuffix(exponent);
+  return label.substr(0, open + 1) + "×10#u" + std::to_string(exponent) + "#d " + label.substr(open + 1);
+}
+
+// A row's height when the figure does not say: the panel's data area a little less high than
+// wide, high enough for the longest y label (and the ×10^k it may get), plus the text around
+// it (ticks and label below, the title above); all rows within `max_pt` (a journal's page).
+double RowHeightPt(const PaperFigure& fig, double h_pt, double max_pt) {
+  if (fig.row_height_pt > 0) return fig.row_height_pt;
+  const double cell_w = fig.width_pt / std::max(fig.columns, 1);
+  const double data_w = cell_w - 11.0 * h_pt;  // tick labels and the y label left, a margin right
+  double label = 0;  // the longest y label, with the power of ten its ticks will need
+  for (const PaperPanel& p : fig.panels) {
+    double lo, hi;
+    Range(p, false, lo, hi);
+    label = std::max(label, VisibleLength(WithExponent(p.y_label, NiceTicks(lo, hi).exponent)));
+  }
+  const double fits_label = label * kCharWidth * h_pt + h_pt;
+  const double data_h = std::max(std::min(std::max(0.8 * data_w, 55.0), max_pt / std::max(fig.rows, 1) - 7.0 * h_pt), fits_label);
+  return data_h + 7.0 * h_pt;
+}
+
+// The legend's rows below the panels, left to right, wrapped at the page width (mm).
+std::vector<std::vector<const Entry*>> LegendRows(const std::vector<Entry>& entries, double page_w_mm, double h,
+                                                  double sample_mm) {
+  std::vector<std::vector<const Entry*>> rows(1);
+  double used = 0.8 * h;
+  for (const Entry& e : entries) {
+    const double w = sample_mm + 0.6 * h + VisibleLength(e.label) * kCharWidth * h + 1.6 * h;
+    if (used + w > page_w_mm && !rows.back().empty()) rows.emplace_back(), used = 0.8 * h;
+    rows.back().push_back(&e);
+    used += w;
+  }
+  return rows;
+}
+
+}  // namespace
+
 FigurePlacement PlaceFigure(const PaperFigure& fig) {
   FigurePlacement out;
-  out.width_pt = fig.width_pt;
-  out.height_pt = fig.height_pt > 0 ? fig.height_pt : 250.0 * fig.rows + (fig.title.empty() ? 0 : 30);
   out.char_mm = kPaperCharMm;
-  const Page page{out.width_pt * kMmPerPt, out.height_pt * kMmPerPt, kPaperCharMm};
-  const double h = page.h;
-
-  // the figure title on top, the legend to the right or below, the panels in between
-  double top = 1, right = 1, bottom = 0;
-  if (!fig.title.empty()) {
-    top = 1 - page.fy(2.4 * h);
-    out.texts.push_back(Text(page, 0.5, 1 - page.fy(1.2 * h), 0.5, false, kTitleScale, fig.title, "title"));
-  }
+  out.font_pt = kPaperCharMm * kFontPtPerCharMm;
+  const double h = kPaperCharMm, h_pt = h / kMmPerPt;
   const std::vector<Entry> entries = LegendEntries(fig);
   const double sample_mm = 3.2 * h, row_mm = 1.9 * h;
+  out.width_pt = fig.width_pt;
+  const double w_mm = out.width_pt * kMmPerPt;
+  const auto legend_rows = LegendRows(entries, w_mm, h, sample_mm);
+  const bool below = !entries.empty() && fig.legend == LegendPlace::kBelow;
+  const double legend_mm = below ? legend_rows.size() * row_mm + 0.6 * h : 0;
+  const double title_mm = fig.title.empty() ? 0 : 2.4 * h;
+  const double extra_pt = (legend_mm + title_mm) / kMmPerPt;
+  out.height_pt = fig.height_pt > 0 ? fig.height_pt
+                                    : RowHeightPt(fig, h_pt, kMaxPageHeightPt - extra_pt) * std::max(fig.rows, 1) + extra_pt;
+  const Page page{w_mm, out.height_pt * kMmPerPt, h};
+
+  // the figure title on top (if any), the legend to the right or below, the panels between
+  double top = 1, right = 1, bottom = 0;
+  if (!fig.title.empty()) {
+    top = 1 - page.fy(title_mm);
+    out.texts.push_back(Text(page, 0.5, 1 - page.fy(1.2 * h), 0.5, false, kTitleScale, fig.title, "title"));
+  }
   if (!entries.empty() && fig.legend == LegendPlace::kRight) {
     double longest = 0;
     for (const Entry& e : entries) longest = std::max(longest, VisibleLength(e.label));
@@ -137,26 +226,17 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
     double y = top - page.fy(2.0 * h);
     for (const Entry& e : entries) {
       const double x = right + page.fx(0.8 * h);
-      out.samples.push_back({x, x + page.fx(sample_mm), y, e.style, e.marker});
+      out.samples.push_back({x, x + page.fx(sample_mm), y, e.style, e.marker, e.dash, e.width_pt});
       out.texts.push_back(Text(page, x + page.fx(sample_mm + 0.6 * h), y, 0, false, 1, e.label, "legend"));
       y -= page.fy(row_mm);
     }
-  } else if (!entries.empty()) {
-    // rows of entries, left to right, wrapped at the page width
-    std::vector<std::vector<const Entry*>> rows(1);
-    double used = 0.8 * h;
-    for (const Entry& e : entries) {
-      const double w = sample_mm + 0.6 * h + VisibleLength(e.label) * kCharWidth * h + 1.6 * h;
-      if (used + w > page.w_mm && !rows.back().empty()) rows.emplace_back(), used = 0.8 * h;
-      rows.back().push_back(&e);
-      used += w;
-    }
-    bottom = page.fy(rows.size() * row_mm + 0.6 * h);
+  } else if (below) {
+    bottom = page.fy(legend_mm);
     double y = bottom - page.fy(row_mm * 0.5 + 0.3 * h);
-    for (const auto& row : rows) {
+    for (const auto& row : legend_rows) {
       double x = page.fx(0.8 * h);
       for (const Entry* e : row) {
-        out.samples.push_back({x, x + page.fx(sample_mm), y, e->style, e->marker});
+        out.samples.push_back({x, x + page.fx(sample_mm), y, e->style, e->marker, e->dash, e->width_pt});
         out.texts.push_back(Text(page, x + page.fx(sample_mm + 0.6 * h), y, 0, false, 1, e->label, "legend"));
         x += page.fx(sample_mm + 0.6 * h + VisibleLength(e->label) * kCharWidth * h + 1.6 * h);
       }
@@ -178,7 +258,7 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
     // margins from the labels the ticks need; twice, as the ticks depend on the viewport
     PanelPlacement placed{};
     double vx0 = cx0 + page.fx(8 * h), vx1 = cx1 - page.fx(2 * h);
-    const double vy0 = cy0 + page.fy(4.6 * h), vy1 = cy1 - page.fy(p.title.empty() ? 0.8 * h : 2.4 * h);
+    const double vy0 = cy0 + page.fy(4.6 * h), vy1 = cy1 - page.fy(p.title.empty() ? 0.8 * h : 2.6 * h);
     for (int pass = 0; pass < 2; ++pass) {
       double axlo = xlo, axhi = xhi, aylo = ylo, ayhi = yhi;
       if (p.equal_aspect) {
@@ -196,11 +276,11 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
           axlo = mid - half, axhi = mid + half;
         }
       }
-      placed.y = YTicks(page, aylo, ayhi, vy0, vy1);
-      placed.x = XTicks(page, axlo, axhi, vx0, vx1);
+      placed.y = YTicks(page, aylo, ayhi, vy0, vy1, p.y_log);
+      placed.x = p.x_categories.empty() ? XTicks(page, axlo, axhi, vx0, vx1) : CategoryTicks(p.x_categories);
       // y label, gap, tick labels, gap; the last x label may reach half its width past the axis
       vx0 = cx0 + page.fx(0.6 * h + 1.4 * h + 0.6 * h + LongestLabel(placed.y) * kCharWidth * h + 0.6 * h);
-      const double last = placed.x.labels.empty() ? 0 : VisibleLength(placed.x.labels.back());
+      const double last = placed.x.labels.empty() ? 0 : TickWidth(placed.x.labels.back()) / kCharWidth;
       vx1 = cx1 - page.fx(std::max(1.0 * h, 0.5 * last * kCharWidth * h + 0.6 * h));
     }
     placed.x0 = vx0, placed.x1 = vx1, placed.y0 = vy0, placed.y1 = vy1;
@@ -213,12 +293,20 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
       const double y = vy0 + (placed.y.values[k] - placed.y.lo) / (placed.y.hi - placed.y.lo) * (vy1 - vy0);
       out.texts.push_back(Text(page, vx0 - page.fx(0.6 * h), y, 1, false, 1, placed.y.labels[k], "ytick"));
     }
-    out.texts.push_back(Text(page, 0.5 * (vx0 + vx1), vy0 - page.fy(3.4 * h), 0.5, false, 1,
-                             p.x_label + ExponentSuffix(placed.x.exponent), "xlabel"));
+    // under the data, kept inside the panel's cell when it is wider than the data
+    const std::string x_label = WithExponent(p.x_label, placed.x.exponent);
+    const double half = 0.5 * page.fx(VisibleLength(x_label) * kCharWidth * h);
+    const double x_mid = std::clamp(0.5 * (vx0 + vx1), std::min(cx0 + half, 0.5 * (cx0 + cx1)), std::max(cx1 - half, 0.5 * (cx0 + cx1)));
+    out.texts.push_back(Text(page, x_mid, vy0 - page.fy(3.4 * h), 0.5, false, 1, x_label, "xlabel"));
     out.texts.push_back(Text(page, cx0 + page.fx(1.3 * h), 0.5 * (vy0 + vy1), 0.5, true, 1,
-                             p.y_label + ExponentSuffix(placed.y.exponent), "ylabel"));
+                             WithExponent(p.y_label, placed.y.exponent), "ylabel"));
     if (!p.title.empty()) {
-      out.texts.push_back(Text(page, 0.5 * (vx0 + vx1), vy1 + page.fy(1.2 * h), 0.5, false, 1, p.title, "title"));
+      // the long title where it fits over the panel's cell, else the short one
+      const std::string& fits = !p.short_title.empty() &&
+                                        page.fx(VisibleLength(p.title) * kCharWidth * h) > cx1 - cx0 - page.fx(0.8 * h)
+                                    ? p.short_title
+                                    : p.title;
+      out.texts.push_back(Text(page, 0.5 * (cx0 + cx1), vy1 + page.fy(1.6 * h), 0.5, false, 1, fits, "title"));
     }
     out.panels.push_back(placed);
   }

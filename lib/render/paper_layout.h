@@ -33,18 +33,25 @@ struct LegendSample {
   double x0, x1, y;  // line sample
   int style;
   bool marker;
+  int dash = 0;
+  double width_pt = 0;
 };
 
 struct FigurePlacement {
   double width_pt, height_pt;
   double char_mm;   // character height h in mm (at 72 points per inch)
+  double font_pt;   // the font size that character height gives (kPaperFontPt)
   std::vector<PanelPlacement> panels;
   std::vector<PlacedText> texts;
   std::vector<LegendSample> samples;
 };
 
-// Character height of every paper figure: 2.6 mm (digits ~7.4 pt high, a 10 pt font).
-constexpr double kPaperCharMm = 2.6;
+// PLplot's character height h (plschr, mm) is the height of a digit; the cairo drivers draw
+// a font of h mm at 96 dpi, i.e. 96/25.4 · h points (measured: a 2.0779 mm h gave the PDF's
+// text matrix 7.8525 pt, ratio 3.779).
+constexpr double kFontPtPerCharMm = 96 / 25.4;
+// Character height of every paper figure: the one that prints kPaperFontPt (8 pt) text.
+constexpr double kPaperCharMm = kPaperFontPt / kFontPtPerCharMm;
 
 FigurePlacement PlaceFigure(const PaperFigure& fig);
 

@@ -20,41 +20,50 @@
 namespace xstiff {
 namespace {
 
-// Okabe-Ito colours, each with its own grey level, dash pattern and width, so that two
-// series stay apart printed in black and white. The dashes are cut here, one plline per
-// dash: PLplot's own (pllsty) emit one SVG path per data segment, megabytes for a long run.
-struct LineStyle {
+// Okabe-Ito colours, each of its own grey level. Colour says what a line is: style 0 is
+// coupled, 1 uncoupled in every figure (render/paper_figure.h), the others joints and
+// quantities. Every line has one thin width, in points in every format (a PNG's pen width is
+// in pixels: scaled). Dashes are cut here, one plline per dash: PLplot's own (pllsty) emit
+// one SVG path per data segment, megabytes for a long run.
+struct Rgb {
   int r, g, b;
-  double width;         // pen width
-  double dashes[4];     // mm on, off, on, off; all zero: solid
 };
-constexpr LineStyle kStyles[kPaperStyles] = {
-    {0, 0, 0, 1.8, {0, 0, 0, 0}},          // black, solid
-    {213, 94, 0, 1.8, {3.0, 1.5, 3.0, 1.5}},  // vermillion, long dashes
-    {0, 114, 178, 1.6, {1.0, 1.0, 1.0, 1.0}}, // blue, dots
-    {230, 159, 0, 2.6, {4.0, 1.2, 1.0, 1.2}}, // orange, dash-dot, wide
-    {0, 158, 115, 1.4, {2.0, 1.0, 2.0, 1.0}}, // green, short dashes
-    {204, 121, 167, 1.8, {5.0, 1.5, 1.0, 1.5}},  // purple, long dash-dot
-    {110, 110, 110, 1.2, {0, 0, 0, 0}},    // grey, solid, thin
-    {86, 180, 233, 2.6, {1.5, 2.0, 1.5, 2.0}},  // sky blue, sparse dashes, wide
+constexpr Rgb kColours[kPaperStyles] = {
+    {0, 114, 178},    // blue: coupled
+    {213, 94, 0},     // vermillion: uncoupled
+    {0, 0, 0},        // black
+    {230, 159, 0},    // orange
+    {0, 158, 115},    // green
+    {204, 121, 167},  // purple
+    {110, 110, 110},  // grey
+    {86, 180, 233},   // sky blue
+    {200, 200, 200},  // light grey: a band under other lines (the slingshot's drawn stretch)
 };
-constexpr int kText = 1, kGrid = 2, kFirstStyle = 3;  // colour map 0 entries
+// mm on, off, on, off; all zero: solid (PaperSeries::dash indexes this)
+constexpr double kDashes[][4] = {{0, 0, 0, 0}, {3.0, 1.5, 3.0, 1.5}, {1.0, 1.0, 1.0, 1.0}, {4.0, 1.2, 1.0, 1.2}};
+constexpr int kDashKinds = sizeof(kDashes) / sizeof(kDashes[0]);
+constexpr double kLinePt = 0.75;   // every data line (print keeps lines from about 0.5 pt)
+constexpr double kFramePt = 0.5, kGridPt = 0.3, kBoundPt = 0.6;
+constexpr int kText = 1, kGrid = 2, kShade = 3, kFirstStyle = 4;  // colour map 0 entries
 constexpr double kMmPerPt = 25.4 / 72;
-constexpr double kPngScale = 1.5;  // PNG pixels per point
+constexpr double kPngScale = 2.0;  // PNG pixels per point: 144 dpi
 constexpr size_t kMaxPoints = 4000;  // per series, before thinning to kMinStepMm
-constexpr double kMinStepMm = 0.5;   // on the page, between the points of a line
+constexpr double kMinStepMm = 0.3;   // on the page, between the points of a line
 
 std::mutex& PlplotMutex() {
   static std::mutex m;
   return m;
 }
 
-const LineStyle& StyleOf(int style) { return kStyles[std::clamp(style, 0, kPaperStyles - 1)]; }
+const double* DashesOf(int dash) { return kDashes[std::clamp(dash, 0, kDashKinds - 1)]; }
 
-void UseStyle(int style) {
+// the pen width of `pt` points in this format's device units
+double Pen(double pt, double scale) { return pt * scale; }
+
+void UseStyle(int style, double scale) {
   plcol0(kFirstStyle + std::clamp(style, 0, kPaperStyles - 1));
   pllsty(1);
-  plwidth(StyleOf(style).width);
+  plwidth(Pen(kLinePt, scale));
 }
 
 // mm on the page per unit of data, for cutting dashes of a fixed length.
@@ -63,14 +72,14 @@ struct MmPerUnit {
 };
 
 // A polyline (world coordinates) cut into the style's dashes, each dash one plline.
-void DashedLine(const std::vector<PLFLT>& xs, const std::vector<PLFLT>& ys, const LineStyle& style, MmPerUnit mm) {
+void DashedLine(const std::vector<PLFLT>& xs, const std::vector<PLFLT>& ys, const double* dashes, MmPerUnit mm) {
   if (xs.size() < 2) return;
-  if (style.dashes[0] <= 0) {
+  if (dashes[0] <= 0) {
     plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
     return;
   }
   int phase = 0;
-  double left = style.dashes[0];  // mm still to go in this phase
+  double left = dashes[0];  // mm still to go in this phase
   std::vector<PLFLT> dx = {xs[0]}, dy = {ys[0]};
   for (size_t k = 1; k < xs.size(); ++k) {
     double ax = xs[k - 1], ay = ys[k - 1];
@@ -87,7 +96,7 @@ void DashedLine(const std::vector<PLFLT>& xs, const std::vector<PLFLT>& ys, cons
       }
       dx.assign(1, ax), dy.assign(1, ay);
       phase = (phase + 1) % 4;
-      left = style.dashes[phase];
+      left = dashes[phase];
     }
     left -= seg;
     if (phase % 2 == 0) dx.push_back(xs[k]), dy.push_back(ys[k]);
@@ -102,7 +111,7 @@ void DrawSeries(const PaperSeries& s, MmPerUnit mm) {
   const size_t stride = std::max<size_t>(1, (n + kMaxPoints - 1) / kMaxPoints);
   std::vector<PLFLT> xs, ys;
   auto flush = [&] {
-    DashedLine(xs, ys, StyleOf(s.style), mm);
+    DashedLine(xs, ys, DashesOf(s.dash), mm);
     xs.clear();
     ys.clear();
   };
@@ -120,6 +129,12 @@ void DrawSeries(const PaperSeries& s, MmPerUnit mm) {
   for (size_t k = 0; k < n; k += stride) add(k);
   if ((n - 1) % stride != 0) add(n - 1);
   flush();
+  for (size_t k = 0; s.points && k < n; ++k) {
+    if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+    PLFLT x = s.x[k], y = s.y[k];
+    plssym(0, 0.7);
+    plpoin(1, &x, &y, 4);
+  }
   if (s.marker && std::isfinite(s.x[n - 1]) && std::isfinite(s.y[n - 1])) {
     PLFLT x = s.x[n - 1], y = s.y[n - 1];
     plssym(0, 0.8);
@@ -157,7 +172,8 @@ void Draw(const std::string& path, const FigurePlacement& place, const PaperFigu
   plscolbg(255, 255, 255);
   plscol0(kText, 0, 0, 0);
   plscol0(kGrid, 215, 215, 215);
-  for (int s = 0; s < kPaperStyles; ++s) plscol0(kFirstStyle + s, kStyles[s].r, kStyles[s].g, kStyles[s].b);
+  plscol0(kShade, 232, 232, 232);
+  for (int s = 0; s < kPaperStyles; ++s) plscol0(kFirstStyle + s, kColours[s].r, kColours[s].g, kColours[s].b);
   plinit();
   pladv(0);
   const double h = place.char_mm * scale;
@@ -168,19 +184,40 @@ void Draw(const std::string& path, const FigurePlacement& place, const PaperFigu
     plvpor(p.x0, p.x1, p.y0, p.y1);
     plwind(p.x.lo, p.x.hi, p.y.lo, p.y.hi);
     // grid, data, then the frame and its ticks (multiples of the step, as p.x.values)
+    const PaperPanel& panel = fig.panels[i];
+    // the push, guide and hold intervals as light bands behind everything (time panels)
+    if (panel.time_axis) {
+      plcol0(kShade);
+      std::vector<PaperInterval> shaded = fig.intervals;
+      shaded.insert(shaded.end(), panel.intervals.begin(), panel.intervals.end());
+      for (const PaperInterval& in : shaded) {
+        const double t0 = std::max(in.t0, p.x.lo), t1 = std::min(in.t1, p.x.hi);
+        if (!(t1 > t0)) continue;
+        PLFLT bx[4] = {t0, t1, t1, t0}, by[4] = {p.y.lo, p.y.lo, p.y.hi, p.y.hi};
+        plfill(4, bx, by);
+      }
+    }
     plcol0(kGrid);
     pllsty(1);
-    plwidth(0.5);
+    plwidth(Pen(kGridPt, scale));
     plbox("g", p.x.step, 0, "g", p.y.step, 0);
     const MmPerUnit mm{(p.x1 - p.x0) * place.width_pt * kMmPerPt / (p.x.hi - p.x.lo),
                        (p.y1 - p.y0) * place.height_pt * kMmPerPt / (p.y.hi - p.y.lo)};
-    for (const PaperSeries& s : fig.panels[i].series) {
-      UseStyle(s.style);
+    // a control's bounds: grey dashed lines across
+    plcol0(kFirstStyle + 6);
+    plwidth(Pen(kBoundPt, scale));
+    for (double b : panel.y_bounds) {
+      if (b < p.y.lo || b > p.y.hi) continue;
+      DashedLine({p.x.lo, p.x.hi}, {b, b}, kDashes[1], mm);
+    }
+    for (const PaperSeries& s : panel.series) {
+      UseStyle(s.style, scale);
+      if (s.width_pt > 0) plwidth(Pen(s.width_pt, scale));
       DrawSeries(s, mm);
     }
     plcol0(kText);
     pllsty(1);
-    plwidth(0.8);
+    plwidth(Pen(kFramePt, scale));
     plbox("bct", p.x.step, 0, "bct", p.y.step, 0);
   }
 
@@ -188,8 +225,9 @@ void Draw(const std::string& path, const FigurePlacement& place, const PaperFigu
   plvpor(0, 1, 0, 1);
   plwind(0, 1, 0, 1);
   for (const LegendSample& s : place.samples) {
-    UseStyle(s.style);
-    DashedLine({s.x0, s.x1}, {s.y, s.y}, StyleOf(s.style), {place.width_pt * kMmPerPt, place.height_pt * kMmPerPt});
+    UseStyle(s.style, scale);
+    if (s.width_pt > 0) plwidth(Pen(s.width_pt, scale));
+    DashedLine({s.x0, s.x1}, {s.y, s.y}, DashesOf(s.dash), {place.width_pt * kMmPerPt, place.height_pt * kMmPerPt});
     if (s.marker) {
       PLFLT mx = 0.5 * (s.x0 + s.x1), my = s.y;
       plssym(0, 0.8);

@@ -13,7 +13,7 @@
 
 namespace xstiff {
 
-constexpr int kPaperStyles = 8;
+constexpr int kPaperStyles = 9;
 
 // Writes `fig` to `path` and returns where its text went. Throws RunError when PLplot or
 // the file fails.

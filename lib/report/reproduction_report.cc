@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <numeric>
 #include <set>
@@ -32,6 +33,7 @@ struct Section {
   Verdict verdict = Verdict::kUnknown;
   int passed = 0, failed = 0;        // expectations
   std::string paper_png, paper_svg;  // the paper-layout figure (output/paper_figures.h), or empty
+  std::string paper_caption;         // its caption (<stem>.caption.txt), shown under it
   std::vector<std::string> images;   // scenario-level figures (phase_compare, sweep plots)
   std::vector<std::string> run_images;  // each run's own figures: a click away, not shown inline
   // all relative to the report folder
@@ -62,7 +64,7 @@ std::string Escape(const std::string& text) {
 }
 
 Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vector<VariantOutcome>& outcomes) {
-  Section s{&file, &outcomes, {}, {}, {}, Verdict::kUnknown, 0, 0, {}, {}, {}, {}};
+  Section s{&file, &outcomes, {}, {}, {}, Verdict::kUnknown, 0, 0, {}, {}, {}, {}, {}};
   MetricsByVariant metrics;
   NotApplicableByVariant not_applicable;
   for (const VariantOutcome& o : outcomes) {
@@ -100,6 +102,13 @@ Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vect
     if (fs::exists(folder.PaperFigure(paper->stem, "svg"), ec)) {
       s.paper_svg = fs::relative(folder.PaperFigure(paper->stem, "svg"), out.root()).string();
     }
+    // the paper's figures of a combined one drawn apart (fig03, fig04) are its panels again
+    for (const std::string& part : paper->parts) {
+      const std::string png = fs::relative(folder.PaperFigure(part, "png"), out.root()).string();
+      s.images.erase(std::remove(s.images.begin(), s.images.end(), png), s.images.end());
+    }
+    std::ifstream caption(folder.PaperFigure(paper->stem, "caption.txt"));
+    std::getline(caption, s.paper_caption);
   }
   std::sort(s.images.begin(), s.images.end());
   std::sort(s.run_images.begin(), s.run_images.end());
@@ -220,6 +229,7 @@ std::string Markdown(const std::vector<Section>& sections) {
     }
     md << "**Verdict: " << VerdictName(s.verdict) << ".**\n\n";
     if (!s.paper_png.empty()) md << "![" << s.paper_png << "](" << s.paper_png << ")\n\n";
+    if (!s.paper_png.empty() && !s.paper_caption.empty()) md << "*" << s.paper_caption << "*\n\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
       const ClaimResult& c = s.claims[k];
       md << "- *" << c.claim->text << "* — **" << ClaimLabel(c) << "**\n";
@@ -268,8 +278,10 @@ std::string Html(const std::vector<Section>& sections) {
       << "</h2>\n";
     h << "<p class=\"" << css(s.verdict) << "\"><b>Verdict: " << VerdictName(s.verdict) << ".</b></p>\n";
     if (!s.paper_svg.empty()) {
-      h << "<p><a href=\"" << s.paper_svg << "\"><img src=\"" << s.paper_svg << "\" alt=\"" << s.paper_svg
-        << "\"></a></p>\n";
+      h << "<figure><a href=\"" << s.paper_svg << "\"><img src=\"" << s.paper_svg << "\" alt=\"" << s.paper_svg
+        << "\"></a>";
+      if (!s.paper_caption.empty()) h << "<figcaption>" << Escape(s.paper_caption) << "</figcaption>";
+      h << "</figure>\n";
     }
     h << "<ul>\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {

@@ -130,8 +130,12 @@ ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const Sce
 
 ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
                               const std::vector<std::vector<std::string>>& metric_names) {
-  r.RejectUnknownKeys(node, "report", {"figures", "title", "variants", "metrics", "claims", "note", "readme"});
+  r.RejectUnknownKeys(node, "report", {"figures", "figure_width", "title", "variants", "metrics", "claims", "note", "readme"});
   ReportSpec spec;
+  if (node["figure_width"]) {
+    const std::string width = r.Choice(node["figure_width"], "report.figure_width", {"column", "text"});
+    spec.figure_width = width == "text" ? FigureWidth::kText : FigureWidth::kColumn;
+  }
   if (node["figures"]) {
     for (double f : r.Numbers(node["figures"], "report.figures")) {
       if (f < 1 || f != static_cast<int>(f)) r.Fail(node["figures"], "report.figures", "expected figure numbers");

@@ -27,8 +27,13 @@ struct Claim {
   std::vector<ClaimCheck> checks;   // all must hold for the claim to be reproduced
 };
 
+// The printed width of the paper-layout figures (docs/figures.md): IEEE's one column
+// (3.5 in) or the text width across both columns (7.16 in). Text is 8 pt at that width.
+enum class FigureWidth { kColumn, kText };
+
 struct ReportSpec {
   std::vector<int> figures;            // paper figure numbers
+  FigureWidth figure_width = FigureWidth::kColumn;  // `figure_width: column | text`
   std::string title;
   std::vector<std::string> variants;   // table columns; empty = all
   std::vector<std::string> metrics;    // table rows; empty = all

@@ -34,6 +34,9 @@ TEST(Cli, RunWritesTimeseriesMetricsAndComparison) {
   }
   EXPECT_TRUE(fs::exists(scenario / "comparison.json"));
   EXPECT_NE(test::ReadText(scenario / "comparison.md").find("| freq_spread |"), std::string::npos);
+  // the paper figure, with its caption beside it (not baked into the figure)
+  for (const char* f : {"fig02.svg", "fig02.pdf", "fig02.png"}) EXPECT_TRUE(fs::exists(scenario / f)) << f;
+  EXPECT_EQ(test::ReadText(scenario / "fig02.caption.txt").rfind("Fig. 2. Phase plots", 0), 0u);
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
   }
@@ -47,6 +50,10 @@ TEST(Cli, SameScenarioGivesByteIdenticalOutputs) {
   for (const char* f : {"timeseries.csv", "metrics.json", "scenario.yaml"}) {
     const fs::path rel = fs::path("fig02_free_oscillation") / "uncoupled" / f;
     EXPECT_EQ(test::ReadText(a / rel), test::ReadText(b / rel)) << f;
+  }
+  // one of Fig. 2's two runs: no figure with an empty panel (docs/figures.md)
+  for (const char* f : {"fig02.svg", "fig02.pdf", "fig02.png", "fig02.caption.txt"}) {
+    EXPECT_FALSE(fs::exists(a / "fig02_free_oscillation" / f)) << f;
   }
 }
 

@@ -18,7 +18,7 @@ namespace xstiff::test {
 inline Recording Synthetic(const std::vector<std::string>& joints, double offset, double amplitude, double phase) {
   std::vector<std::string> columns = {"time", "ee:x", "ee:y", "ee:z", "E:spring"};
   for (const std::string& j : joints) {
-    for (const char* prefix : {"q:", "qd:", "theta:", "E_joint:", "E_cross:"}) columns.push_back(prefix + j);
+    for (const char* prefix : {"q:", "qd:", "theta:", "u:", "E_joint:", "E_cross:"}) columns.push_back(prefix + j);
   }
   for (size_t b = 1; b <= joints.size(); ++b) columns.push_back("E:kin:link" + std::to_string(b));
   Recording r(columns);

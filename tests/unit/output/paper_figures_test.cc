@@ -75,8 +75,9 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
     }
     for (const auto& [offset, amplitude] : {std::pair{0.0, 1.0}, std::pair{22.652, 0.002}, std::pair{0.0, 1e-9},
                                             std::pair{-80.0, 3e5}, std::pair{0.0, 0.0}}) {
-      SCOPED_TRACE(std::to_string(offset) + " ± " + std::to_string(amplitude));
-      const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, offset, amplitude));
+     for (int part = 0; part <= static_cast<int>(s.spec->parts.size()); ++part) {
+      SCOPED_TRACE(std::to_string(offset) + " ± " + std::to_string(amplitude) + ", part " + std::to_string(part));
+      const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, offset, amplitude), part);
       ASSERT_FALSE(fig.panels.empty());
       for (const PaperPanel& p : fig.panels) {
         EXPECT_FALSE(p.series.empty()) << p.title;  // the builder found its columns
@@ -89,7 +90,88 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
       for (const TextBox& b : layout.boxes) ticks += b.kind == "xtick" || b.kind == "ytick";
       EXPECT_GE(ticks, 4 * static_cast<int>(fig.panels.size()));
       for (const std::string& problem : LayoutProblems(layout)) ADD_FAILURE() << problem;
+     }
     }
+  }
+}
+
+// Issue 28: at one column's width (3.5 in) the text came out at 3.5 pt. Every kind, every
+// part, at both widths: the page is the declared width, the text 8 pt, no title baked in,
+// a caption that names the figure, and a page no taller than a journal's (9.5 in; the
+// combined figures excepted, whose parts are files of their own).
+TEST(PaperFigures, EveryFigureIsItsDeclaredWidthWithEightPointText) {
+  for (const test::Shipped& shipped : test::ShippedFigures()) {
+    for (const FigureWidth width : {FigureWidth::kColumn, FigureWidth::kText}) {
+      test::Shipped s = shipped;
+      s.file.report.figure_width = width;
+      for (int part = 0; part <= static_cast<int>(s.spec->parts.size()); ++part) {
+        SCOPED_TRACE(s.spec->scenario + ", part " + std::to_string(part) + (width == FigureWidth::kText ? ", text" : ", column"));
+        const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1), part);
+        const FigurePlacement place = PlaceFigure(fig);
+        EXPECT_DOUBLE_EQ(place.width_pt, width == FigureWidth::kText ? 7.16 * 72 : 3.5 * 72);
+        EXPECT_NEAR(place.font_pt, 8.0, 0.05);
+        // the combined fig03_04, fig05_06 stay (file names are a contract); their parts fit a page
+        if (part > 0 || s.spec->parts.empty()) {
+          EXPECT_LE(place.height_pt, 9.5 * 72);
+        }
+        EXPECT_TRUE(fig.title.empty()) << fig.title;
+        EXPECT_NE(fig.caption.find(s.spec->stem == "slingshot" ? "Slingshot" : "Fig"), std::string::npos) << fig.caption;
+        for (const PlacedText& t : place.texts) {
+          EXPECT_DOUBLE_EQ(t.scale, 1.0) << t.text;  // every text at the one size
+          EXPECT_EQ(t.text.find("coupled_"), std::string::npos) << t.text;  // words, not variant ids
+        }
+      }
+    }
+  }
+}
+
+// The legend says what each side is from its law, not its id; coupled is one colour and
+// uncoupled another in every figure.
+TEST(PaperFigures, LegendsNameTheLawAndKeepOneColourPerSide) {
+  const std::vector<test::Shipped> shipped = test::ShippedFigures();
+  const PaperFigure fig02 = BuildPaperFigure(*shipped[0].spec, shipped[0].file, test::SyntheticRuns(shipped[0], 0, 1));
+  EXPECT_EQ(fig02.panels[0].title, "coupled, K(q) = 50·M(q)");
+  EXPECT_EQ(fig02.panels[1].title, "uncoupled, K = diag(50, 50)");
+  EXPECT_EQ(fig02.panels[0].series[0].label, "joint 1");
+  for (const test::Shipped& s : shipped) {
+    if (s.spec->kind != PaperKind::kJointPhases) continue;
+    const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1), 1);
+    EXPECT_EQ(fig.panels[0].series[0].style, kCoupledStyle);
+    EXPECT_EQ(fig.panels[1].series[0].style, kUncoupledStyle);
+    EXPECT_EQ(fig.panels[0].series[0].dash, 0);  // a dense orbit: solid
+    EXPECT_EQ(fig.panels[0].series[0].label, "coupled, K(q) = 10·M(q)");
+    EXPECT_EQ(fig.panels[1].series[0].label, "uncoupled, K = diag(10, 10, 10)");
+  }
+}
+
+// The throws show the control with its bounds and the end effector's speed.
+TEST(PaperFigures, ThrowsHaveAControlPanelWithBoundsAndASpeedPanel) {
+  for (const test::Shipped& s : test::ShippedFigures()) {
+    if (s.spec->kind != PaperKind::kThrow) continue;
+    const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1));
+    bool control = false, speed = false;
+    for (const PaperPanel& p : fig.panels) {
+      if (p.y_label.find("u (") == 0) control = !p.series.empty() && p.y_bounds.size() == 2 && p.y_bounds[0] < 0;
+      if (p.y_label.find("v_EE") != std::string::npos) {
+        speed = !p.series.empty();
+        for (double v : p.series[0].y) EXPECT_GE(v, 0);
+      }
+    }
+    EXPECT_TRUE(control) << s.spec->stem;
+    EXPECT_TRUE(speed) << s.spec->stem;
+  }
+}
+
+// The push and the hold are shaded (from the scenario's timing).
+TEST(PaperFigures, InteractionIntervalsAreShaded) {
+  for (const test::Shipped& s : test::ShippedFigures()) {
+    if (s.spec->kind != PaperKind::kJointPhases && s.spec->kind != PaperKind::kEnergyTransfer) continue;
+    const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1));
+    std::vector<PaperInterval> shaded = fig.intervals;
+    for (const PaperPanel& p : fig.panels) shaded.insert(shaded.end(), p.intervals.begin(), p.intervals.end());
+    ASSERT_FALSE(shaded.empty()) << s.spec->stem;
+    for (const PaperInterval& in : shaded) EXPECT_LT(in.t0, in.t1);
+    EXPECT_NE(fig.caption.find("Shaded"), std::string::npos) << fig.caption;
   }
 }
 
