@@ -85,7 +85,9 @@ report:
   readme:
     label: "Fig. 2, Eq. (1) and Coriolis"
     numbers: "K = 50·M(q): one resonance, spread {coupled.freq_spread|1}, closure {coupled.orbit_closure|1}; diag(50): {uncoupled.omega:joint1} and {uncoupled.omega:joint2} rad/s; with Coriolis, K = 50·M(q0) spread {coupled_fixed.freq_spread} (10·M(q0): {coupled_fixed_lambda10.freq_spread})"
-  figures: [2]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [2], layout: phase_plots, file: fig02, variants: [coupled, uncoupled]}
   title: Free oscillation of the elastic double pendulum
   variants: [coupled, uncoupled, coupled_fixed, uncoupled_coriolis, coupled_lambda10, uncoupled_lambda10, coupled_fixed_lambda10]
   metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, mode_energy_share, orbit_closure, directedness_q, energy_drift]

@@ -60,7 +60,9 @@ report:
   readme:
     label: "Fig. 2, gravity"
     numbers: "gravity splits K = 50·M(q0) to {coupled_fixed_small.omega:joint1} / {coupled_fixed_small.omega:joint2} rad/s; K = λM − G restores one resonance at small amplitude (spread {gravity_aware_small.freq_spread|1}; beyond the paper)"
-  figures: [2]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [2], layout: phase_plots, file: fig02, variants: [coupled_fixed, gravity_aware, uncoupled, coupled_fixed_small, gravity_aware_small, uncoupled_small]}
   title: Free oscillation under gravity (beyond the paper)
   metrics: [omega:joint1, omega:joint2, freq_spread, fit_min, orbit_closure, energy_drift]
   claims:

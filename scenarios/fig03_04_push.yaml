@@ -53,7 +53,9 @@ report:
   readme:
     label: "Figs. 3-4, push"
     numbers: "coupled path straightness {coupled.ee_straightness|1} vs {uncoupled.ee_straightness}, closed orbits on joints 1, 2, 4 (closure ≤ {coupled.closure:joint2|1}); the line runs along J M⁻¹ Jᵀ f (alignment {coupled.ee_align_mobility|3}), not the push ({coupled.ee_align_push})"
-  figures: [3, 4]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [3, 4], layout: joint_phases, file: fig03_04, parts: [fig03, fig04], variants: [coupled, uncoupled]}
   title: Pushing the Panda along a straight line
   metrics: [ee_straightness, ee_align_mobility, ee_align_push, fit_min_active, freq_spread_active, closure:joint1, closure:joint2, closure:joint4, track_err_rel]
   claims:

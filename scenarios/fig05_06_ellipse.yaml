@@ -41,7 +41,9 @@ report:
   readme:
     label: "Figs. 5-6, ellipse"
     numbers: "coupled ellipse residual {coupled.ellipse_residual|1}, repeatability {coupled.ellipse_repeatability|1}; uncoupled {uncoupled.ellipse_residual} / {uncoupled.ellipse_repeatability}"
-  figures: [5, 6]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [5, 6], layout: joint_phases, file: fig05_06, parts: [fig05, fig06], variants: [coupled, uncoupled]}
   title: Hand-guiding the Panda along an ellipse
   metrics: [ellipse_residual, ellipse_repeatability, ee_planarity, closure:joint2, track_err_rel]
   claims:

@@ -43,7 +43,9 @@ report:
   readme:
     label: "Figs. 7-8, energy transfer"
     numbers: "distal energy share {coupled.distal_share_before|1} → {coupled.distal_share_after} after holding q2 (uncoupled {uncoupled.distal_share_before} → {uncoupled.distal_share_after})"
-  figures: [7, 8]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [7, 8], layout: energy_transfer, file: fig07_08, variants: [coupled, uncoupled]}
   title: Energy transfer from q2 to q4 by holding a joint
   metrics: [distal_share_before, distal_share_after, closure:joint4, limit_violations, aborted]
   claims:

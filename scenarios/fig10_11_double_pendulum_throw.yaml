@@ -68,7 +68,9 @@ report:
   readme:
     label: "Figs. 10-11, double-pendulum throw"
     numbers: "coupled: bang-bang, proximo-distal, {coupled.control_switches|1} switches (uncoupled {uncoupled.control_switches}); but the uncoupled throw is faster ({uncoupled.ee_speed_final} vs {coupled.ee_speed_final} m/s); E_cross,1 peaks in the last quarter (ratio {coupled.e_cross_last_quarter_ratio:joint1})"
-  figures: [10, 11]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [10, 11], layout: throw, file: fig10_11, variants: [coupled, uncoupled]}
   title: Optimal throw of the elastic double pendulum
   metrics: [ee_speed_final, ee_speed_rigid_bound, control_switches, control_at_bound_fraction, proximo_distal, link_speed_peak_time:joint1, link_speed_peak_time:joint2, kinetic_fraction_final, e_cross_last_quarter_mean:joint1, e_cross_last_quarter_ratio:joint1, ipopt_status, ipopt_iterations]
   claims:

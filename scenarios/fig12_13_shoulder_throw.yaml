@@ -63,7 +63,9 @@ report:
   readme:
     label: "Figs. 12-13, shoulder throw"
     numbers: "proximo-distal coupled throw, {coupled.control_switches|1} switches (uncoupled {uncoupled.control_switches|1}); uncoupled faster ({uncoupled.ee_speed_final|3} vs {coupled.ee_speed_final} m/s); energy flows back to adduction in the last quarter (ratio {coupled.e_cross_last_quarter_ratio:shoulder_adduction})"
-  figures: [12, 13]
+  # the paper-layout figure this file gets (docs/figures.md)
+  figures:
+    - {paper: [12, 13], layout: throw, file: fig12_13, variants: [coupled, uncoupled]}
   title: Optimal throw of the shoulder/elbow arm
   metrics: [ee_speed_final, control_switches, control_at_bound_fraction, link_speed_peak_time:shoulder_adduction, link_speed_peak_time:elbow, kinetic_fraction_final, e_cross_last_quarter:shoulder_adduction, e_cross_last_quarter_ratio:shoulder_adduction, e_cross_last_quarter:shoulder_rotation, ipopt_status, ipopt_iterations]
   claims:

@@ -71,6 +71,9 @@ sweep:
 # "Opposite to the drawing direction" is read as within 5 deg (cos 5° = 0.996, a direction
 # a person sees as the same line); "back along what was drawn" likewise.
 report:
+  # the paper-layout figure this file gets (docs/figures.md); §3.1 has no figure number
+  figures:
+    - {layout: slingshot, file: slingshot, variants: [coupled, uncoupled, twin_diagonal]}
   readme:
     label: "§3.1, slingshot (`scenarios/slingshot.yaml`)"
     numbers: "released, the coupled flange retraces the drawn displacement (≤ {max coupled.release_angle_to_displacement}°), the drawing direction only to {max coupled.release_angle_to_draw}°, never the force (up to {max coupled.release_angle_to_force}°)"

@@ -185,6 +185,20 @@ std::string IntervalWords(const std::vector<PaperInterval>& intervals, bool even
   return out + (event_holds ? "; each run's hold, from where it grabbed." : ".");
 }
 
+// "Fig. 2", "Figs. 3 and 4": the paper's numbers the file declares (none: "Figure")
+std::string FigureWords(const std::vector<int>& paper) {
+  if (paper.empty()) return "Figure";
+  std::string out = paper.size() > 1 ? "Figs. " : "Fig. ";
+  for (size_t i = 0; i < paper.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == paper.size() ? " and " : ", ") + std::to_string(paper[i]);
+  }
+  return out;
+}
+
+std::string FigureWord(const std::vector<int>& paper, size_t k) {
+  return k < paper.size() ? "Fig. " + std::to_string(paper[k]) : "Figure";
+}
+
 std::string LegendWords(const std::vector<Side>& sides) {
   std::string out;
   for (size_t i = 0; i < sides.size(); ++i) out += (i ? "; " : "") + std::string(1, static_cast<char>('a' + i)) + ") " + sides[i].words;
@@ -217,8 +231,9 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
     fig.panels.push_back(std::move(p));
   }
   ShareRowRanges(fig);
-  fig.caption = "Fig. 2. Phase plots, q_i against q̇_i of each joint, of the elastic double pendulum" +
-                std::string(rows > 1 ? " under gravity (left column: the large swing; right: the small one)" : "") + ": " +
+  fig.caption = FigureWords(spec.paper) + ". Phase plots, q_i against q̇_i of each joint (" +
+                (file.report.title.empty() ? file.name : file.report.title) + ")" +
+                std::string(rows > 1 ? "; a row per law, a column per group of variants as the file lists them" : "") + ": " +
                 LegendWords(sides) + ".";
   return fig;
 }
@@ -267,19 +282,21 @@ PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, c
     }
   }
   ShareRowRanges(fig);
-  const bool push = spec.stem == "fig03_04";
-  const std::string what = push ? "after a push in x" : "guided by the hand along an ellipse";
-  const std::string n3 = push ? "3" : "5", n4 = push ? "4" : "6";
+  // what the hand does, from the scenario's own interactions
+  bool guided = false;
+  for (const PaperInterval& in : fig.intervals) guided = guided || in.label == "guided";
+  const std::string what = guided ? "Guided by the hand" : "After a push";
+  const std::string first = FigureWord(spec.paper, 0), second = FigureWord(spec.paper, 1);
   const std::string phase_words = "phase plots, q against q̇, of " + [&] {
     std::string j;
     for (size_t k = 0; k < joints.size(); ++k) j += (k ? (k + 1 == joints.size() ? " and " : ", ") : "") + JointWords(joints[k]);
     return j;
   }();
   const std::string ee_words = "the end effector's path in the x–z plane (equal scales) and its displacement from the start over time";
-  fig.caption = (part == 1   ? "Fig. " + n3 + ". " + what + ": " + phase_words
-                 : part == 2 ? "Fig. " + n4 + ". " + what + ": " + ee_words
-                             : "Figs. " + n3 + " and " + n4 + ". " + what + ": " + phase_words + " (Fig. " + n3 + "), then " +
-                                   ee_words + " (Fig. " + n4 + ")") +
+  fig.caption = (part == 1   ? first + ". " + what + ": " + phase_words
+                 : part == 2 ? second + ". " + what + ": " + ee_words
+                             : FigureWords(spec.paper) + ". " + what + ": " + phase_words + " (" + first + "), then " +
+                                   ee_words + " (" + second + ")") +
                 ". Columns: " + LegendWords(sides) + "." + (end_effector ? IntervalWords(fig.intervals) : "");
   return fig;
 }
@@ -300,7 +317,7 @@ PaperFigure EnergyTransfer(const PaperFigureSpec& spec, const ScenarioFile& file
     fig.panels.push_back(std::move(p));
   }
   ShareRowRanges(fig);
-  fig.caption = "Figs. 7-8. Energy transfer between the joints when one is held: phase plots, q against q̇, then each "
+  fig.caption = FigureWords(spec.paper) + ". Energy transfer between the joints when one is held: phase plots, q against q̇, then each "
                 "joint's energy E_i = M_ii q̇_i²/2 + K_ii δ_i²/2 over time. Columns: " +
                 LegendWords(sides) + "." + IntervalWords(fig.intervals, !fig.panels.back().intervals.empty());
   return fig;
@@ -369,9 +386,8 @@ PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const R
     }
   }
   ShareRowRanges(fig);
-  const bool pendulum = spec.stem == "fig10_11";
-  fig.caption = std::string(pendulum ? "Fig. 10. The optimal throw of the elastic double pendulum"
-                                     : "Fig. 12. The optimal throw of the shoulder/elbow arm") +
+  // the paper's throw figure is the first number (the second is its animation, the frames)
+  fig.caption = FigureWord(spec.paper, 0) + ". " + (file.report.title.empty() ? file.name : file.report.title) +
                 ", over time: motor positions θ, the control u = θ̇ (dashed grey: its bounds ±θ̇_max), link "
                 "velocities q̇, the end effector's speed v_EE = |ṗ_EE| (differentiated from the recorded positions), the links' kinetic "
                 "energies with the springs' total, and the cross-coupling energies E_cross,i (Eq. 16-17, zero for a "

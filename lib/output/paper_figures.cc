@@ -12,25 +12,18 @@ namespace xstiff {
 
 namespace fs = std::filesystem;
 
-const std::vector<PaperFigureSpec>& PaperFigureSpecs() {
-  static const std::vector<PaperFigureSpec> specs = {
-      {"fig02_free_oscillation", "fig02", PaperKind::kPhasePlots, {"coupled", "uncoupled"}, {}},
-      {"fig02_gravity", "fig02", PaperKind::kPhasePlots, {"coupled_fixed", "gravity_aware", "uncoupled", "coupled_fixed_small", "gravity_aware_small", "uncoupled_small"}, {}},
-      {"fig03_04_push", "fig03_04", PaperKind::kJointPhases, {"coupled", "uncoupled"}, {"fig03", "fig04"}},
-      {"fig05_06_ellipse", "fig05_06", PaperKind::kJointPhases, {"coupled", "uncoupled"}, {"fig05", "fig06"}},
-      {"fig07_08_energy_transfer", "fig07_08", PaperKind::kEnergyTransfer, {"coupled", "uncoupled"}, {}},
-      {"fig10_11_double_pendulum_throw", "fig10_11", PaperKind::kThrow, {"coupled", "uncoupled"}, {}},
-      {"fig12_13_shoulder_throw", "fig12_13", PaperKind::kThrow, {"coupled", "uncoupled"}, {}},
-      {"slingshot", "slingshot", PaperKind::kSlingshot, {"coupled", "uncoupled", "twin_diagonal"}, {}},
-  };
-  return specs;
-}
-
-const PaperFigureSpec* PaperFigureFor(const ScenarioFile& file) {
-  for (const PaperFigureSpec& spec : PaperFigureSpecs()) {
-    if (spec.scenario == file.name) return &spec;
-  }
-  return nullptr;
+std::optional<PaperFigureSpec> PaperFigureFor(const ScenarioFile& file) {
+  if (file.report.paper_figures.empty()) return std::nullopt;
+  // one figure a file (the loader takes a list, for the day a file shows two)
+  const PaperFigureDecl& d = file.report.paper_figures.front();
+  const std::pair<const char*, PaperKind> kinds[] = {{"phase_plots", PaperKind::kPhasePlots},
+                                                     {"joint_phases", PaperKind::kJointPhases},
+                                                     {"energy_transfer", PaperKind::kEnergyTransfer},
+                                                     {"throw", PaperKind::kThrow},
+                                                     {"slingshot", PaperKind::kSlingshot}};
+  PaperKind kind = PaperKind::kPhasePlots;
+  for (const auto& [name, k] : kinds) kind = d.layout == name ? k : kind;
+  return PaperFigureSpec{d.paper, d.file, kind, d.variants, d.parts};
 }
 
 std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file) {
@@ -55,7 +48,7 @@ const Scenario* PaperVariant(const ScenarioFile& file, const std::string& name) 
 
 std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file,
                                            std::vector<std::string>* notes) {
-  const PaperFigureSpec* spec = PaperFigureFor(file);
+  const std::optional<PaperFigureSpec> spec = PaperFigureFor(file);
   if (!spec) return {};
   // a variant the figure shows that this invocation did not run (`run --variant`): no figure,
   // rather than one with an empty panel

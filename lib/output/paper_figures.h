@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ enum class PaperKind {
 };
 
 struct PaperFigureSpec {
-  std::string scenario;               // the scenario file's name
+  std::vector<int> paper;             // the paper's figure numbers it shows (for the caption)
   std::string stem;                   // file name without extension: every panel
   PaperKind kind;
   std::vector<std::string> variants;  // side by side (a sweep: the base variants, each grid point)
@@ -33,11 +34,9 @@ struct PaperFigureSpec {
   std::vector<std::string> parts;
 };
 
-// Every shipped scenario with a paper-layout figure, and how it is drawn.
-const std::vector<PaperFigureSpec>& PaperFigureSpecs();
-
-// The spec of `file`, or nullptr when it has no paper-layout figure.
-const PaperFigureSpec* PaperFigureFor(const ScenarioFile& file);
+// The paper-layout figure `file` declares (`report: figures:`, a map entry: docs/figures.md),
+// or none. What a file gets is its own declaration, never a rule on its name.
+std::optional<PaperFigureSpec> PaperFigureFor(const ScenarioFile& file);
 
 // The runs (variant names as in file.variants) the figure reads.
 std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file);

@@ -172,7 +172,7 @@ void Draw(const std::string& path, const FigurePlacement& place, const PaperFigu
   plscolbg(255, 255, 255);
   plscol0(kText, 0, 0, 0);
   plscol0(kGrid, 215, 215, 215);
-  plscol0(kShade, 232, 232, 232);
+  plscol0(kShade, 222, 222, 222);  // light enough for the lines, dark enough for print
   for (int s = 0; s < kPaperStyles; ++s) plscol0(kFirstStyle + s, kColours[s].r, kColours[s].g, kColours[s].b);
   plinit();
   pladv(0);

@@ -93,7 +93,7 @@ Section Build(const OutputLayout& out, const ScenarioFile& file, const std::vect
     }
   }
   // the paper-layout figure leads; it is not repeated among the others
-  if (const PaperFigureSpec* paper = PaperFigureFor(file)) {
+  if (const std::optional<PaperFigureSpec> paper = PaperFigureFor(file)) {
     const ScenarioFolder folder = out.ScenarioDir(file.name);
     if (fs::exists(folder.PaperFigure(paper->stem, "png"), ec)) {
       s.paper_png = fs::relative(folder.PaperFigure(paper->stem, "png"), out.root()).string();

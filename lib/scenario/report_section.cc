@@ -1,6 +1,7 @@
 #include "scenario/report_section.h"
 
 #include <algorithm>
+#include <cctype>
 
 namespace xstiff {
 namespace {
@@ -126,6 +127,53 @@ ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const Sce
   return row;
 }
 
+int FigureNumber(const YamlReader& r, const YAML::Node& node, const std::string& path) {
+  const double f = r.Number(node, path);
+  if (f < 1 || f != static_cast<int>(f)) r.Fail(node, path, "expected figure numbers");
+  return static_cast<int>(f);
+}
+
+// A file name of the figure: it goes beside the scenario's outputs as NAME.svg, .pdf, .png.
+std::string FigureFileName(const YamlReader& r, const YAML::Node& node, const std::string& path) {
+  const std::string name = r.Name(node, path);
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
+      r.Fail(node, path, "expected letters, digits, '_' or '-' (a file name), got '" + name + "'");
+    }
+  }
+  return name;
+}
+
+PaperFigureDecl ParsePaperFigure(const YamlReader& r, const YAML::Node& node, const std::string& path,
+                                 const ScenarioFile& file) {
+  r.RejectUnknownKeys(node, path, {"paper", "layout", "file", "parts", "variants"});
+  if (!node["layout"] || !node["file"] || !node["variants"]) r.Fail(node, path, "a paper figure needs layout, file and variants");
+  PaperFigureDecl d;
+  if (node["paper"]) {
+    const YAML::Node& paper = node["paper"];
+    if (paper.IsSequence()) {
+      for (size_t k = 0; k < paper.size(); ++k) d.paper.push_back(FigureNumber(r, paper[k], path + ".paper"));
+    } else {
+      d.paper.push_back(FigureNumber(r, paper, path + ".paper"));
+    }
+  }
+  d.layout = r.Choice(node["layout"], path + ".layout", {"phase_plots", "joint_phases", "energy_transfer", "throw", "slingshot"});
+  d.file = FigureFileName(r, node["file"], path + ".file");
+  if (node["parts"]) {
+    const YAML::Node& parts = node["parts"];
+    if (d.layout != "joint_phases") r.Fail(parts, path + ".parts", "only a joint_phases figure splits into parts (its phase plots, its end effector)");
+    if (!parts.IsSequence() || parts.size() != 2) r.Fail(parts, path + ".parts", "expected two file names: the phase plots', the end effector's");
+    for (size_t k = 0; k < parts.size(); ++k) d.parts.push_back(FigureFileName(r, parts[k], path + ".parts"));
+  }
+  const YAML::Node& variants = node["variants"];
+  const std::vector<std::string> names = r.DistinctNames(variants, path + ".variants");
+  for (size_t k = 0; k < names.size(); ++k) {
+    RunsNamed(r, variants[k], path + ".variants", file);  // each must name a variant
+    d.variants.push_back(names[k]);
+  }
+  return d;
+}
+
 }  // namespace
 
 ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
@@ -137,9 +185,19 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
     spec.figure_width = width == "text" ? FigureWidth::kText : FigureWidth::kColumn;
   }
   if (node["figures"]) {
-    for (double f : r.Numbers(node["figures"], "report.figures")) {
-      if (f < 1 || f != static_cast<int>(f)) r.Fail(node["figures"], "report.figures", "expected figure numbers");
-      spec.figures.push_back(static_cast<int>(f));
+    const YAML::Node& figures = node["figures"];
+    // a number (the paper's figure this file reproduces) or a map: a paper-layout figure
+    const bool list = figures.IsSequence();
+    for (size_t i = 0; i < (list ? figures.size() : 1); ++i) {
+      const YAML::Node& f = list ? figures[i] : figures;
+      const std::string path = list ? "report.figures[" + std::to_string(i) + "]" : "report.figures";
+      if (f.IsMap()) {
+        PaperFigureDecl d = ParsePaperFigure(r, f, path, file);
+        spec.figures.insert(spec.figures.end(), d.paper.begin(), d.paper.end());
+        spec.paper_figures.push_back(std::move(d));
+      } else {
+        spec.figures.push_back(FigureNumber(r, f, path));
+      }
     }
   }
   if (node["title"]) spec.title = r.String(node["title"], "report.title");

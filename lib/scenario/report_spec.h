@@ -31,8 +31,20 @@ struct Claim {
 // (3.5 in) or the text width across both columns (7.16 in). Text is 8 pt at that width.
 enum class FigureWidth { kColumn, kText };
 
+// A paper-layout figure the file asks for (docs/figures.md): an entry of `report: figures:`
+// that is a map, not a number, e.g.
+//   {paper: [3, 4], layout: joint_phases, file: fig03_04, parts: [fig03, fig04], variants: [coupled, uncoupled]}
+struct PaperFigureDecl {
+  std::vector<int> paper;              // the paper's figure numbers it shows (also in figures)
+  std::string layout;                  // phase_plots | joint_phases | energy_transfer | throw | slingshot
+  std::string file;                    // its file name without extension: fig03_04
+  std::vector<std::string> parts;      // a file of its own per paper figure: [fig03, fig04]
+  std::vector<std::string> variants;   // side by side, as written (a sweep's: at every grid point)
+};
+
 struct ReportSpec {
   std::vector<int> figures;            // paper figure numbers
+  std::vector<PaperFigureDecl> paper_figures;  // the paper-layout figures it gets (none: none)
   FigureWidth figure_width = FigureWidth::kColumn;  // `figure_width: column | text`
   std::string title;
   std::vector<std::string> variants;   // table columns; empty = all

@@ -115,6 +115,7 @@ const std::map<std::string, std::string> kExpected = {
     {"report_check_without_bound", R"(:6:16: report\.claims\[0\]\.checks\[0\]: a check needs min, max, below or above)"},
     {"report_claim_metric_of_other_kind", R"(:7:38: report\.claims\[0\]\.checks\[0\]\.metric: unknown metric 'ee_speed_final' for run default; expected one of: fi)"},
     {"report_claim_unknown_metric", R"(:6:43: report\.claims\[0\]\.checks\[0\]\.metric: unknown metric 'wobble' for run default; expected one of: fit:joint1)"},
+    {"report_figure_unknown_layout", R"(:4:22: report\.figures\[0\]\.layout: expected one of phase_plots \| joint_phases \| energy_transfer \| throw \| slingshot, got 'bars')"},
     {"report_figure_width_unknown", R"(:4:17: report\.figure_width: expected one of column \| text, got 'page')"},
     {"report_metric_of_other_joint", R"(:4:13: report\.metrics\[0\]: unknown metric 'omega:joint3'; expected one of: fit:joint1, fit:joint2, omega:joint1)"},
     {"report_sweep_claim_unknown_metric", R"(:8:43: report\.claims\[0\]\.checks\[0\]\.metric: unknown metric 'fit_mean' for run duration=1; expected one of: fit:j)"},

@@ -2,7 +2,10 @@
 // tests/unit/output/paper_figures_test.cc (layout) and tests/e2e/paper_figures_test.cc (files).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,14 +37,21 @@ inline Recording Synthetic(const std::vector<std::string>& joints, double offset
 }
 
 struct Shipped {
-  const PaperFigureSpec* spec;
+  std::optional<PaperFigureSpec> spec;  // what the file declares (report: figures:)
   ScenarioFile file;
 };
 
+// Every shipped scenario (scenarios/*.yaml, in name order) that declares a paper figure.
 inline std::vector<Shipped> ShippedFigures() {
+  std::vector<std::string> paths;
+  for (const auto& e : std::filesystem::directory_iterator(SourcePath("scenarios"))) {
+    if (e.path().extension() == ".yaml") paths.push_back(e.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
   std::vector<Shipped> shipped;
-  for (const PaperFigureSpec& spec : PaperFigureSpecs()) {
-    shipped.push_back({&spec, LoadScenarioFile(SourcePath("scenarios/" + spec.scenario + ".yaml"))});
+  for (const std::string& path : paths) {
+    ScenarioFile file = LoadScenarioFile(path);
+    if (std::optional<PaperFigureSpec> spec = PaperFigureFor(file)) shipped.push_back({spec, std::move(file)});
   }
   return shipped;
 }

@@ -65,7 +65,7 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
   const std::vector<test::Shipped> shipped = test::ShippedFigures();
   ASSERT_EQ(shipped.size(), 8u);  // Figs. 2 (two files), 3|4, 5|6, 7-8, 10, 12 and the slingshot
   for (const test::Shipped& s : shipped) {
-    SCOPED_TRACE(s.spec->scenario);
+    SCOPED_TRACE(s.file.name);
     // every variant the figure puts side by side exists in the file
     for (const std::string& v : s.spec->variants) {
       const bool found = std::any_of(s.file.variants.begin(), s.file.variants.end(), [&](const Scenario& sc) {
@@ -105,7 +105,7 @@ TEST(PaperFigures, EveryFigureIsItsDeclaredWidthWithEightPointText) {
       test::Shipped s = shipped;
       s.file.report.figure_width = width;
       for (int part = 0; part <= static_cast<int>(s.spec->parts.size()); ++part) {
-        SCOPED_TRACE(s.spec->scenario + ", part " + std::to_string(part) + (width == FigureWidth::kText ? ", text" : ", column"));
+        SCOPED_TRACE(s.file.name + ", part " + std::to_string(part) + (width == FigureWidth::kText ? ", text" : ", column"));
         const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1), part);
         const FigurePlacement place = PlaceFigure(fig);
         EXPECT_DOUBLE_EQ(place.width_pt, width == FigureWidth::kText ? 7.16 * 72 : 3.5 * 72);
