@@ -23,7 +23,8 @@ rm -rf docs/reproduction
 mkdir -p docs/reproduction
 # only the images the report shows inline (the paper-layout figures, phase_compare.png, the
 # sweep plots); each run's own figures are links in the batch's report, not copied (size:
-# docs/reproduction/ stays under 3 MB), and in docs/ they become plain file names
+# docs/reproduction/ about 4.5 MB, most of it the dense phase_compare.png at 144 dpi), and in
+# docs/ they become plain file names
 (cd "$out" && grep -oE '!\[[^]]*\]\([^)#]+\.png\)' report.md | sed -E 's/^.*\]\((.*)\)$/\1/' | sort -u |
   while read -r png; do cp --parents "$png" "$OLDPWD/docs/reproduction/"; done)
 # image links are relative to the batch folder; in docs/ they live under reproduction/
