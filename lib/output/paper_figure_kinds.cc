@@ -65,6 +65,24 @@ std::vector<Side> Sides(const PaperFigureSpec& spec, const ScenarioFile& file, s
   return sides;
 }
 
+// Panels in the same column share their data ranges (fig02_gravity: a column is one swing,
+// the large or the small one, and a small orbit on the large one's axes is a dot).
+void ShareColumnRanges(PaperFigure& fig) {
+  for (int c = 0; c < fig.columns; ++c) {
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    for (size_t i = c; i < fig.panels.size(); i += fig.columns) {
+      for (const PaperSeries& s : fig.panels[i].series) {
+        for (double v : s.x) if (std::isfinite(v)) xlo = std::min(xlo, v), xhi = std::max(xhi, v);
+        for (double v : s.y) if (std::isfinite(v)) ylo = std::min(ylo, v), yhi = std::max(yhi, v);
+      }
+    }
+    if (!(xlo <= xhi && ylo <= yhi)) continue;
+    for (size_t i = c; i < fig.panels.size(); i += fig.columns) {
+      fig.panels[i].x_min = xlo, fig.panels[i].x_max = xhi, fig.panels[i].y_min = ylo, fig.panels[i].y_max = yhi;
+    }
+  }
+}
+
 // Panels in the same row share their data ranges, so coupled and uncoupled compare by eye.
 void ShareRowRanges(PaperFigure& fig) {
   for (int r = 0; r < fig.rows; ++r) {
@@ -218,7 +236,8 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
   // (the large swing, then the small one), a row per law
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
-  if (rows > 1 && n == rows * columns && columns < 3) {
+  const bool groups = rows > 1 && n == rows * columns && columns < 3;
+  if (groups) {
     for (int i = 0; i < n; ++i) order[i] = (i % columns) * rows + i / columns;
   }
   for (int k = 0; k < n; ++k) {
@@ -230,7 +249,11 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
     }
     fig.panels.push_back(std::move(p));
   }
-  ShareRowRanges(fig);
+  if (groups) {
+    ShareColumnRanges(fig);
+  } else {
+    ShareRowRanges(fig);
+  }
   fig.caption = FigureWords(spec.paper) + ". Phase plots, q_i against q̇_i of each joint (" +
                 (file.report.title.empty() ? file.name : file.report.title) + ")" +
                 std::string(rows > 1 ? "; a row per law, a column per group of variants as the file lists them" : "") + ": " +
