@@ -59,7 +59,8 @@ Command AddWorker(CLI::App& app) {
       RunOutputs where;
       where.folder = folder;
       where.figures = !o->no_figures;
-      where.render = RenderRequest{o->render || o->video, o->video};
+      where.render.frames = o->render || o->video;  // no progress line: a worker has no terminal
+      where.render.video = o->video;
       where.reuse_parts = o->reuse_starts;
       const WrittenRun written = RunWriteDraw(s, where);
       for (const std::string& note : written.outcome.run.notes) std::cerr << note << "\n";

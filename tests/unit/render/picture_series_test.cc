@@ -51,7 +51,9 @@ TEST(PictureSeries, TheStripPutsTheShotsSideBySideEachLabelledUnderneath) {
       for (int x = x0; x < x0 + 60; ++x) dark += strip.At(x, y)[0] < 128;
     }
     EXPECT_GT(dark, 20) << "label " << k;
-    if (k < 2) EXPECT_EQ(strip.At(x0 + 60, 10), (std::array<std::uint8_t, 3>{255, 255, 255}));  // the gap
+    if (k < 2) {
+      EXPECT_EQ(strip.At(x0 + 60, 10), (std::array<std::uint8_t, 3>{255, 255, 255}));  // the gap
+    }
   }
 }
 
