@@ -57,6 +57,7 @@ inline Traced& operator/=(Traced& a, const Traced& b) { return a = a / b; }
 // the arrays one caller's sweeps write (reused from call to call: no allocation per point)
 struct TapeWork {
   std::vector<double> value, aux, tangent, adjoint, adjoint_tangent;
+  Eigen::MatrixXd columns;  // a caller's Hessian columns (taped_acceleration.cc)
 };
 
 class ExpressionTape {

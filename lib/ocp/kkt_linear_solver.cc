@@ -19,7 +19,8 @@ namespace {
 // Pivots of the equilibrated matrix below 1e-8 are floored (sparse_ldlt.h) and not reported
 // as singular: Ipopt's iterative refinement absorbs the perturbation. Measured on the Fig. 10
 // throw (‖v‖ and ‖v‖² objectives, both variants) and two shoulder starts (bench/ocp_bench.cc,
-// ThrowSolve and ShoulderStart): 1e-8 to 1e-6 reach MUMPS's optima in 19-58 iterations; 1e-12
+// ThrowSolve and ShoulderStart; equilibrated in three passes, and 1e-8 again with the one pass
+// kept): 1e-8 to 1e-6 reach MUMPS's optima in 19-58 iterations; 1e-12
 // and below let growth through that costs refinement and inertia corrections (up to 3000
 // iterations at 1e-14). Reporting floored pivots as singular (MA27's IFLAG 3) made Ipopt
 // regularise without end near the optimum. A start the LDLᵀ still fails is solved again with

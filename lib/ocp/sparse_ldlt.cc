@@ -10,6 +10,16 @@
 #include "common/errors.h"
 
 namespace xstiff {
+namespace {
+
+// One pass of Ruiz's scaling: |(S A S)_ij| ≤ 1, each row's largest entry between its
+// geometric ratio to the others and 1. Measured (bench/ocp_bench.cc, the Fig. 10 and shoulder
+// starts): one, two or three passes reach the same optima; one pass is 10 % faster per solve
+// (the passes cost as much as the factorisation of the 3202-row Fig. 10 system) and took the
+// uncoupled start in 45 iterations like three.
+constexpr int kEquilibrationPasses = 1;
+
+}  // namespace
 
 void SparseLdlt::Analyse(int n, int nnz, const int* row, const int* col) {
   XSTIFF_CHECK(n >= 0 && nnz >= 0);
@@ -134,7 +144,7 @@ void SparseLdlt::Equilibrate() {
   const int n = n_;
   scale_.assign(n, 1.0);
   std::vector<double>& row_max = y_;  // free between factorisations; left zero below
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < kEquilibrationPasses; ++pass) {
     std::fill(row_max.begin(), row_max.end(), 0.0);
     for (int j = 0; j < n; ++j) {
       for (int p = Ap_[j]; p < Ap_[j + 1]; ++p) {

@@ -4,7 +4,7 @@
 // Sparse Linear Systems", 2006, ch. 4), reused for every matrix with the same pattern.
 //
 // The matrix is first equilibrated symmetrically, S A S with S diagonal and positive, so that
-// every row's largest entry is about 1 (Ruiz 2001, three passes): Ipopt's KKT matrices mix
+// no entry exceeds 1 and every row's largest is near 1 (Ruiz 2001): Ipopt's KKT matrices mix
 // barrier terms near 1e9 with entries near 1e-3, and a pivot is only small or large against
 // its own row. No pivoting for stability: a pivot of S A S smaller than `pivot_floor` is
 // replaced by the floor with its sign kept (static pivoting, as Pardiso does for indefinite

@@ -37,14 +37,15 @@ void TapedAcceleration::Jacobian(const double* x, Eigen::VectorXd& a, Eigen::Mat
 
 void TapedAcceleration::Hessian(const double* x, const double* mu, Eigen::MatrixXd& H, TapeWork& work) const {
   const int n = n_;
-  Eigen::MatrixXd columns;  // (3n x 2n) along q and q̇
+  Eigen::MatrixXd& columns = work.columns;  // (3n x 2n) along q and q̇
   tape_.Hessian(x, mu, directions_, columns, work);
   H.setZero(3 * n, 3 * n);
   H.rightCols(2 * n) = columns;
   H.block(n, 0, 2 * n, n) = columns.topRows(n).transpose();
   // the [q, q̇] block is symmetric to round-off; make it exactly so, as Ipopt reads one triangle
-  const Eigen::MatrixXd lower = H.bottomRightCorner(2 * n, 2 * n);
-  H.bottomRightCorner(2 * n, 2 * n) = 0.5 * (lower + lower.transpose());
+  for (int i = n; i < 3 * n; ++i) {
+    for (int j = n; j < i; ++j) H(i, j) = H(j, i) = 0.5 * (H(i, j) + H(j, i));
+  }
 }
 
 TapedSiteVelocity::TapedSiteVelocity(const KinematicTree& tree) {
