@@ -87,27 +87,29 @@ double Median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-void CountSolve(benchmark::State& state, const ThrowResult& r, const std::vector<double>& ipopt_times) {
+// solves p once per benchmark iteration; the counters of the last solve, and the median Ipopt time
+double TimeSolves(benchmark::State& state, const ThrowProblem& p) {
+  ThrowResult r;
+  std::vector<double> ipopt_times;
+  for (auto _ : state) {
+    r = SolveThrow(p);
+    ipopt_times.push_back(r.stats.wall_time);
+  }
   state.counters["iterations"] = r.stats.iterations;
   state.counters["status"] = r.stats.status;
   state.counters["ee_speed"] = r.stats.ee_speed;
   state.counters["factorisations"] = KktLinearSolverCounts().factorisations;
   state.counters["ipopt_s"] = Median(ipopt_times);
+  return Median(ipopt_times);
 }
 
 void Fig10Start(benchmark::State& state, bool coupled, LinearSolverKind solver) {
   const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/double_pendulum.xml");
   const ThrowProblem p = Fig10(m.get(), coupled, ObjectiveKind::kSpeed, true, solver);
-  ThrowResult r;
-  std::vector<double> times;
-  for (auto _ : state) {
-    r = SolveThrow(p);
-    times.push_back(r.stats.wall_time);
-  }
-  CountSolve(state, r, times);
+  const double ipopt_s = TimeSolves(state, p);
   const double casadi_s = coupled ? 0.238 : 0.343;  // issue 27, side by side on this machine kind
   state.counters["casadi_s"] = casadi_s;
-  state.counters["x_casadi"] = casadi_s / Median(times);
+  state.counters["x_casadi"] = casadi_s / ipopt_s;
 }
 BENCHMARK_CAPTURE(Fig10Start, coupled_ldlt, true, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Fig10Start, uncoupled_ldlt, false, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
@@ -125,13 +127,7 @@ void PandaStart(benchmark::State& state, bool coupled) {
                 : Eigen::MatrixXd(50 * Eigen::MatrixXd::Identity(7, 7));
   p.T = 0.5;
   p.seed = 1;
-  ThrowResult r;
-  std::vector<double> times;
-  for (auto _ : state) {
-    r = SolveThrow(p);
-    times.push_back(r.stats.wall_time);
-  }
-  CountSolve(state, r, times);
+  TimeSolves(state, p);
 }
 BENCHMARK_CAPTURE(PandaStart, coupled, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(PandaStart, uncoupled, false)->Unit(benchmark::kMillisecond);
@@ -139,13 +135,7 @@ BENCHMARK_CAPTURE(PandaStart, uncoupled, false)->Unit(benchmark::kMillisecond);
 void ShoulderStart(benchmark::State& state, bool coupled, int start, LinearSolverKind solver) {
   const ModelPtr m = LoadModel(std::string(XSTIFF_SOURCE_DIR) + "/models/shoulder_arm.xml");
   const ThrowProblem p = Fig12(m.get(), coupled, start, solver);
-  ThrowResult r;
-  std::vector<double> times;
-  for (auto _ : state) {
-    r = SolveThrow(p);
-    times.push_back(r.stats.wall_time);
-  }
-  CountSolve(state, r, times);
+  TimeSolves(state, p);
 }
 BENCHMARK_CAPTURE(ShoulderStart, coupled_1_ldlt, true, 1, LinearSolverKind::kLdlt)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(ShoulderStart, coupled_1_mumps, true, 1, LinearSolverKind::kMumps)->Unit(benchmark::kMillisecond);

@@ -78,14 +78,13 @@ extern "C" void KktAnalyse(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfin
 extern "C" void KktFactorise(ipfint* N, ipfint* NZ, const ipfint* IRN, const ipfint* ICN, double* A, ipfint* LA,
                              ipfint* IW, ipfint* LIW, ipfint* IKEEP, ipfint* NSTEPS, ipfint* MAXFRT, ipfint* IW1,
                              ipfint* ICNTL, double* CNTL, ipfint* INFO) {
-  (void)IRN; (void)ICN; (void)LA; (void)NSTEPS; (void)IW1; (void)ICNTL; (void)CNTL;
+  (void)NZ; (void)IRN; (void)ICN; (void)LA; (void)NSTEPS; (void)IW1; (void)ICNTL; (void)CNTL;
   for (int i = 0; i < 20; ++i) INFO[i] = 0;
   SparseLdlt* factor = Lookup(IKEEP[0]);
   if (!factor || factor->size() != *N || *LIW < 1) {
     INFO[0] = -1;  // not the analysis this matrix was given to: a fatal error for Ipopt
     return;
   }
-  (void)NZ;
   IW[0] = IKEEP[0];  // CD gets IW, not IKEEP
   *MAXFRT = 1;
   if (!factor->Factorise(A, kPivotFloor)) {

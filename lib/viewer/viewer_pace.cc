@@ -38,22 +38,28 @@ void ViewerPace::Trim() {
   }
 }
 
-double ViewerPace::real_time_factor() const {
-  double wall = 0, simulated = 0;
+ViewerPace::Sample ViewerPace::WindowTotals() const {
+  Sample sum;
   for (const Sample& s : window_) {
-    wall += s.wall;
-    simulated += s.simulated;
+    sum.wall += s.wall;
+    sum.simulated += s.simulated;
+    sum.physics += s.physics;
+    sum.dropped += s.dropped;
+    sum.frames += s.frames;
+    sum.skips += s.skips;
+    sum.draw += s.draw;
   }
-  return wall > 0 ? simulated / wall : kNaN;
+  return sum;
+}
+
+double ViewerPace::real_time_factor() const {
+  const Sample sum = WindowTotals();
+  return sum.wall > 0 ? sum.simulated / sum.wall : kNaN;
 }
 
 double ViewerPace::physics_cost() const {
-  double physics = 0, simulated = 0;
-  for (const Sample& s : window_) {
-    physics += s.physics;
-    simulated += s.simulated;
-  }
-  return simulated > 0 ? physics / simulated : kNaN;
+  const Sample sum = WindowTotals();
+  return sum.simulated > 0 ? sum.physics / sum.simulated : kNaN;
 }
 
 double ViewerPace::physics_cost_total() const {
@@ -61,23 +67,13 @@ double ViewerPace::physics_cost_total() const {
 }
 
 double ViewerPace::draw_seconds() const {
-  double draw = 0;
-  int frames = 0;
-  for (const Sample& s : window_) {
-    draw += s.draw;
-    frames += s.frames;
-  }
-  return frames > 0 ? draw / frames : kNaN;
+  const Sample sum = WindowTotals();
+  return sum.frames > 0 ? sum.draw / sum.frames : kNaN;
 }
 
 double ViewerPace::frames_per_second() const {
-  double wall = 0;
-  int frames = 0;
-  for (const Sample& s : window_) {
-    wall += s.wall;
-    frames += s.frames;
-  }
-  return wall > 0 ? frames / wall : 0;
+  const Sample sum = WindowTotals();
+  return sum.wall > 0 ? sum.frames / sum.wall : 0;
 }
 
 bool ViewerPace::dropped() const {
@@ -90,9 +86,7 @@ bool ViewerPace::dropped() const {
 PaceLimit ViewerPace::limit(double speed) const {
   // stepping alone takes longer than the clock gives it: no drawing less often would help
   if (physics_cost() * speed >= 1) return PaceLimit::kPhysics;
-  int skips = 0;
-  for (const Sample& s : window_) skips += s.skips;
-  return skips > 0 || dropped() ? PaceLimit::kDrawing : PaceLimit::kNone;
+  return WindowTotals().skips > 0 || dropped() ? PaceLimit::kDrawing : PaceLimit::kNone;
 }
 
 std::string PaceText(const ViewerPace& pace, double speed) {

@@ -51,6 +51,7 @@ class ViewerPace {
     double draw = 0;
   };
   void Trim();
+  Sample WindowTotals() const;  // every field summed over the window
   std::deque<Sample> window_;  // the last second of Advances, each with the frames drawn after it
   long skipped_ = 0;
   double physics_total_ = 0, simulated_total_ = 0;  // s, over the session
