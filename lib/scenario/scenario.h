@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/enum_names.h"
+#include "scenario/motors_spec.h"
 #include "scenario/optimal_control_spec.h"
 #include "scenario/virtual_coupling_spec.h"
 #include "scenario/report_spec.h"
@@ -109,6 +110,8 @@ struct Scenario {
   MetricsSpec metrics;
   DivergenceSpec divergence;
   std::vector<Expectation> expect;
+  // `motors:`: the motor side of the elastic joints (Eq. 9); none = ideal motors, θ̇ = u (Eq. 12)
+  std::optional<MotorsSpec> motors;
   RunKindSpec kind;  // which run this is (lib/run/run_kinds.h runs it); one section at most
   std::optional<RenderSpec> render;  // render: frames for --render (lib/render); none = defaults
 
@@ -120,6 +123,8 @@ struct Scenario {
   // the kind's section, or nullptr for another kind
   const OptimalControlSpec* optimal_control() const { return std::get_if<OptimalControlSpec>(&kind); }
   const VirtualCouplingSpec* virtual_coupling() const { return std::get_if<VirtualCouplingSpec>(&kind); }
+  // the motors have a state of their own (θ, θ̇ in mjData.act): `motors:` with a control other than ideal
+  bool motor_side() const { return motors && motors->has_motor_side(); }
 };
 
 struct ScenarioFile {

@@ -69,12 +69,41 @@ ModelPtr PrepareModel(const Scenario& s) {
 }
 
 std::string MotorActuatorName(const std::string& joint) { return "xstiff_motor:" + joint; }
+std::string MotorRateActuatorName(const std::string& joint) { return "xstiff_motor_rate:" + joint; }
+
+MotorSlots FindMotorSlots(const mjModel* m, const std::vector<std::string>& joints) {
+  MotorSlots slots;
+  for (const std::string& j : joints) {
+    const int theta = mj_name2id(m, mjOBJ_ACTUATOR, MotorActuatorName(j).c_str());
+    const int rate = mj_name2id(m, mjOBJ_ACTUATOR, MotorRateActuatorName(j).c_str());
+    XSTIFF_CHECK(theta >= 0 && rate >= 0 && m->actuator_dyntype[theta] == mjDYN_USER &&
+                 m->actuator_dyntype[rate] == mjDYN_USER);
+    // MuJoCo 2.2.2 keeps the stateful actuators last: actuator i owns act[i − (nu − na)]
+    slots.theta_actuator.push_back(theta);
+    slots.rate_actuator.push_back(rate);
+    slots.theta_act.push_back(theta - (m->nu - m->na));
+    slots.rate_act.push_back(rate - (m->nu - m->na));
+  }
+  return slots;
+}
 
 std::shared_ptr<const PreparedModel> PrepareRunModel(const Scenario& s) {
   CompiledModel c = CompileModelFile(s.model);
   auto prepared = std::make_shared<PreparedModel>();
   prepared->key = PreparationKey(s);
-  if (s.optimal_control()) {
+  if (s.motor_side()) {
+    // the motor side of Eq. (9), two "user" activations per motor, θ and θ̇ (motor_side.h)
+    std::string motors = "<actuator>";
+    for (const char* kind : {"theta", "rate"}) {
+      for (const std::string& j : s.motors->joints) {
+        const std::string name = std::string(kind) == "theta" ? MotorActuatorName(j) : MotorRateActuatorName(j);
+        motors += "<general name=\"" + XmlEscaped(name) + "\" joint=\"" + XmlEscaped(j) +
+                  "\" dyntype=\"user\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
+      }
+    }
+    motors += "</actuator>";
+    c.model = CompileModelFiles(s.model, c.files, motors);
+  } else if (s.optimal_control()) {
     // the motors of Eq. (12), one per joint, added to the same bytes (MuJoCo 2.2.2 has no model editing)
     std::string motors = "<actuator>";
     for (const ScalarJoint& j : ScalarJoints(c.model.get())) {
@@ -101,6 +130,10 @@ std::string PreparationKey(const Scenario& s) {
       << s.damping_model << ' ' << static_cast<int>(s.model_actuators) << ' ' << (s.optimal_control() != nullptr) << " [";
   for (double d : s.damping) key << ' ' << d;
   key << " ]";
+  if (s.motor_side()) {  // the motor side's actuators (none without it: the key is what it was)
+    key << " motors";
+    for (const std::string& j : s.motors->joints) key << ' ' << j.size() << ':' << j;
+  }
   return key.str();
 }
 

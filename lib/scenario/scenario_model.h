@@ -28,6 +28,8 @@ ModelPtr PrepareModel(const Scenario& s);
 // compiled from (`--resume` hashes exactly these). A throw's model has a motor actuator per
 // joint besides (MotorActuatorName: an integrator, its activation θ with θ̇ = u, Eq. 12;
 // zero gain, so it exerts no force: the springs carry the motor's position to the links).
+// With a motor side (`motors:` with inertia, Eq. 9) every motor joint has two "user"
+// activations instead, θ and θ̇, for free runs and throws alike (stiffness/motor_side.h).
 struct PreparedModel {
   std::shared_ptr<const mjModel> model;
   std::vector<MjcfFile> files;  // the model file first, then every file it brings in
@@ -46,8 +48,13 @@ std::shared_ptr<const PreparedModel> PreparedModelOf(const Scenario& s);
 // actuators, and whether it is a throw (motors); equal keys give equal models from equal files.
 std::string PreparationKey(const Scenario& s);
 
-// "xstiff_motor:<joint>": the motor actuator of a throw's joint (PreparedModel).
+// "xstiff_motor:<joint>": the motor actuator of a throw's joint (PreparedModel), its activation θ.
 std::string MotorActuatorName(const std::string& joint);
+// "xstiff_motor_rate:<joint>": with a motor side (`motors:`, Eq. 9), the actuator whose
+// activation is θ̇ and whose ctrl is the motor's command (τ, or θ̇_d of the velocity loop).
+std::string MotorRateActuatorName(const std::string& joint);
+// The motor side's slots in a prepared model with one (Scenario::motor_side), per joint.
+MotorSlots FindMotorSlots(const mjModel* m, const std::vector<std::string>& joints);
 // Sets dof_damping of every scalar joint: one value for all, or one per joint (else InputError).
 void ApplyDamping(mjModel* m, const std::vector<double>& damping);
 

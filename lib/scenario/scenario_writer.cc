@@ -5,6 +5,7 @@
 
 #include "scenario/optimal_control_section.h"
 #include "scenario/virtual_coupling_section.h"
+#include "scenario/motors_section.h"
 #include "scenario/render_section.h"
 #include "scenario/scenario.h"
 #include "scenario/stiffness_section.h"
@@ -89,6 +90,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   }
   if (s.virtual_coupling()) WriteVirtualCoupling(out, *s.virtual_coupling());
   if (s.render) WriteRenderSection(out, *s.render);
+  WriteMotorsSection(out, s);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -7,6 +7,7 @@
 #include "common/errors.h"
 #include "common/join.h"
 #include "scenario/expectations_section.h"
+#include "scenario/motors_section.h"
 #include "scenario/render_section.h"
 #include "scenario/run_kind_sections.h"
 #include "scenario/scenario_model.h"
@@ -165,7 +166,7 @@ const std::vector<std::string>& VariantKeys() {
   static const std::vector<std::string> keys = {
       "description", "model",        "duration", "timestep", "integrator",      "gravity", "cancel_bias",
       "damping",     "model_actuators", "joints", "initial",      "stiffness", "record",  "metrics",         "expect",  "optimal_control",
-      "robot",       "virtual",      "interactions", "render", "divergence"};
+      "robot",       "virtual",      "interactions", "render", "divergence", "motors"};
   return keys;
 }
 
@@ -199,6 +200,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   // the run kind: at most one section naming it (run_kind_sections.h)
   ParseRunKindSection({r, doc, label, m.get(), names, c.replay_dir}, s);
   if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
+  ParseMotorsSection(r, doc, label, names, s);                   // after the law and the run kind
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
   if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);

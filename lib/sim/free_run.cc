@@ -12,11 +12,31 @@
 namespace xstiff {
 namespace {
 
+// the motor side's columns (Eq. 9), after the core ones: θ, θ̇ and τ per motor, the motors'
+// kinetic energy (also in E:total) and the power θ̇ᵀτ of their torques
+std::vector<std::string> MotorColumns(const Scenario& s) {
+  std::vector<std::string> columns;
+  if (!s.motor_side()) return columns;
+  for (const char* prefix : {"theta:", "thetad:", "tau:"}) {
+    for (const std::string& j : s.motors->joints) columns.push_back(prefix + j);
+  }
+  columns.push_back("E:motor");
+  columns.push_back("P:motor");
+  return columns;
+}
+
 // positions, site poses and M(q) at the current state, then the row
 Simulation::Energies Sample(Simulation& sim, RecordPoint site, std::vector<double>& row) {
   sim.UpdatePositionStage();
   const Simulation::Energies e = sim.ComputeEnergies();
-  FillRecordingRow(sim.data(), sim.joints(), site, e, row.data());
+  size_t c = FillRecordingRow(sim.data(), sim.joints(), site, e, row.data());
+  if (const MotorSide* motor = sim.motor()) {
+    for (const Eigen::VectorXd& v : {motor->Theta(sim.data()), motor->ThetaRate(sim.data()), motor->Torque(sim.data())}) {
+      for (int i = 0; i < v.size(); ++i) row[c++] = v[i];
+    }
+    row[c++] = e.motor;
+    row[c++] = motor->Power(sim.data());
+  }
   return e;
 }
 
@@ -26,7 +46,9 @@ RunResult RunFreeSimulation(const Scenario& s) {
   Simulation sim(s);
   const RecordPoint site = RequireSiteOrBody(sim.model(), s.record.site);
   RunResult result;
-  result.recording = Recording(RecordingColumns(sim.joints()));
+  std::vector<std::string> columns = RecordingColumns(sim.joints());
+  for (std::string& c : MotorColumns(s)) columns.push_back(std::move(c));
+  result.recording = Recording(std::move(columns));
   result.warnings = sim.warnings();
 
   const long steps = std::lround(s.duration / s.timestep);
@@ -34,6 +56,11 @@ RunResult RunFreeSimulation(const Scenario& s) {
   result.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
   std::vector<double> row(result.recording.columns().size());
 
+  // driven motors take their command from the profile at each step's middle (exact for a
+  // linear piece), before the first sample so that τ(0) is recorded as it acts
+  const bool driven = s.motors && s.motors->driven();
+  auto command = [&](long step) { sim.SetMotorCommand(MotorCommandAt(*s.motors, (step - 0.5) * s.timestep)); };
+  if (driven) command(1);
   const Simulation::Energies e0 = Sample(sim, site, row);
   result.recording.Append(row.data());
   // energy growth is checked on the samples (their energies are computed anyway); the sample
@@ -41,7 +68,10 @@ RunResult RunFreeSimulation(const Scenario& s) {
   const double scale = EnergyScale(sim.model(), e0);
   ConstraintLog constraints;
   constraints.Observe(sim.data(), 0);
+  // driven motors do work: the energy can grow legitimately, so no energy-growth check for them
+  const double energy_growth = driven ? 0 : s.divergence.energy_growth;
   for (long step = 1; step <= steps; ++step) {
+    if (driven) command(step);
     sim.Step();
     ThrowIfInterrupted(sim.time());
     constraints.Observe(sim.data(), step * s.timestep);
@@ -49,7 +79,7 @@ RunResult RunFreeSimulation(const Scenario& s) {
     if (reason.empty() && step % steps_per_sample == 0) {
       const Simulation::Energies e = Sample(sim, site, row);
       result.recording.Append(row.data());
-      reason = EnergyGrowthReason(e.total(), e0.total(), scale, s.divergence.energy_growth);
+      reason = EnergyGrowthReason(e.total(), e0.total(), scale, energy_growth);
     }
     if (!reason.empty()) {
       result.ending = RunEnding::kDiverged;

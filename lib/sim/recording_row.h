@@ -16,7 +16,8 @@ struct RunEnergies {
   double kinetic = 0;   // ½ q̇ᵀ M q̇, J
   double spring = 0;    // ½ δᵀ K(q) δ, J (a potential only for constant K)
   double gravity = 0;   // MuJoCo's potential energy −Σ m_b g·x_b, J
-  double total() const { return kinetic + spring + gravity; }
+  double motor = 0;     // ½ θ̇ᵀ B θ̇, J: the motors' kinetic energy (Eq. 9; 0 for ideal motors)
+  double total() const { return kinetic + spring + gravity + motor; }
 };
 
 // Kinetic and gravity energy from d's current M(q) and body positions (computed here rather

@@ -25,12 +25,32 @@ Simulation::Simulation(const Scenario& s, std::shared_ptr<const PreparedModel> m
 
   BuiltStiffness built = BuildStiffness(m_.get(), s.stiffness, s.initial.q, s.initial.qd);
   warnings_ = built.warnings;
-  const std::string advice = TimestepAdvice(HighestModeFrequency(built), m_->opt.timestep, s.duration, s.integrator);
+  const double omega_max = s.motor_side() ? HighestMotorModeFrequency(built, *s.motors) : HighestModeFrequency(built);
+  const std::string advice = TimestepAdvice(omega_max, m_->opt.timestep, s.duration, s.integrator);
   if (!advice.empty()) warnings_.push_back(advice);
   forces_ = std::make_unique<PassiveForceSet>(m_.get(), d_.get());
-  auto spring = MakeSpringForce(m_.get(), std::move(built));
-  spring_ = spring.get();
-  forces_->Push(std::move(spring));
+  if (s.motor_side()) {
+    // Eq. (8)-(9): the spring between link q and motor θ; θ(0) = q_ref, the spring's rest
+    const MotorsSpec& motors = *s.motors;
+    MotorSideParams params{motors.inertia, motors.control, Eigen::VectorXd(), FindMotorSlots(m_.get(), motors.joints)};
+    if (!motors.kp.empty()) params.kp = Eigen::VectorXd::Map(motors.kp.data(), static_cast<int>(motors.kp.size()));
+    for (size_t i = 0; i < motors.joints.size(); ++i) {
+      d_->act[params.slots.theta_act[i]] = built.q_ref[static_cast<int>(i)];
+      d_->act[params.slots.rate_act[i]] = motors.theta_rate.empty() ? 0 : motors.theta_rate[i];
+    }
+    const Eigen::VectorXd q_ref = built.q_ref;
+    auto spring = std::make_unique<SpringForce>(m_.get(), std::move(built.joints), std::move(built.law),
+                                                SpringAnchor{q_ref, params.slots.theta_act});
+    spring_ = spring.get();
+    auto motor = std::make_unique<MotorSide>(std::move(params), *spring);
+    motor_ = motor.get();
+    forces_->Push(std::move(spring));
+    forces_->Push(std::move(motor));  // after the spring: it reads the stage's link torque
+  } else {
+    auto spring = MakeSpringForce(m_.get(), std::move(built));
+    spring_ = spring.get();
+    forces_->Push(std::move(spring));
+  }
   if (s.cancel_bias) forces_->Push(std::make_unique<BiasCancellation>(m_.get()));
   Forward();
 }
@@ -52,7 +72,14 @@ void Simulation::UpdatePositionStage() {
 }
 
 Simulation::Energies Simulation::ComputeEnergies() {
-  return ComputeRunEnergies(m_.get(), d_.get(), spring_->Energy(m_.get(), d_.get()));
+  Energies e = ComputeRunEnergies(m_.get(), d_.get(), spring_->Energy(m_.get(), d_.get()));
+  if (motor_) e.motor = motor_->KineticEnergy(d_.get());
+  return e;
+}
+
+void Simulation::SetMotorCommand(const Eigen::VectorXd& command) {
+  XSTIFF_CHECK(motor_ != nullptr && command.size() == static_cast<int>(motor_->params().slots.rate_actuator.size()));
+  for (int i = 0; i < command.size(); ++i) d_->ctrl[motor_->params().slots.rate_actuator[i]] = command[i];
 }
 
 std::string DivergenceReason(const mjModel* m, const mjData* d) {

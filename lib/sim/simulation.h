@@ -11,6 +11,7 @@
 #include "scenario/scenario.h"
 #include "scenario/scenario_model.h"
 #include "stiffness/passive_dispatch.h"
+#include "stiffness/motor_side.h"
 #include "stiffness/spring_force.h"
 #include "sim/recording_row.h"
 
@@ -28,6 +29,10 @@ class Simulation {
   const mjModel* model() const { return m_.get(); }
   mjData* data() { return d_.get(); }
   const SpringForce& spring() const { return *spring_; }
+  // the motor side (`motors:` with a state, Eq. 9), or nullptr for ideal motors
+  const MotorSide* motor() const { return motor_; }
+  // with a driven motor side: sets each motor's command (τ or θ̇_d) for the next step
+  void SetMotorCommand(const Eigen::VectorXd& command);
   const std::vector<ScalarJoint>& joints() const { return joints_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -47,6 +52,7 @@ class Simulation {
   DataPtr d_;
   std::vector<ScalarJoint> joints_;
   SpringForce* spring_ = nullptr;  // owned by forces_
+  MotorSide* motor_ = nullptr;     // owned by forces_; nullptr for ideal motors
   std::unique_ptr<PassiveForceSet> forces_;
   std::vector<std::string> warnings_;
 };

@@ -21,6 +21,29 @@ double HighestModeFrequency(const BuiltStiffness& built) {
   }
 }
 
+double HighestMotorModeFrequency(const BuiltStiffness& built, const MotorsSpec& motors) {
+  const int n = static_cast<int>(built.K_ref.rows());
+  if (n == 0 || motors.inertia.rows() != n) return 0;
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(2 * n, 2 * n), stiffness(2 * n, 2 * n);
+  mass.topLeftCorner(n, n) = built.M_ref;
+  mass.bottomRightCorner(n, n) = motors.inertia;
+  const Eigen::MatrixXd K = 0.5 * (built.K_ref + built.K_ref.transpose());
+  stiffness << K, -K, -K, K;
+  double highest = 0;
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(stiffness, mass);
+  if (eig.info() == Eigen::Success) {
+    for (int i = 0; i < 2 * n; ++i) {
+      if (eig.eigenvalues()[i] > 0) highest = std::max(highest, std::sqrt(eig.eigenvalues()[i]));
+    }
+  }
+  if (motors.control == MotorControl::kVelocityLoop && static_cast<int>(motors.kp.size()) == n) {
+    const Eigen::MatrixXd kp = Eigen::VectorXd::Map(motors.kp.data(), n).asDiagonal();
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> loop(kp, motors.inertia);
+    if (loop.info() == Eigen::Success) highest = std::max(highest, loop.eigenvalues().maxCoeff());
+  }
+  return highest;
+}
+
 double Rk4EnergyLoss(double omega, double h, double steps) {
   // R(iy) = (1 − y²/2 + y⁴/24) + i(y − y³/6), y = ωh; the energy scales with |R|² per step
   const double y = omega * h;

@@ -20,6 +20,12 @@ namespace xstiff {
 // without a spring or with no real mode).
 double HighestModeFrequency(const BuiltStiffness& built);
 
+// With a motor side (Eq. 9): the fastest rate of the 2n-DoF system, the highest ω of
+// [M 0; 0 B] ẍ + [K −K; −K K] x = 0 and, with a velocity loop, its fastest pole, the largest
+// eigenvalue of B⁻¹K_P (a real decay rate p, 1/s: RK4 is stable for p·h < 2.78, close to its
+// 2.83 for ω·h, so the advice treats p as an ω). rad/s; 0 without a spring.
+double HighestMotorModeFrequency(const BuiltStiffness& built, const MotorsSpec& motors);
+
 // The energy fraction the mode ω loses to RK4 over `steps` steps of `h`: 1 − |R(iωh)|^(2·steps),
 // ≈ steps·(ωh)⁶/72 while that is small.
 double Rk4EnergyLoss(double omega, double h, double steps);

@@ -11,6 +11,7 @@ namespace {
 thread_local const PassiveForceSet* t_bound = nullptr;
 thread_local bool t_dispatching = false;
 std::atomic<mjfGeneric> g_previous_callback{nullptr};
+std::atomic<mjfAct> g_previous_act_dyn{nullptr};
 std::mutex g_install_mutex;
 
 // the attached sets; g_any_attached spares the CLI's bound threads the lock
@@ -46,10 +47,33 @@ void DispatchPassive(const mjModel* m, mjData* d) {
   }
 }
 
+// act_dot of a "user" actuator: the bound set's, else an attached set's, else the host's
+// callback installed before, else 0 (MuJoCo's own behaviour without a callback)
+mjtNum DispatchActDyn(const mjModel* m, const mjData* d, int actuator) {
+  mjtNum act_dot = 0;
+  const PassiveForceSet* set = t_bound;
+  if (set && set->Owns(m, d) && set->ActDot(m, d, actuator, &act_dot)) return act_dot;
+  if (g_any_attached.load(std::memory_order_acquire)) {
+    std::shared_lock lock(g_attached_mutex);
+    for (const auto& attached : g_attached) {
+      if (attached->Owns(m, d)) {
+        if (attached->ActDot(m, d, actuator, &act_dot)) return act_dot;
+        break;
+      }
+    }
+  }
+  if (const mjfAct previous = g_previous_act_dyn.load(std::memory_order_acquire)) return previous(m, d, actuator);
+  return 0;
+}
+
 }  // namespace
 
 void InstallPassiveCallback() {
   std::lock_guard lock(g_install_mutex);
+  if (mjcb_act_dyn != DispatchActDyn) {
+    g_previous_act_dyn.store(mjcb_act_dyn, std::memory_order_release);
+    mjcb_act_dyn = DispatchActDyn;
+  }
   if (mjcb_passive == DispatchPassive) return;
   g_previous_callback.store(mjcb_passive, std::memory_order_release);
   mjcb_passive = DispatchPassive;

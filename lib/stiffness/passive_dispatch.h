@@ -24,6 +24,9 @@ class PassiveForce {
  public:
   virtual ~PassiveForce() = default;
   virtual void Add(const mjModel* m, mjData* d) = 0;
+  // The activation derivative of an actuator with dyntype "user" this force owns (MuJoCo's
+  // mjcb_act_dyn, called after mj_passive in every stage): false if it is not this force's.
+  virtual bool ActDot(const mjModel*, const mjData*, int /*actuator*/, mjtNum* /*act_dot*/) const { return false; }
 };
 
 // The passive forces of one (model, data) pair.
@@ -37,6 +40,12 @@ class PassiveForceSet {
   void Apply(const mjModel* m, mjData* d) const {
     for (const auto& force : forces_) force->Add(m, d);
   }
+  bool ActDot(const mjModel* m, const mjData* d, int actuator, mjtNum* act_dot) const {
+    for (const auto& force : forces_) {
+      if (force->ActDot(m, d, actuator, act_dot)) return true;
+    }
+    return false;
+  }
   bool empty() const { return forces_.empty(); }
 
  private:
@@ -45,7 +54,8 @@ class PassiveForceSet {
   std::vector<std::unique_ptr<PassiveForce>> forces_;
 };
 
-// Installs the dispatching mjcb_passive (idempotent, thread-safe). A callback installed before
+// Installs the dispatching mjcb_passive, and the dispatching mjcb_act_dyn for the motor side's
+// "user" activations (motor_side.h), which asks the same bound or attached set (idempotent, thread-safe). A callback installed before
 // is kept and called first. If the host replaced xstiff's callback since, the next call installs
 // it again and chains to the host's; a host callback that itself chains back to xstiff's is not
 // run twice (the callback ignores re-entry on its own thread).

@@ -13,6 +13,7 @@ SpringForce::SpringForce(const mjModel* m, std::vector<ScalarJoint> joints, std:
   full_M_.assign(static_cast<size_t>(m->nv) * m->nv, 0.0);
   q_.setZero(n);
   delta_.setZero(n);
+  tau_.setZero(n);
   M_.setZero(n, n);
   K_.setZero(n, n);
   constant_ = law_->IsConstant();
@@ -53,6 +54,7 @@ void SpringForce::Add(const mjModel* m, mjData* d) {
     double tau = 0;
     for (int c = 0; c < n; ++c) tau += K[c * n + r] * delta_[c];
     d->qfrc_passive[joints_[r].dof_adr] -= tau;
+    tau_[r] = -tau;
   }
 }
 

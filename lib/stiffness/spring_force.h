@@ -32,6 +32,9 @@ class SpringForce : public PassiveForce {
   Eigen::VectorXd Torque(const mjModel* m, const mjData* d) const;     // (n) −K δ
   double Energy(const mjModel* m, const mjData* d) const;              // ½ δᵀ K δ, J
 
+  // the torque −K δ the last Add() added, per joint (the stage's link torque; MotorSide reads it)
+  const Eigen::VectorXd& last_torque() const { return tau_; }
+
   const StiffnessLaw& law() const { return *law_; }
   const std::vector<ScalarJoint>& joints() const { return joints_; }
 
@@ -46,7 +49,7 @@ class SpringForce : public PassiveForce {
   bool needs_mass_matrix_ = false;
   // scratch, sized once
   std::vector<mjtNum> full_M_;  // (nv x nv)
-  Eigen::VectorXd q_, delta_;
+  Eigen::VectorXd q_, delta_, tau_;
   Eigen::MatrixXd M_, K_;
 };
 

@@ -1,0 +1,222 @@
+// Parsing and writing of `motors:`; the only place its YAML is read.
+#include "scenario/motors_section.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace xstiff {
+namespace {
+
+const std::vector<std::string> kKeys = {"control", "joints", "inertia", "kp", "profile", "theta_rate"};
+
+std::string Str(double v) {
+  std::ostringstream out;
+  out << std::setprecision(6) << v;
+  return out.str();
+}
+
+class MotorsParser {
+ public:
+  MotorsParser(const YamlReader& r, const std::string& label, std::vector<std::string> law_joints)
+      : r_(r), label_(label), s_joints_(std::move(law_joints)) {}
+
+  MotorsSpec Parse(const YAML::Node& node, const Scenario& s) {
+    r_.RequireMap(node, Path(""));
+    r_.RejectUnknownKeys(node, Path(""), kKeys);
+    MotorsSpec spec;
+    if (node["control"]) spec.control = r_.Enum(node["control"], Path(".control"), kMotorControlNames);
+    spec.joints = s_joints_;
+    if (node["joints"]) {
+      // a motor drives its link through the spring: only the law's joints can have one
+      const std::vector<std::string> named = r_.DistinctNames(node["joints"], Path(".joints"));
+      for (const std::string& j : named) {
+        if (std::find(s_joints_.begin(), s_joints_.end(), j) == s_joints_.end()) {
+          r_.Fail(node["joints"], Path(".joints"),
+                  "joint '" + j + "' has no stiffness (the law acts on " + Join(s_joints_, ", ") +
+                      "): a motor drives its link through the spring, so motors go on the law's joints");
+        }
+      }
+      if (named != s_joints_) {
+        r_.Fail(node["joints"], Path(".joints"),
+                "expected every joint the stiffness law acts on, in its order (" + Join(s_joints_, ", ") +
+                    "): each spring is between one motor and one link (Eq. 8-9)");
+      }
+    }
+    const int n = static_cast<int>(spec.joints.size());
+    if (node["inertia"]) spec.inertia = Inertia(node["inertia"], n);
+    if (node["kp"]) {
+      spec.kp = r_.Numbers(node["kp"], Path(".kp"));
+      if (spec.kp.size() == 1) spec.kp.assign(n, spec.kp[0]);
+      if (static_cast<int>(spec.kp.size()) != n) {
+        r_.Fail(node["kp"], Path(".kp"), "expected one value or one per motor (" + std::to_string(n) + ": " +
+                                             Join(spec.joints, ", ") + ")");
+      }
+      for (double k : spec.kp) {
+        if (!(k > 0)) r_.Fail(node["kp"], Path(".kp"), "expected K_P > 0 (N·m·s/rad): Eq. (11) τ = K_P(θ̇_d − θ̇), got " + Str(k));
+      }
+    }
+    if (node["profile"]) spec.profile = Profile(node["profile"], n);
+    if (node["theta_rate"]) {
+      spec.theta_rate = r_.Numbers(node["theta_rate"], Path(".theta_rate"));
+      if (spec.theta_rate.size() == 1) spec.theta_rate.assign(n, spec.theta_rate[0]);
+      if (static_cast<int>(spec.theta_rate.size()) != n) {
+        r_.Fail(node["theta_rate"], Path(".theta_rate"), "expected one value or one per motor (" + std::to_string(n) + ")");
+      }
+    }
+    CheckAgainstControl(node, s, spec);
+    return spec;
+  }
+
+ private:
+  std::string Path(const std::string& key) const { return "motors" + key + label_; }
+
+  // b (all motors), [b1, …] (diagonal) or [[…], …] (n x n, symmetric positive definite)
+  Eigen::MatrixXd Inertia(const YAML::Node& node, int n) const {
+    const std::string path = Path(".inertia");
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+    const bool matrix = node.IsSequence() && node.size() > 0 && node[0].IsSequence();
+    if (matrix) {
+      if (static_cast<int>(node.size()) != n) r_.Fail(node, path, "expected " + std::to_string(n) + " rows (one per motor)");
+      for (int i = 0; i < n; ++i) {
+        const std::vector<double> row = r_.Numbers(node[i], path + "[" + std::to_string(i) + "]");
+        if (static_cast<int>(row.size()) != n) {
+          r_.Fail(node[i], path + "[" + std::to_string(i) + "]", "expected " + std::to_string(n) + " numbers");
+        }
+        for (int j = 0; j < n; ++j) B(i, j) = row[j];
+      }
+      // symmetric to round-off of the written digits
+      const double scale = B.cwiseAbs().maxCoeff();
+      if ((B - B.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) r_.Fail(node, path, "expected a symmetric matrix B");
+    } else {
+      std::vector<double> values = r_.Numbers(node, path);
+      if (values.size() == 1) values.assign(n, values[0]);
+      if (static_cast<int>(values.size()) != n) {
+        r_.Fail(node, path, "expected one value, one per motor (" + std::to_string(n) + ": " + Join(s_joints_, ", ") +
+                                "), or an n x n matrix");
+      }
+      for (int i = 0; i < n; ++i) B(i, i) = values[i];
+    }
+    // positive definite: a motor with no or negative inertia has no Eq. (9)
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(B);
+    const double smallest = eig.eigenvalues().minCoeff();
+    if (!(smallest > 0)) {
+      r_.Fail(node, path, "the motor inertia B must be positive definite (kg·m²; kg for a slide): its smallest eigenvalue is " +
+                              Str(smallest) + "; for ideal motors (θ̇ = u) write control: ideal without inertia");
+    }
+    return B;
+  }
+
+  std::vector<std::vector<double>> Profile(const YAML::Node& node, int n) const {
+    const std::string path = Path(".profile");
+    if (!node.IsSequence() || node.size() == 0) r_.Fail(node, path, "expected rows [t, c_1, …, c_n] (s, then one command per motor)");
+    std::vector<std::vector<double>> rows;
+    for (size_t k = 0; k < node.size(); ++k) {
+      const std::string row_path = path + "[" + std::to_string(k) + "]";
+      std::vector<double> row = r_.Numbers(node[k], row_path);
+      if (static_cast<int>(row.size()) != n + 1) {
+        r_.Fail(node[k], row_path, "expected " + std::to_string(n + 1) + " numbers: t, then one command per motor (" +
+                                       Join(s_joints_, ", ") + ")");
+      }
+      if (row[0] < 0 || (!rows.empty() && !(row[0] > rows.back()[0]))) {
+        r_.Fail(node[k], row_path, "expected times ≥ 0 and strictly rising, got t = " + Str(row[0]));
+      }
+      rows.push_back(std::move(row));
+    }
+    return rows;
+  }
+
+  void CheckAgainstControl(const YAML::Node& node, const Scenario& s, const MotorsSpec& spec) const {
+    const bool throw_run = s.optimal_control() != nullptr;
+    const YAML::Node control = node["control"] ? node["control"] : node;
+    if (spec.has_motor_side() && spec.inertia.size() == 0) {
+      r_.Fail(node, Path(""), "control: " + std::string(NameOf(kMotorControlNames, spec.control)) +
+                                  " gives each motor a state θ, θ̇ (Eq. 9): set inertia (kg·m²) too");
+    }
+    if (spec.control == MotorControl::kVelocityLoop && spec.kp.empty()) {
+      r_.Fail(node, Path(""), "control: velocity_loop needs kp, the loop gain K_P of Eq. (11) (N·m·s/rad per motor)");
+    }
+    if (spec.control != MotorControl::kVelocityLoop && !spec.kp.empty()) {
+      r_.Fail(node["kp"], Path(".kp"), "kp is the velocity loop's gain: only with control: velocity_loop");
+    }
+    if (!spec.driven() && !spec.profile.empty()) {
+      r_.Fail(node["profile"], Path(".profile"), "a profile is the command of control: torque or velocity_loop");
+    }
+    if (!spec.has_motor_side() && !spec.theta_rate.empty()) {
+      r_.Fail(node["theta_rate"], Path(".theta_rate"), "ideal motors have no state of their own (θ̇ = u)");
+    }
+    if (throw_run) {
+      if (spec.control == MotorControl::kFree) {
+        r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12) or velocity_loop "
+                                           "(Eq. 11, tracking the optimal u)");
+      }
+      if (spec.control == MotorControl::kTorque) {
+        r_.Fail(control, Path(".control"), "a throw with torque-controlled motors (the Eq. 13-14 problem on the full Eq. 8-9 "
+                                           "dynamics) is not solved yet; use velocity_loop to replay the optimal u "
+                                           "through Eq. (11)");
+      }
+      if (!spec.profile.empty()) {
+        r_.Fail(node["profile"], Path(".profile"), "a throw's velocity loop tracks the optimal u: no profile");
+      }
+    }
+  }
+
+  const YamlReader& r_;
+  std::string label_;
+  std::vector<std::string> s_joints_;  // the stiffness law's joints, the motors' (for messages)
+};
+
+}  // namespace
+
+void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::string& label,
+                        const std::vector<std::string>& names, Scenario& s) {
+  const YAML::Node node = doc["motors"];
+  if (!node) return;
+  const std::string path = "motors" + label;
+  if (s.virtual_coupling()) {
+    r.Fail(r.KeyOf(doc, "motors"), path,
+           "a virtual-coupling run has no joint springs: its springs are virtual (Eq. 6-7), computed by the robot's "
+           "controller, with no motor side; motors: is for free runs and throws");
+  }
+  if (s.stiffness.law == "none") {
+    r.Fail(r.KeyOf(doc, "motors"), path,
+           "the run has no springs (stiffness.law: none): a motor drives its link through the spring (Eq. 8-9)");
+  }
+  // the law's joints: stiffness.joints, empty = every joint (model order)
+  MotorsParser parser(r, label, s.stiffness.joints.empty() ? names : s.stiffness.joints);
+  s.motors = parser.Parse(node, s);
+}
+
+void WriteMotorsSection(YAML::Emitter& out, const Scenario& s) {
+  if (!s.motors) return;
+  const MotorsSpec& spec = *s.motors;
+  out << YAML::Key << "motors" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "control" << YAML::Value << NameOf(kMotorControlNames, spec.control);
+  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << spec.joints;
+  if (spec.inertia.size() > 0) {
+    const Eigen::MatrixXd& B = spec.inertia;
+    const bool diagonal = (B - Eigen::MatrixXd(B.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0;
+    out << YAML::Key << "inertia" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int i = 0; i < B.rows(); ++i) {
+      if (diagonal) {
+        out << B(i, i);
+        continue;
+      }
+      out << YAML::Flow << YAML::BeginSeq;
+      for (int j = 0; j < B.cols(); ++j) out << B(i, j);
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+  }
+  if (!spec.kp.empty()) out << YAML::Key << "kp" << YAML::Value << YAML::Flow << spec.kp;
+  if (!spec.profile.empty()) {
+    out << YAML::Key << "profile" << YAML::Value << YAML::BeginSeq;
+    for (const auto& row : spec.profile) out << YAML::Flow << row;
+    out << YAML::EndSeq;
+  }
+  if (!spec.theta_rate.empty()) out << YAML::Key << "theta_rate" << YAML::Value << YAML::Flow << spec.theta_rate;
+  out << YAML::EndMap;
+}
+
+}  // namespace xstiff
