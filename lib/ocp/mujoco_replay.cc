@@ -1,6 +1,7 @@
 // MuJoCo replay of a collocated throw on its prepared model (with the motors): the stepping loop, the samples.
 #include "ocp/mujoco_replay.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/cancellation.h"
@@ -11,6 +12,8 @@
 #include "sim/constraint_log.h"
 #include "sim/recording_row.h"
 #include "sim/simulation.h"
+#include "sim/timestep_advice.h"
+#include "stiffness/motor_side.h"
 #include "stiffness/passive_dispatch.h"
 #include "stiffness/spring_force.h"
 #include "stiffness/stiffness_builder.h"
@@ -28,7 +31,7 @@ std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoi
   return adr;
 }
 
-std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints) {
+std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints, bool motor_side) {
   std::vector<std::string> columns = RecordingColumns(joints);
   for (const char* prefix : {"theta:", "u:"}) {
     for (const ScalarJoint& j : joints) columns.push_back(prefix + j.name);
@@ -43,12 +46,61 @@ std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<Scala
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
     columns.push_back("E:kin:" + (name ? std::string(name) : "body" + std::to_string(b)));
   }
+  if (motor_side) {
+    for (const char* prefix : {"thetad:", "tau:"}) {
+      for (const ScalarJoint& j : joints) columns.push_back(prefix + j.name);
+    }
+    columns.push_back("E:motor");
+    columns.push_back("P:motor");
+  }
   return columns;
 }
 
+namespace {
+
+// the replay on the scenario's prepared model; `motors` null: ideal motors (θ̇ = u, θ in the
+// integrator activations), else the loop on the motor side's activations
+ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj,
+                     const LoopMotors* motors, int substeps);
+
+}  // namespace
+
+int LoopSubsteps(const Scenario& s, double kp) {
+  XSTIFF_CHECK(s.motor_side());
+  const BuiltStiffness built = BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q);
+  MotorsSpec motors = *s.motors;
+  if (kp > 0) motors.kp.assign(motors.joints.size(), kp);
+  // RK4 on a real pole p: the per-step error of the fast state is about (p·h)⁵/120, below 1e-5
+  // at p·h = 0.25, so the boundary layer is resolved
+  const double p = HighestMotorModeFrequency(built, motors);
+  return std::max(1, static_cast<int>(std::ceil(s.timestep * p / 0.25)));
+}
+
 ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj) {
+  if (!s.motor_side()) return Replay(s, ocp_model, traj, nullptr, 1);
+  XSTIFF_CHECK(s.motors->control == MotorControl::kVelocityLoop);  // the loader allows no other on a throw yet
+  const LoopMotors loop{s.motors->inertia, Eigen::VectorXd::Map(s.motors->kp.data(), static_cast<int>(s.motors->kp.size()))};
+  return Replay(s, ocp_model, traj, &loop, LoopSubsteps(s, 0));
+}
+
+ReplayOutcome ReplayThrowThroughLoop(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj,
+                                     const LoopMotors& motors, int substeps) {
+  XSTIFF_CHECK(s.motor_side() && substeps >= 1);
+  return Replay(s, ocp_model, traj, &motors, substeps);
+}
+
+namespace {
+
+ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj,
+                     const LoopMotors* motors, int substeps) {
   const std::shared_ptr<const PreparedModel> model = PreparedModelOf(s);  // a throw's: with the motors
-  const mjModel* m = model->get();
+  // a finer step than the scenario's on a copy of the model (the prepared one is read-only)
+  ModelPtr finer;
+  if (substeps > 1) {
+    finer.reset(mj_copyModel(nullptr, model->get()));
+    finer->opt.timestep = model->get()->opt.timestep / substeps;
+  }
+  const mjModel* m = substeps > 1 ? finer.get() : model->get();
   const DataPtr data = MakeData(m);
   mjData* d = data.get();
   const std::vector<ScalarJoint> joints = ScalarJoints(m);
@@ -57,22 +109,35 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
 
   // the core stiffness plugin, its anchor the motor positions θ in d->act
   BuiltStiffness built = BuildStiffness(m, s.stiffness, s.initial.q);
-  const std::vector<int> act_adr = MotorActAddresses(m, joints);
+  std::vector<std::string> names;
+  for (const ScalarJoint& j : joints) names.push_back(j.name);
+  const MotorSlots slots = motors ? FindMotorSlots(m, names) : MotorSlots{};
+  const std::vector<int> act_adr = motors ? slots.theta_act : MotorActAddresses(m, joints);
   auto spring_owned = std::make_unique<SpringForce>(m, built.joints, std::move(built.law),
                                                     SpringAnchor{built.q_ref, act_adr});
   const SpringForce* spring = spring_owned.get();
   PassiveForceSet forces(m, d);
-  forces.Push(std::move(spring_owned));
+  const MotorSide* motor = nullptr;
+  if (motors) {
+    auto motor_owned = std::make_unique<MotorSide>(MotorSideParams{motors->B, MotorControl::kVelocityLoop, motors->kp, slots},
+                                                   *spring_owned);
+    motor = motor_owned.get();
+    forces.Push(std::move(spring_owned));
+    forces.Push(std::move(motor_owned));  // after the spring: it reads the stage's link torque
+  } else {
+    forces.Push(std::move(spring_owned));
+  }
 
-  // x(0) = [θ0, q0, 0] of the solution
+  // x(0) = [θ0, q0, 0] of the solution; a motor side's θ̇(0) = 0 (LoopMotors)
   for (int i = 0; i < n; ++i) {
     d->act[act_adr[i]] = traj.x(0, i);
     d->qpos[joints[i].qpos_adr] = traj.x(0, n + i);
     d->qvel[joints[i].dof_adr] = traj.x(0, 2 * n + i);
+    if (motor) d->act[slots.rate_act[i]] = 0;
   }
 
   ReplayOutcome out;
-  out.recording = Recording(ReplayColumns(m, joints));
+  out.recording = Recording(ReplayColumns(m, joints, motor != nullptr));
   out.warnings = built.warnings;
   ElasticJointData ocp_data = MakeElasticJointData(ocp_model);
   std::vector<double> row(out.recording.columns().size());
@@ -88,7 +153,8 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
       theta[i] = d->act[act_adr[i]];
       q[i] = d->qpos[joints[i].qpos_adr];
     }
-    const RunEnergies energies = ComputeRunEnergies(m, d, spring->Energy(m, d));
+    RunEnergies energies = ComputeRunEnergies(m, d, spring->Energy(m, d));
+    if (motor) energies.motor = motor->KineticEnergy(d);
     mjtNum vel[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, site, vel, 0);
     const Eigen::VectorXd x_ocp = StateAt(ocp_model, ocp_data, traj, d->time);
@@ -104,21 +170,36 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     for (int i = 0; i < n; ++i) row[c++] = e_cross[i];
     const Eigen::VectorXd e_link = LinkKineticEnergies(m, d);
     for (int b = 0; b < e_link.size(); ++b) row[c++] = e_link[b];
+    if (motor) {
+      // the command in ctrl is the last step's; τ at this state is the loop's for that command
+      for (const Eigen::VectorXd& v : {motor->ThetaRate(d), motor->Torque(d)}) {
+        for (int i = 0; i < n; ++i) row[c++] = v[i];
+      }
+      row[c++] = energies.motor;
+      row[c++] = motor->Power(d);
+    }
     XSTIFF_CHECK(c == row.size());
     out.recording.Append(row.data());
   };
 
   const double dt = m->opt.timestep;
-  const long steps = std::lround(traj.time[traj.time.size() - 1] / dt);
-  const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * dt)));
+  // the scenario's steps, each split in substeps: the same clock and samples at any split
+  const double scenario_dt = dt * substeps;
+  const long steps = std::lround(traj.time[traj.time.size() - 1] / scenario_dt) * substeps;
+  const long steps_per_sample = std::max(1L, std::lround(1.0 / (s.record.rate * scenario_dt))) * substeps;
   out.recording.Reserve(static_cast<size_t>(steps / steps_per_sample + 1));
+  if (motor) {  // the command of the first step, so that the first sample shows τ(0)
+    const Eigen::VectorXd u_mean = ControlIntegral(traj, 0, dt) / dt;
+    for (int i = 0; i < n; ++i) d->ctrl[slots.rate_actuator[i]] = u_mean[i];
+  }
   sample();
   ConstraintLog constraints;
   for (long step = 1; step <= steps; ++step) {
-    // ctrl = mean of u over the step: θ is exact at the step's end
+    // ctrl = mean of u over the step: θ is exact at the step's end (ideal motors); the loop's
+    // θ̇_d (a motor side) is the same mean
     const double t0 = (step - 1) * dt;
     const Eigen::VectorXd u_mean = ControlIntegral(traj, t0, t0 + dt) / dt;
-    for (int i = 0; i < n; ++i) d->ctrl[m->nu - n + i] = u_mean[i];
+    for (int i = 0; i < n; ++i) d->ctrl[motor ? slots.rate_actuator[i] : m->nu - n + i] = u_mean[i];
     {
       ScopedPassiveBinding bind(forces);
       mj_step(m, d);
@@ -130,7 +211,7 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
     const std::string reason = DivergenceReason(m, d);
     if (!reason.empty()) {
       out.diverged = true;
-      out.reason = constraints.WithActingBefore(m, reason, d->time, 10 * dt);
+      out.reason = constraints.WithActingBefore(m, reason, d->time, 10 * scenario_dt);
       break;
     }
     if (step % steps_per_sample == 0) sample();
@@ -151,5 +232,7 @@ ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model,
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace xstiff

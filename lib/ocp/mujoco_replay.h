@@ -40,11 +40,34 @@ struct ReplayOutcome {
 
 // time, q:, qd:, ee:x|y|z, E:kin, E:spring, E:gravity, E:total (the core columns), then
 // theta:<j>, u:<j>, ee:speed, ocp:q:<j>, ocp:qd:<j>, ocp:ee:speed (the collocation interpolant
-// at the same times), E_cross:<j> (throw_energies.h), E:kin:<body>
-std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints);
+// at the same times), E_cross:<j> (throw_energies.h), E:kin:<body>; with a motor side (Eq. 9)
+// then thetad:<j>, tau:<j>, E:motor (also in E:total), P:motor
+std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints,
+                                       bool motor_side = false);
+
+// The motors a replay runs with: Eq. (9) with the velocity loop of Eq. (11) tracking θ̇_d = u.
+// θ̇(0) = 0, the motors at rest with the links; the ideal model's θ̇ jumps to u(0) instead, so
+// the loop lags through a boundary layer of about B/K_P.
+struct LoopMotors {
+  Eigen::MatrixXd B;   // (n x n) kg·m²
+  Eigen::VectorXd kp;  // (n) N·m·s/rad
+};
+
+// How many parts the scenario's step is split into for a loop of gain kp (every motor; 0: the
+// scenario's motors.kp): RK4 at p·h ≤ 0.25 on the fastest rate p of the motor side
+// (sim/timestep_advice.h HighestMotorModeFrequency), so the loop's boundary layer is resolved.
+int LoopSubsteps(const Scenario& s, double kp);
 
 // Replays traj (from x(0) = traj.x.row(0)) over [0, T] with the scenario's stiffness,
 // sampling at record.rate. ocp_model evaluates the collocation interpolant for the ocp: columns.
+// With `motors:` velocity_loop, through the scenario's loop (LoopMotors from motors:), its
+// step split by LoopSubsteps(s, 0) (metrics.json `motor_replay_timestep`).
 ReplayOutcome ReplayThrow(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj);
+
+// The same through a given loop, each of the scenario's steps split into `substeps` (a fast
+// loop pole needs a finer step than the scenario's; samples stay at record.rate). The
+// scenario must have a motor side (its prepared model has the motors' θ, θ̇).
+ReplayOutcome ReplayThrowThroughLoop(const Scenario& s, const ElasticJointModel& ocp_model, const Trajectory& traj,
+                                     const LoopMotors& motors, int substeps);
 
 }  // namespace xstiff

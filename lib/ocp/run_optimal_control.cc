@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/errors.h"
+#include "ocp/loop_sweep.h"
 #include "ocp/mujoco_replay.h"
 #include "ocp/solve_throw.h"
 #include "ocp/throw_metrics.h"
@@ -64,6 +65,32 @@ BuiltStiffness ConstantStiffnessOnEveryJoint(const Scenario& s, const mjModel* m
   return built;
 }
 
+// A throw whose motors have a velocity loop (Eq. 9, 11): its replay went through the loop; the
+// ideal replay (θ̇ = u, Eq. 12) of the same optimum is the reference of its readings and of the
+// loop_sweep (ocp/loop_sweep.h), written as loop_sweep.csv with its summary metrics.
+void AddLoopReadings(const Scenario& s, const ElasticJointModel& model, const Trajectory& traj,
+                     const ReplayOutcome& loop_replay, RunResult& run) {
+  Scenario ideal_scenario = s;
+  ideal_scenario.motors.reset();
+  ideal_scenario.prepared.reset();
+  const ReplayOutcome ideal = ReplayThrow(ideal_scenario, model, traj);
+  const LoopSweep reference = IdealReference(s, model, ideal);
+  const double timestep = s.timestep / LoopSubsteps(s, 0);
+  const LoopSweepPoint own = MeasureLoopReplay(s, model, traj, reference, 0, timestep, loop_replay);
+  run.extra_metrics["motor_replay_timestep"] = timestep;
+  run.extra_metrics["motor_ee_speed_ideal"] = reference.ideal_speed;
+  run.extra_metrics["motor_speed_error"] = own.speed_error;
+  run.extra_metrics["motor_peak_order_same"] = own.peak_order_same ? 1 : 0;
+  run.extra_metrics["motor_theta_lag_max"] = own.theta_lag_max;
+  run.extra_metrics["motor_tracking_rms"] = own.tracking_rms;
+  run.extra_metrics["motor_tau_peak"] = own.tau_peak;
+  if (ideal.diverged) run.warnings.push_back("motors: the ideal replay (θ̇ = u) of the optimum diverged: " + ideal.reason);
+  if (s.motors->loop_sweep.empty()) return;
+  const LoopSweep sweep = RunLoopSweep(s, model, traj, ideal, s.motors->loop_sweep);
+  for (const auto& [name, value] : LoopSweepMetrics(sweep)) run.extra_metrics[name] = value;
+  run.tables["loop_sweep"] = LoopSweepTable(sweep);
+}
+
 }  // namespace
 
 StartSolution SolveOptimalControlStart(const Scenario& s, int start, std::string* note) {
@@ -106,6 +133,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   RunResult run;
   run.notes.push_back(note);
   run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
+  if (s.motor_side()) AddLoopReadings(s, model, result.trajectory, replay, run);
   run.not_applicable = StructurallyZeroThrowMetrics(problem.K, joints);
   run.recording = std::move(replay.recording);
   run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;

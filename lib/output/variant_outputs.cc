@@ -27,6 +27,17 @@ void WriteVariantOutputs(const VariantFolder& folder, const VariantOutcome& o) {
   fs::remove(folder.Timeseries(!o.run.diverged()), ignored);
   WriteFileAtomic(folder.Timeseries(o.run.diverged()), RecordingCsv(o.run.recording));
   WriteFileAtomic(folder.ScenarioYaml(), ResolvedScenarioYaml(o.scenario));
+  // the run's further tables (RunResult::tables); one of an earlier run this one has not goes
+  for (const char* name : {"loop_sweep"}) {
+    const std::string path = (fs::path(folder.dir()) / (std::string(name) + ".csv")).string();
+    const auto table = o.run.tables.find(name);
+    if (table == o.run.tables.end()) {
+      fs::remove(path, ignored);
+    } else {
+      WriteFileAtomic(path, RecordingCsv(table->second));
+    }
+  }
+  for (const auto& [name, table] : o.run.tables) XSTIFF_CHECK(name == "loop_sweep");  // a new table: add its name above
   // the hands it replays, beside the scenario.yaml that names them: the folder runs again as it is
   if (const VirtualCouplingSpec* v = o.scenario.virtual_coupling()) {
     size_t index = 0;

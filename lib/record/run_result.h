@@ -42,6 +42,9 @@ struct RunResult {
   // the constraints that acted in MuJoCo (limits, contacts, equalities, friction loss), for the
   // kinds that step it; metrics.json "constraints" (absent: not watched)
   std::optional<std::vector<ConstraintActivity>> constraints;
+  // further tables of the run, written beside timeseries.csv as <name>.csv (loop_sweep: the
+  // singular-perturbation sweep of a throw with a motor velocity loop, ocp/loop_sweep.h)
+  std::map<std::string, Recording> tables;
 
   // no complete, trustworthy motion: diverged, or the optimiser failed (its CSV is
   // timeseries.diverged.csv and it has no motion metrics)

@@ -6,10 +6,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dynamics/rigid_body.h"
+#include "model/model.h"
+
 namespace xstiff {
 namespace {
 
-const std::vector<std::string> kKeys = {"control", "joints", "inertia", "kp", "profile", "theta_rate"};
+const std::vector<std::string> kKeys = {"control", "joints", "inertia", "kp", "profile", "theta_rate", "loop_sweep"};
 
 std::string Str(double v) {
   std::ostringstream out;
@@ -19,8 +22,8 @@ std::string Str(double v) {
 
 class MotorsParser {
  public:
-  MotorsParser(const YamlReader& r, const std::string& label, std::vector<std::string> law_joints)
-      : r_(r), label_(label), s_joints_(std::move(law_joints)) {}
+  MotorsParser(const YamlReader& r, const std::string& label, std::vector<std::string> law_joints, const mjModel* m)
+      : r_(r), label_(label), s_joints_(std::move(law_joints)), m_(m) {}
 
   MotorsSpec Parse(const YAML::Node& node, const Scenario& s) {
     r_.RequireMap(node, Path(""));
@@ -45,7 +48,7 @@ class MotorsParser {
       }
     }
     const int n = static_cast<int>(spec.joints.size());
-    if (node["inertia"]) spec.inertia = Inertia(node["inertia"], n);
+    if (node["inertia"]) spec.inertia = node["inertia"].IsMap() ? ScaledMass(node["inertia"], s) : Inertia(node["inertia"], n);
     if (node["kp"]) {
       spec.kp = r_.Numbers(node["kp"], Path(".kp"));
       if (spec.kp.size() == 1) spec.kp.assign(n, spec.kp[0]);
@@ -65,12 +68,49 @@ class MotorsParser {
         r_.Fail(node["theta_rate"], Path(".theta_rate"), "expected one value or one per motor (" + std::to_string(n) + ")");
       }
     }
+    if (node["loop_sweep"]) {
+      spec.loop_sweep = r_.Numbers(node["loop_sweep"], Path(".loop_sweep"));
+      for (double k : spec.loop_sweep) {
+        if (!(k > 0)) r_.Fail(node["loop_sweep"], Path(".loop_sweep"), "expected K_P values > 0 (N·m·s/rad), got " + Str(k));
+      }
+      if (spec.loop_sweep.size() > 100) {  // each is a replay of the whole throw
+        r_.Fail(node["loop_sweep"], Path(".loop_sweep"), "expected at most 100 values");
+      }
+      if (!s.optimal_control() || spec.control != MotorControl::kVelocityLoop) {
+        r_.Fail(node["loop_sweep"], Path(".loop_sweep"),
+                "loop_sweep replays a throw's optimum through the velocity loop: only on a throw with control: velocity_loop");
+      }
+    }
     CheckAgainstControl(node, s, spec);
     return spec;
   }
 
  private:
   std::string Path(const std::string& key) const { return "motors" + key + label_; }
+
+  // {beta: β}: B = β·M(q_ref) on the law's joints, the case whose 2n modes have the closed form
+  // ω² = λ(1 + 1/β) for K = λ·M(q_ref) (xstiff modes --motor-inertia); q_ref as the law's
+  Eigen::MatrixXd ScaledMass(const YAML::Node& node, const Scenario& s) const {
+    const std::string path = Path(".inertia");
+    r_.RejectUnknownKeys(node, path, {"beta"});
+    if (!node["beta"]) r_.Fail(node, path, "expected {beta: β}, B = β·M(q_ref), or numbers");
+    const double beta = r_.PositiveNumber(node["beta"], path + ".beta");
+    Eigen::VectorXd q = Eigen::VectorXd::Map(s.initial.q.data(), static_cast<int>(s.initial.q.size()));
+    std::vector<int> dofs;
+    for (size_t i = 0; i < s_joints_.size(); ++i) {
+      const int j = mj_name2id(m_, mjOBJ_JOINT, s_joints_[i].c_str());
+      dofs.push_back(m_->jnt_dofadr[j]);
+      if (i < s.stiffness.q_ref.size()) q[m_->jnt_qposadr[j]] = s.stiffness.q_ref[i];  // the law's own q_ref
+    }
+    const DataPtr data = MakeData(m_);
+    const Eigen::MatrixXd M = MassMatrix(m_, data.get(), q);
+    const int n = static_cast<int>(dofs.size());
+    Eigen::MatrixXd B(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < n; ++k) B(i, k) = beta * M(dofs[i], dofs[k]);
+    }
+    return B;
+  }
 
   // b (all motors), [b1, …] (diagonal) or [[…], …] (n x n, symmetric positive definite)
   Eigen::MatrixXd Inertia(const YAML::Node& node, int n) const {
@@ -164,12 +204,13 @@ class MotorsParser {
 
   const YamlReader& r_;
   std::string label_;
-  std::vector<std::string> s_joints_;  // the stiffness law's joints, the motors' (for messages)
+  std::vector<std::string> s_joints_;  // the stiffness law's joints, the motors'
+  const mjModel* m_;
 };
 
 }  // namespace
 
-void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::string& label,
+void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
                         const std::vector<std::string>& names, Scenario& s) {
   const YAML::Node node = doc["motors"];
   if (!node) return;
@@ -184,7 +225,7 @@ void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::s
            "the run has no springs (stiffness.law: none): a motor drives its link through the spring (Eq. 8-9)");
   }
   // the law's joints: stiffness.joints, empty = every joint (model order)
-  MotorsParser parser(r, label, s.stiffness.joints.empty() ? names : s.stiffness.joints);
+  MotorsParser parser(r, label, s.stiffness.joints.empty() ? names : s.stiffness.joints, m);
   s.motors = parser.Parse(node, s);
 }
 
@@ -216,6 +257,7 @@ void WriteMotorsSection(YAML::Emitter& out, const Scenario& s) {
     out << YAML::EndSeq;
   }
   if (!spec.theta_rate.empty()) out << YAML::Key << "theta_rate" << YAML::Value << YAML::Flow << spec.theta_rate;
+  if (!spec.loop_sweep.empty()) out << YAML::Key << "loop_sweep" << YAML::Value << YAML::Flow << spec.loop_sweep;
   out << YAML::EndMap;
 }
 

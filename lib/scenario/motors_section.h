@@ -4,6 +4,7 @@
 // section on a run kind without joint springs fails with file:line:col.
 #pragma once
 
+#include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
 
 #include <string>
@@ -16,7 +17,7 @@ namespace xstiff {
 // Fills s.motors from doc["motors"] (absent: none). Call after the stiffness law and the run
 // kind are parsed. label: the " (variant x)" suffix of the key paths.
 // names: the model's joints (the law's when stiffness.joints is empty).
-void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::string& label,
+void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::string& label, const mjModel* m,
                         const std::vector<std::string>& names, Scenario& s);
 
 // Writes the resolved `motors` key into an open YAML map (nothing without the section).

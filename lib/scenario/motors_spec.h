@@ -23,6 +23,9 @@ struct MotorsSpec {
   // Empty: zero. A throw's velocity loop tracks the optimal u instead.
   std::vector<std::vector<double>> profile;
   std::vector<double> theta_rate;   // rad/s θ̇(0) per motor; empty = at rest
+  // a throw with velocity_loop: the optimum replayed through the loop at each of these K_P
+  // (N·m·s/rad, every motor), the singular-perturbation check (ocp/loop_sweep.h): loop_sweep.csv
+  std::vector<double> loop_sweep;
   bool driven() const { return control == MotorControl::kTorque || control == MotorControl::kVelocityLoop; }
   bool has_motor_side() const { return control != MotorControl::kIdeal; }  // θ, θ̇ are states
 };

@@ -200,7 +200,7 @@ Scenario ParseVariant(const VariantContext& c, const YAML::Node& doc, Scenario s
   // the run kind: at most one section naming it (run_kind_sections.h)
   ParseRunKindSection({r, doc, label, m.get(), names, c.replay_dir}, s);
   if (s.joints.empty()) s.joints = s.stiffness.joints;    // after virtual: (its default active joints)
-  ParseMotorsSection(r, doc, label, names, s);                   // after the law and the run kind
+  ParseMotorsSection(r, doc, label, m.get(), names, s);                   // after the law and the run kind
   ParseRenderSection(r, doc, label, m.get(), c.variant_names, s);  // render: (after record:, for the trace site)
   if (doc["divergence"]) ParseDivergence(r, doc["divergence"], label, s);  // after the run kind is known
   if (doc["expect"]) ParseExpectations(r, doc["expect"], label, names, s);
