@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "output/comparison_plots.h"
+#include "output/loop_sweep_plot.h"
 #include "output/sweep_table.h"
 #include "render/paper_plot.h"
 #include "render/plot.h"
@@ -27,6 +28,7 @@ size_t XAxis(const ScenarioFile& file) {
 std::vector<std::string> WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
                                          const std::vector<VariantOutcome>& outcomes) {
   std::vector<std::string> notes;
+  WriteLoopSweepPlot(folder, file, outcomes);  // a throw's K_P sweep through its motor loop, if any
   if (file.sweep.empty()) return notes;
   const size_t x_axis = XAxis(file);
   for (const std::string& metric : SweepMetrics(file, outcomes)) {

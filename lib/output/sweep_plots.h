@@ -15,6 +15,7 @@ namespace xstiff {
 // Writes one plot per SweepMetrics(file) (output/comparison_plots.h SweepFigure); a metric without
 // a value anywhere is left out, and a grid needing more lines than colours writes none (a
 // note on stderr says so: the tables in comparison.md hold the numbers).
+// Also the loop_sweep figure of a file whose throws sweep their motor loop (loop_sweep_plot.h).
 // Returns notes for the console (a metric with more lines than colours is not drawn).
 std::vector<std::string> WriteSweepPlots(const ScenarioFolder& folder, const ScenarioFile& file,
                                          const std::vector<VariantOutcome>& outcomes);

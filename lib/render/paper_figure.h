@@ -47,6 +47,7 @@ struct PaperPanel {
   std::vector<std::string> x_categories;  // x is the position 1..n of these names (a sweep's
                                           // push directions): ticks at each, labelled by name
   bool y_log = false;            // y holds log10 of the values: ticks at powers of ten
+  bool x_log = false;            // x holds log10 of the values: ticks at powers of ten
   // the data range to show, NaN: the series' own (panels side by side share theirs)
   double x_min = kNoRange, x_max = kNoRange, y_min = kNoRange, y_max = kNoRange;
 };

@@ -73,8 +73,17 @@ PlacedText Text(const Page& page, double x, double y, double just, bool vertical
 }
 
 // x ticks thinned until neighbouring labels keep half a character height apart.
-TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1) {
-  TickAxis a = NiceTicks(lo, hi);
+TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bool log) {
+  // a log axis (values are log10), as YTicks: whole powers of ten, labelled 10^k
+  auto ticks = [&](double step) {
+    TickAxis a = NiceTicks(lo, hi, 6, step);
+    if (log) {
+      for (size_t k = 0; k < a.values.size(); ++k) a.labels[k] = "10#u" + std::to_string(std::lround(a.values[k])) + "#d";
+      a.exponent = 0;
+    }
+    return a;
+  };
+  TickAxis a = ticks(log ? 1 : 0);
   for (int guard = 0; guard < 20; ++guard) {
     bool clear = true;
     for (size_t k = 1; k < a.values.size(); ++k) {
@@ -83,7 +92,7 @@ TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1) {
       clear = clear && gap >= need;
     }
     if (clear) break;
-    a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
+    a = ticks(NextNiceStep(a.step));
   }
   return a;
 }
@@ -277,7 +286,7 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
         }
       }
       placed.y = YTicks(page, aylo, ayhi, vy0, vy1, p.y_log);
-      placed.x = p.x_categories.empty() ? XTicks(page, axlo, axhi, vx0, vx1) : CategoryTicks(p.x_categories);
+      placed.x = p.x_categories.empty() ? XTicks(page, axlo, axhi, vx0, vx1, p.x_log) : CategoryTicks(p.x_categories);
       // y label, gap, tick labels, gap; the last x label may reach half its width past the axis
       vx0 = cx0 + page.fx(0.6 * h + 1.4 * h + 0.6 * h + LongestLabel(placed.y) * kCharWidth * h + 0.6 * h);
       const double last = placed.x.labels.empty() ? 0 : TickWidth(placed.x.labels.back()) / kCharWidth;

@@ -1,0 +1,5 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+motors:
+  control: free
+  inertia: [[0.1, 0.2], [0.2, 0.1]]

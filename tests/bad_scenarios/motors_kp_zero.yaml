@@ -1,0 +1,3 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: diagonal, k: 50}
+motors: {control: velocity_loop, inertia: 0.1, kp: [10, 0]}
