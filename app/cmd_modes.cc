@@ -14,6 +14,8 @@
 #include "dynamics/modes.h"
 #include "dynamics/rigid_body.h"
 #include "commands.h"
+#include "modes_motor.h"
+#include "number_text.h"
 #include "common/errors.h"
 #include "common/input_file.h"
 #include "common/join.h"
@@ -30,35 +32,10 @@ struct ModesOptions {
   std::string joints, others = "free";  // --joints (empty: every joint), --others free | held
   bool joints_given = false, others_given = false;
   bool mode_given = false, gravity = false, gravity_aware = false, json = false;
+  std::string motor_inertia;  // --motor-inertia B (modes_motor.h); empty: the link side alone
+  bool motor_inertia_given = false;
   std::vector<std::string> params;  // --param KEY=VALUE
 };
-
-// Comma-separated numbers, strictly: every item a whole finite number (strtod, nothing left
-// over), no empty item anywhere, so "50," and ",50" and "50,,20" are refused, not read as 50.
-std::vector<double> ParseList(const std::string& text, const std::string& option) {
-  std::vector<double> values;
-  size_t begin = 0;
-  while (true) {
-    const size_t comma = text.find(',', begin);
-    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
-    char* end = nullptr;
-    const double v = item.empty() ? 0 : std::strtod(item.c_str(), &end);
-    if (item.empty()) {
-      throw InputError(option + ": expected comma-separated numbers with no empty item (no leading, trailing or doubled "
-                       "comma), got '" + text + "'");
-    }
-    if (*end != '\0' || std::isspace(static_cast<unsigned char>(item.front()))) {
-      throw InputError(option + ": expected comma-separated numbers, got '" + text + "' ('" + item + "' is not a number)");
-    }
-    if (!std::isfinite(v)) {  // 1e309 overflows to inf; "inf" and "nan" read as themselves
-      throw InputError(option + ": '" + item + "' is not a finite number (|x| above 1.8e308, inf or nan); expected a finite value");
-    }
-    values.push_back(v);
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
-  }
-  return values;
-}
 
 // The law's parameters from the command line, by the same field walk every reader of
 // parameters uses (stiffness/law_params.h VisitFields): `--param KEY=VALUE` for any field of
@@ -225,9 +202,6 @@ std::string DofName(const mjModel* m, int dof) {
   return text;
 }
 
-// A spread this small is round-off: one frequency.
-constexpr double kSingleFrequencyTolerance = 1e-6;
-
 int PrintModes(const ModesOptions& o, const mjModel* m) {
   std::vector<double> q(m->qpos0, m->qpos0 + m->nq);
   if (!o.at.empty()) {
@@ -270,6 +244,13 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
   }
   const double spread = FrequencySpread(modes);
   const bool single = spread <= kSingleFrequencyTolerance;  // false for NaN (an unstable mode)
+  // the 2n modes with the motors: K on the law's joints, G (with --gravity) on their link side
+  std::optional<MotorModesReport> motor;
+  if (o.motor_inertia_given) {
+    motor = SolveMotorModesReport(ParseMotorInertia(o.motor_inertia), built.K_ref, built.M_ref,
+                                  o.gravity ? built.G_ref : Eigen::MatrixXd(), law_joints,
+                                  spec.law == "scaled_inertia", built.omega_nominal);
+  }
 
   if (o.json) {
     nlohmann::ordered_json j;
@@ -300,23 +281,15 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
       mode["zeta"] = std::vector<double>(modes.zeta.col(i).data(), modes.zeta.col(i).data() + modes.zeta.rows());
       j["modes"].push_back(mode);
     }
+    if (motor) j["motor_modes"] = MotorModesJson(*motor);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::cout << "model " << o.model << ", " << built.law->Describe() << (o.gravity ? ", with gravity stiffness G" : "")
             << "\nat q = [";
   for (size_t i = 0; i < q.size(); ++i) std::cout << (i ? ", " : "") << q[i];
-  // each number right-aligned in its own column, at least two spaces from the next: a 7-DoF
-  // diag(K) with λ above 1e8 (1/s²) must not run into the mode number
-  auto number = [](double v, int precision) {
-    std::ostringstream text;
-    text << std::fixed << std::setprecision(precision) << v;
-    if (text.str().size() > 16) {  // beyond 1e9: scientific keeps the column
-      text.str("");
-      text << std::scientific << std::setprecision(6) << v;
-    }
-    return text.str();
-  };
+  // each number right-aligned in its own column, at least two spaces from the next
+  const auto number = ColumnNumber;
   std::cout << "]\n\n  mode     lambda (1/s²)     omega (rad/s)      f (Hz)    zeta (mass-normalised:";
   for (const std::string& name : zeta_names) std::cout << " " << name;
   std::cout << ")\n";
@@ -357,6 +330,7 @@ int PrintModes(const ModesOptions& o, const mjModel* m) {
   }
   std::cout << "\nsingle frequency" << (subset ? " (others " + o.others + ")" : std::string()) << ": "
             << (single ? "yes" : "no") << ", predicted freq_spread (ω_max − ω_min)/mean = " << number(spread, 6) << "\n";
+  if (motor) PrintMotorModes(*motor);
   for (const std::string& w : built.warnings) std::cout << "\nwarning: " << w << "\n";
   return 0;
 }
@@ -379,12 +353,23 @@ Command AddModes(CLI::App& app) {
       ->each([o](const std::string&) { o->joints_given = true; });
   cmd->add_option("--others", o->others, "with --joints, the other joints: free (no spring, as in a free run; default) | held (locked)")
       ->each([o](const std::string&) { o->others_given = true; });
+  cmd->add_option("--motor-inertia", o->motor_inertia,
+                  "the motors' inertia B, kg·m² (kg for a slide): b (every motor), b1,b2,... (one per joint) or scaled:β "
+                  "(B = β·M); adds the 2n modes of [M 0; 0 B] ẍ + [K −K; −K K] x = 0 (with --gravity, G on the link side); "
+                  "not with --joints")
+      ->each([o](const std::string&) { o->motor_inertia_given = true; });
   cmd->add_flag("--json", o->json, "print JSON instead of a table");
   return [o] {
     CheckInputPath(o->model, "model file");
     try {
       if (o->others != "free" && o->others != "held") throw InputError("--others: expected free | held, got '" + o->others + "'");
       if (o->others_given && !o->joints_given) throw InputError("--others: only with --joints (without it every joint takes part)");
+      if (o->motor_inertia_given && o->joints_given) {
+        // the joints outside the law would have no spring and no motor: not Spong's model
+        throw InputError("--motor-inertia: not with --joints (the other joints would have no spring and no motor, so the "
+                         "2n-DoF model is not defined for them); give the law every joint");
+      }
+      if (o->motor_inertia_given) ParseMotorInertia(o->motor_inertia);
       SpecFromFlags(*o);
     } catch (const InputError& e) {
       throw InputError("modes " + o->model + ": " + e.what());
