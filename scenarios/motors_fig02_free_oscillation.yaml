@@ -25,7 +25,6 @@ variants:
   coupled:
     stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
     motors: {control: free, inertia: {beta: 0.5}, theta_rate: [-0.6, 0.4]}
-    metrics: {omega_nominal: 12.247448713915890}  # √(λ(1 + 1/β)), the closed form above
     expect:
       freq_spread: {max: 1.0e-3}
       omega:joint1: {min: 12.2, max: 12.3}
@@ -54,8 +53,11 @@ variants:
       energy_drift: {max: 1.0e-6}
 
 report:
-  title: Free oscillation with real motors (beyond the paper)
-  metrics: [fit_min, freq_spread, omega:joint1, omega:joint2, energy_drift]
+  readme:
+    label: "Real motors: Fig. 2 with free motors"
+    numbers: "K = 50·M(q0), B = 0.5·M(q0): one frequency {coupled.omega:joint1|5} rad/s (closed form √150 = 12.247, spread {coupled.freq_spread}); diagonal B: fit {coupled_diagonal_b.fit_min|2}; uncoupled spread {uncoupled.freq_spread|2}"
+  title: "Beyond the paper: real motors — free oscillation with motor inertia"
+  metrics: [motor_mode_omega_low, motor_mode_omega_high, motor_mode_spread, fit_min, freq_spread, omega:joint1, omega:joint2, energy_drift]
   note: >-
     freq_spread compares each joint's dominant frequency only: with a diagonal B both joints are
     dominated by the same one of the two modes (spread ≈ 5e-4), so the split shows in fit_min.

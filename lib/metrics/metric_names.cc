@@ -21,17 +21,27 @@ std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints
       "multistart_successes", "exact_derivatives", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
       "replay_state_error", "replay_q_error_max",    "ee_speed_rigid_bound", "ee_speed_ratio",
       "control_at_bound_fraction", "control_switches", "proximo_distal",   "kinetic_fraction_final"};
-  // a throw with a motor velocity loop (motors:, Eq. 9 and 11; ocp/loop_sweep.h)
-  for (const char* name : {"motor_replay_timestep", "motor_ee_speed_ideal", "motor_speed_error", "motor_peak_order_same",
-                           "motor_theta_lag_max", "motor_tracking_rms", "motor_tau_peak", "loop_convergence_rate",
-                           "loop_kp_speed_1pct", "loop_kp_sequence", "loop_tau_peak_max_kp", "loop_speed_error_max_kp"}) {
-    names.push_back(name);
-  }
   for (const char* prefix : {"u_at_bound:", "u_switches:", "qd_peak_time:", "link_speed_peak_time:",
                              "e_cross_last_quarter:", "e_cross_last_quarter_mean:", "e_cross_last_quarter_ratio:"}) {
     for (const std::string& j : joints) names.push_back(prefix + j);
   }
   return names;
+}
+
+std::vector<std::string> MotorLoopMetricNames(bool loop_sweep) {
+  std::vector<std::string> names = {"motor_replay_timestep", "motor_ee_speed_ideal", "motor_speed_error",
+                                    "motor_peak_order_same", "motor_theta_lag_max", "motor_tracking_rms", "motor_tau_peak"};
+  if (loop_sweep) {
+    for (const char* name : {"loop_convergence_rate", "loop_kp_speed_1pct", "loop_kp_sequence", "loop_tau_peak_max_kp",
+                             "loop_speed_error_max_kp"}) {
+      names.push_back(name);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> MotorModeMetricNames() {
+  return {"motor_mode_omega_low", "motor_mode_omega_high", "motor_mode_spread"};
 }
 
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {

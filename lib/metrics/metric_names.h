@@ -15,6 +15,13 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints);
 // An optimal-control run (Eq. 8-14): solver, throw speed, replay, switches, E_cross.
 std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints);
 
+// A throw whose motors have a velocity loop (`motors:`, Eq. 9 and 11; ocp/loop_sweep.h): its
+// readings against the ideal replay, and with `loop_sweep` the sweep's summary.
+std::vector<std::string> MotorLoopMetricNames(bool loop_sweep);
+
+// A free run with a motor side (`motors:`, Eq. 9): the predicted 2n modes (dynamics/motor_modes.h).
+std::vector<std::string> MotorModeMetricNames();
+
 // A virtual-coupling run (Eq. 6-7) with these active joints: path shape, tracking, limits.
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active);
 

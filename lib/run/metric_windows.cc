@@ -27,7 +27,16 @@ std::string WindowOf(const Scenario& s, const MetricValues& metrics, const std::
                                 "orbit_closure", "energy_drift"}) {
     if (name == core_name) return core;
   }
+  // a motor side's predicted 2n modes (dynamics/motor_modes.h)
+  if (StartsWith(name, "motor_mode_")) return "the linearised 2n-DoF system at q_ref (no time window)";
   if (std::holds_alternative<OptimalControlSpec>(s.kind)) {
+    // the motor velocity loop's readings against the ideal replay (ocp/loop_sweep.h)
+    if (name == "motor_ee_speed_ideal" || name == "motor_speed_error") return "at the throw's end T (the replay's last sample)";
+    if (name == "motor_replay_timestep") return "the loop replay's step (no time window)";
+    if (name == "loop_convergence_rate" || StartsWith(name, "loop_kp_") || name == "loop_speed_error_max_kp") {
+      return "over the loop_sweep's K_P, each at the throw's end T";
+    }
+    if (name == "loop_tau_peak_max_kp") return "the throw, [0, T], at the loop_sweep's largest K_P";
     if (StartsWith(name, "e_cross_last_quarter")) return "the last quarter of the throw, [0.75 T, T]";
     if (StartsWith(name, "ee_speed") || name == "kinetic_fraction_final" || StartsWith(name, "replay_")) {
       return "at the throw's end T (the replay's last sample)";

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 
+#include "dynamics/motor_modes.h"
 #include "run/run_kinds.h"
 #include "metrics/frequency_resolution.h"
 #include "sim/constraint_log.h"
@@ -74,6 +77,33 @@ VariantOutcome RunVariant(const Scenario& s, const PartStore& parts) {
   return o;
 }
 
+namespace {
+
+// The 2n modes of links and motors at q_ref (dynamics/motor_modes.h; gravity's stiffness on the
+// links when the run has gravity): the lowest and highest non-zero ω and their spread, what the
+// free run's measured fit and spread are set against.
+void AddMotorModeMetrics(const Scenario& s, const BuiltStiffness& law, std::map<std::string, double>& metrics) {
+  try {
+    const MotorModes modes = SolveMotorModes(law.K_ref, law.M_ref, s.motors->inertia,
+                                             s.gravity ? law.G_ref : Eigen::MatrixXd());
+    double low = std::numeric_limits<double>::infinity(), high = 0;
+    for (int i = 0; i < modes.omega.size(); ++i) {
+      if (modes.zero[i] || !std::isfinite(modes.omega[i])) continue;
+      low = std::min(low, modes.omega[i]);
+      high = std::max(high, modes.omega[i]);
+    }
+    if (high > 0) {
+      metrics["motor_mode_omega_low"] = low;
+      metrics["motor_mode_omega_high"] = high;
+    }
+    metrics["motor_mode_spread"] = NonZeroFrequencySpread(modes);
+  } catch (const InputError&) {
+    // K or M unusable for an eigen-solve: the builder has said why; no prediction
+  }
+}
+
+}  // namespace
+
 VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   VariantOutcome o;
   o.scenario = s;
@@ -91,7 +121,8 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   const std::optional<BuiltStiffness> law = LawAtStart(s);
   // mode_energy_share: a free run's motion is its springs' (and gravity's) alone; a throw is
   // driven by its motors, a virtual-coupling run by the robot and the human
-  if (law && std::holds_alternative<FreeSimulationSpec>(s.kind) && !law->joints.empty()) {
+  // (with a motor side the modes are the 2n of dynamics/motor_modes.h, motor_mode_*, not Eq. (3)'s)
+  if (law && std::holds_alternative<FreeSimulationSpec>(s.kind) && !law->joints.empty() && !s.motor_side()) {
     for (const ScalarJoint& j : law->joints) in.modal_joints.push_back(j.name);
     in.M = law->M_ref;
     in.K = s.gravity ? Eigen::MatrixXd(law->K_ref + law->G_ref) : law->K_ref;  // gravity's stiffness in the linearisation
@@ -99,10 +130,12 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
   }
   if (!o.run.diverged()) o.metrics = ComputeMetrics(o.run.recording, in);
   for (const auto& [name, value] : o.run.extra_metrics) o.metrics[name] = value;
+  if (law && std::holds_alternative<FreeSimulationSpec>(s.kind) && s.motor_side()) AddMotorModeMetrics(s, *law, o.metrics);
   // what the recording cannot resolve is not evidence (metrics/frequency_resolution.h)
   if (o.run.recording.rows() >= 2) {
     const double dt = o.run.recording.at(1, 0) - o.run.recording.at(0, 0);
-    const FrequencyResolution resolution = CheckFrequencyResolution(o.metrics, dt, law ? HighestModeFrequency(*law) : 0);
+    const FrequencyResolution resolution = CheckFrequencyResolution(
+        o.metrics, dt, !law ? 0 : s.motor_side() ? HighestMotorModeFrequency(*law, *s.motors) : HighestModeFrequency(*law));
     o.undecidable = resolution.undecidable;
     if (!resolution.warning.empty()) {
       o.run.warnings.push_back(resolution.warning);
@@ -110,6 +143,10 @@ VariantOutcome OutcomeOfRun(const Scenario& s, RunResult run) {
     }
   }
   NoteConstraints(s, o);
+  if (s.motors && s.motors->driven() && std::holds_alternative<FreeSimulationSpec>(s.kind) && o.metrics.count("energy_drift")) {
+    o.run.not_applicable["energy_drift"] = "the motor torques do work (motors.control: " +
+                                           std::string(NameOf(kMotorControlNames, s.motors->control)) + ")";
+  }
   if (std::holds_alternative<VirtualCouplingSpec>(s.kind) && o.metrics.count("energy_drift")) {
     // the robot's motors and the human add and take energy: its change is no conservation check
     o.run.not_applicable["energy_drift"] = "the robot's motors and the human do work on a virtual-coupling run";

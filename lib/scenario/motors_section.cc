@@ -6,7 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dynamics/motor_modes.h"
 #include "dynamics/rigid_body.h"
+#include "stiffness/stiffness_builder.h"
 #include "model/model.h"
 
 namespace xstiff {
@@ -227,6 +229,25 @@ void ParseMotorsSection(const YamlReader& r, const YAML::Node& doc, const std::s
   // the law's joints: stiffness.joints, empty = every joint (model order)
   MotorsParser parser(r, label, s.stiffness.joints.empty() ? names : s.stiffness.joints, m);
   s.motors = parser.Parse(node, s);
+  // orbit_closure's ω: the law's √λ holds the motors still; with a motor side, unless the file
+  // sets metrics.omega_nominal, the lowest non-zero ω of the 2n modes at q_ref (for K = λ·M(q0),
+  // B = β·M(q0) every one of them, √(λ(1 + 1/β)))
+  const YAML::Node metrics = doc["metrics"];
+  const bool given = metrics && metrics.IsMap() && metrics["omega_nominal"] && r.Number(metrics["omega_nominal"], "metrics.omega_nominal" + label) > 0;
+  if (s.motor_side() && !given) {
+    const BuiltStiffness built = r.Located(node, path, [&] { return BuildStiffness(m, s.stiffness, s.initial.q, s.initial.qd); });
+    try {
+      const MotorModes modes = SolveMotorModes(built.K_ref, built.M_ref, s.motors->inertia);
+      for (int i = 0; i < modes.omega.size(); ++i) {
+        if (!modes.zero[i] && std::isfinite(modes.omega[i])) {
+          s.metrics.omega_nominal = modes.omega[i];  // ascending: the first is the lowest
+          break;
+        }
+      }
+    } catch (const InputError&) {
+      // no usable eigen-solve (an indefinite K the law allowed): the law's nominal ω stays
+    }
+  }
 }
 
 void WriteMotorsSection(YAML::Emitter& out, const Scenario& s) {

@@ -1,5 +1,7 @@
 #include "sim/timestep_advice.h"
 
+#include "dynamics/motor_modes.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -24,17 +26,14 @@ double HighestModeFrequency(const BuiltStiffness& built) {
 double HighestMotorModeFrequency(const BuiltStiffness& built, const MotorsSpec& motors) {
   const int n = static_cast<int>(built.K_ref.rows());
   if (n == 0 || motors.inertia.rows() != n) return 0;
-  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(2 * n, 2 * n), stiffness(2 * n, 2 * n);
-  mass.topLeftCorner(n, n) = built.M_ref;
-  mass.bottomRightCorner(n, n) = motors.inertia;
-  const Eigen::MatrixXd K = 0.5 * (built.K_ref + built.K_ref.transpose());
-  stiffness << K, -K, -K, K;
   double highest = 0;
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(stiffness, mass);
-  if (eig.info() == Eigen::Success) {
-    for (int i = 0; i < 2 * n; ++i) {
-      if (eig.eigenvalues()[i] > 0) highest = std::max(highest, std::sqrt(eig.eigenvalues()[i]));
+  try {
+    const MotorModes modes = SolveMotorModes(0.5 * (built.K_ref + built.K_ref.transpose()), built.M_ref, motors.inertia);
+    for (int i = 0; i < modes.omega.size(); ++i) {
+      if (std::isfinite(modes.omega[i])) highest = std::max(highest, modes.omega[i]);
     }
+  } catch (const InputError&) {
+    // K or M unusable for an eigen-solve: the builder has already said why
   }
   if (motors.control == MotorControl::kVelocityLoop && static_cast<int>(motors.kp.size()) == n) {
     const Eigen::MatrixXd kp = Eigen::VectorXd::Map(motors.kp.data(), n).asDiagonal();
