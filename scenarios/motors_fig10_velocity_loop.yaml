@@ -72,9 +72,9 @@ variants:
 report:
   readme:
     label: "Real motors: Fig. 10 through a velocity loop"
-    numbers: "speed error ∝ ε^{coupled_b01.loop_convergence_rate|2} (uncoupled ε^{uncoupled_b01.loop_convergence_rate|2}); K_P = 100: {coupled_b01.ee_speed_replay|3} vs {uncoupled_b01.ee_speed_replay|3} m/s (ideal {coupled_b01.motor_ee_speed_ideal|3} vs {uncoupled_b01.motor_ee_speed_ideal|3}); within 1 % from K_P = {coupled_b01.loop_kp_speed_1pct|4}, peak torque {coupled_b01.loop_tau_peak_max_kp|4} N·m (Panda: 87)"
+    numbers: "speed error ∝ ε^{coupled_b01.loop_convergence_rate|2} (uncoupled ε^{uncoupled_b01.loop_convergence_rate|2}); K_P = 100: {coupled_b01.ee_speed_replay|3} vs {uncoupled_b01.ee_speed_replay|3} m/s (ideal {coupled_b01.motor_ee_speed_ideal|3} vs {uncoupled_b01.motor_ee_speed_ideal|3}); within 1 % from K_P = {coupled_b01.loop_kp_speed_1pct|4}, peak torque {coupled_b01.loop_tau_peak_1pct|4} N·m (Panda: 87)"
   title: "Beyond the paper: real motors — Fig. 10 through a finite velocity loop"
-  metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, loop_convergence_rate, loop_kp_speed_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp]
+  metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, loop_convergence_rate, loop_kp_speed_1pct, loop_tau_peak_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp]
   claims:
     - text: As ε = 1/K_P → 0 the throw through a finite velocity loop converges to the ideal-motor throw (θ̇ = u) at first order.
       checks:
@@ -86,12 +86,12 @@ report:
         - {variant: uncoupled_b1, metric: loop_convergence_rate, min: 0.8, max: 1.2}
     - text: A loop that keeps the throw within 1 % of the ideal speed needs a peak motor torque within the Panda's 87 N·m (joints 1-4).
       checks:
-        - {variant: coupled_b001, metric: loop_tau_peak_max_kp, max: 87}
-        - {variant: uncoupled_b001, metric: loop_tau_peak_max_kp, max: 87}
-        - {variant: coupled_b01, metric: loop_tau_peak_max_kp, max: 87}
-        - {variant: uncoupled_b01, metric: loop_tau_peak_max_kp, max: 87}
-        - {variant: coupled_b1, metric: loop_tau_peak_max_kp, max: 87}
-        - {variant: uncoupled_b1, metric: loop_tau_peak_max_kp, max: 87}
+        - {variant: coupled_b001, metric: loop_tau_peak_1pct, max: 87}
+        - {variant: uncoupled_b001, metric: loop_tau_peak_1pct, max: 87}
+        - {variant: coupled_b01, metric: loop_tau_peak_1pct, max: 87}
+        - {variant: uncoupled_b01, metric: loop_tau_peak_1pct, max: 87}
+        - {variant: coupled_b1, metric: loop_tau_peak_1pct, max: 87}
+        - {variant: uncoupled_b1, metric: loop_tau_peak_1pct, max: 87}
     - text: At K_P = 100 N·m·s/rad the uncoupled throw is still the faster one (the ideal-motor finding of Fig. 10).
       checks:
         - {variant: uncoupled_b001, metric: ee_speed_replay, above: coupled_b001}

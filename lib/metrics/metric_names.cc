@@ -32,7 +32,7 @@ std::vector<std::string> MotorLoopMetricNames(bool loop_sweep) {
   std::vector<std::string> names = {"motor_replay_timestep", "motor_ee_speed_ideal", "motor_speed_error",
                                     "motor_peak_order_same", "motor_theta_lag_max", "motor_tracking_rms", "motor_tau_peak"};
   if (loop_sweep) {
-    for (const char* name : {"loop_convergence_rate", "loop_kp_speed_1pct", "loop_kp_sequence", "loop_tau_peak_max_kp",
+    for (const char* name : {"loop_convergence_rate", "loop_kp_speed_1pct", "loop_tau_peak_1pct", "loop_kp_sequence", "loop_tau_peak_max_kp",
                              "loop_speed_error_max_kp"}) {
       names.push_back(name);
     }

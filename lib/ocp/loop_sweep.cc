@@ -184,6 +184,11 @@ std::map<std::string, double> LoopSweepMetrics(const LoopSweep& sweep) {
   v["loop_kp_speed_1pct"] = SmallestKpFromWhichOn(sweep.points, [](const LoopSweepPoint& p) {
     return !p.diverged && p.speed_error <= 0.01;
   });
+  // the torque that 1 % costs: the peak at that smallest K_P (NaN when no K_P of the sweep reaches it)
+  v["loop_tau_peak_1pct"] = kNaN;
+  for (const LoopSweepPoint& p : sweep.points) {
+    if (p.kp == v["loop_kp_speed_1pct"]) v["loop_tau_peak_1pct"] = p.tau_peak;
+  }
   v["loop_kp_sequence"] = SmallestKpFromWhichOn(sweep.points, [](const LoopSweepPoint& p) {
     return !p.diverged && p.peak_order_same;
   });

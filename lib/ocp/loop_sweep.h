@@ -63,7 +63,7 @@ LoopSweep RunLoopSweep(const Scenario& s, const ElasticJointModel& ocp_model, co
 Recording LoopSweepTable(const LoopSweep& sweep);
 
 // Summary metrics of a sweep (docs/metrics.md, "Motors"): loop_convergence_rate,
-// loop_kp_speed_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp.
+// loop_kp_speed_1pct, loop_tau_peak_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp.
 std::map<std::string, double> LoopSweepMetrics(const LoopSweep& sweep);
 
 }  // namespace xstiff

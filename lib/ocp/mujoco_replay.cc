@@ -52,6 +52,7 @@ std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<Scala
     }
     columns.push_back("E:motor");
     columns.push_back("P:motor");
+    columns.push_back("W:motor");
   }
   return columns;
 }
@@ -135,6 +136,7 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
     d->qvel[joints[i].dof_adr] = traj.x(0, 2 * n + i);
     if (motor) d->act[slots.rate_act[i]] = 0;
   }
+  if (motor) d->act[slots.work_act] = 0;
 
   ReplayOutcome out;
   out.recording = Recording(ReplayColumns(m, joints, motor != nullptr));
@@ -177,6 +179,7 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
       }
       row[c++] = energies.motor;
       row[c++] = motor->Power(d);
+      row[c++] = motor->Work(d);
     }
     XSTIFF_CHECK(c == row.size());
     out.recording.Append(row.data());

@@ -41,7 +41,7 @@ struct ReplayOutcome {
 // time, q:, qd:, ee:x|y|z, E:kin, E:spring, E:gravity, E:total (the core columns), then
 // theta:<j>, u:<j>, ee:speed, ocp:q:<j>, ocp:qd:<j>, ocp:ee:speed (the collocation interpolant
 // at the same times), E_cross:<j> (throw_energies.h), E:kin:<body>; with a motor side (Eq. 9)
-// then thetad:<j>, tau:<j>, E:motor (also in E:total), P:motor
+// then thetad:<j>, tau:<j>, E:motor (also in E:total), P:motor, W:motor
 std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints,
                                        bool motor_side = false);
 

@@ -36,6 +36,7 @@ std::string WindowOf(const Scenario& s, const MetricValues& metrics, const std::
     if (name == "loop_convergence_rate" || StartsWith(name, "loop_kp_") || name == "loop_speed_error_max_kp") {
       return "over the loop_sweep's K_P, each at the throw's end T";
     }
+    if (name == "loop_tau_peak_1pct") return "the throw, [0, T], at loop_kp_speed_1pct";
     if (name == "loop_tau_peak_max_kp") return "the throw, [0, T], at the loop_sweep's largest K_P";
     if (StartsWith(name, "e_cross_last_quarter")) return "the last quarter of the throw, [0.75 T, T]";
     if (StartsWith(name, "ee_speed") || name == "kinetic_fraction_final" || StartsWith(name, "replay_")) {

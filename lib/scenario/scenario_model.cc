@@ -84,6 +84,9 @@ MotorSlots FindMotorSlots(const mjModel* m, const std::vector<std::string>& join
     slots.theta_act.push_back(theta - (m->nu - m->na));
     slots.rate_act.push_back(rate - (m->nu - m->na));
   }
+  slots.work_actuator = mj_name2id(m, mjOBJ_ACTUATOR, kMotorWorkActuatorName);
+  XSTIFF_CHECK(slots.work_actuator >= 0 && m->actuator_dyntype[slots.work_actuator] == mjDYN_USER);
+  slots.work_act = slots.work_actuator - (m->nu - m->na);
   return slots;
 }
 
@@ -94,13 +97,13 @@ std::shared_ptr<const PreparedModel> PrepareRunModel(const Scenario& s) {
   if (s.motor_side()) {
     // the motor side of Eq. (9), two "user" activations per motor, θ and θ̇ (motor_side.h)
     std::string motors = "<actuator>";
-    for (const char* kind : {"theta", "rate"}) {
-      for (const std::string& j : s.motors->joints) {
-        const std::string name = std::string(kind) == "theta" ? MotorActuatorName(j) : MotorRateActuatorName(j);
-        motors += "<general name=\"" + XmlEscaped(name) + "\" joint=\"" + XmlEscaped(j) +
-                  "\" dyntype=\"user\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
-      }
-    }
+    auto user = [&](const std::string& name, const std::string& joint) {
+      motors += "<general name=\"" + XmlEscaped(name) + "\" joint=\"" + XmlEscaped(joint) +
+                "\" dyntype=\"user\" gainprm=\"0\" biasprm=\"0 0 0\"/>";
+    };
+    for (const std::string& j : s.motors->joints) user(MotorActuatorName(j), j);
+    for (const std::string& j : s.motors->joints) user(MotorRateActuatorName(j), j);
+    user(kMotorWorkActuatorName, s.motors->joints.front());  // W = ∫θ̇ᵀτ dt (a transmission is required: no force)
     motors += "</actuator>";
     c.model = CompileModelFiles(s.model, c.files, motors);
   } else if (s.optimal_control()) {

@@ -53,6 +53,8 @@ std::string MotorActuatorName(const std::string& joint);
 // "xstiff_motor_rate:<joint>": with a motor side (`motors:`, Eq. 9), the actuator whose
 // activation is θ̇ and whose ctrl is the motor's command (τ, or θ̇_d of the velocity loop).
 std::string MotorRateActuatorName(const std::string& joint);
+// "xstiff_motor_work": the activation that integrates the motors' work ∫θ̇ᵀτ dt (motor_side.h).
+inline constexpr const char* kMotorWorkActuatorName = "xstiff_motor_work";
 // The motor side's slots in a prepared model with one (Scenario::motor_side), per joint.
 MotorSlots FindMotorSlots(const mjModel* m, const std::vector<std::string>& joints);
 // Sets dof_damping of every scalar joint: one value for all, or one per joint (else InputError).

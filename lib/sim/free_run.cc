@@ -22,6 +22,7 @@ std::vector<std::string> MotorColumns(const Scenario& s) {
   }
   columns.push_back("E:motor");
   columns.push_back("P:motor");
+  columns.push_back("W:motor");
   return columns;
 }
 
@@ -36,6 +37,7 @@ Simulation::Energies Sample(Simulation& sim, RecordPoint site, std::vector<doubl
     }
     row[c++] = e.motor;
     row[c++] = motor->Power(sim.data());
+    row[c++] = motor->Work(sim.data());
   }
   return e;
 }

@@ -41,10 +41,16 @@ void MotorSide::Add(const mjModel*, mjData* d) {
     for (int c = 0; c < n_; ++c) acc += Binv[c * n_ + r] * (tau_[c] - link[c]);
     theta_acc_[r] = acc;  // Eq. (9): θ̈ = B⁻¹(τ − K(θ − q))
   }
+  power_ = 0;
+  for (int i = 0; i < n_; ++i) power_ += d->act[params_.slots.rate_act[i]] * tau_[i];
 }
 
 bool MotorSide::ActDot(const mjModel*, const mjData* d, int actuator, mjtNum* act_dot) const {
   const MotorSlots& s = params_.slots;
+  if (actuator == s.work_actuator) {
+    *act_dot = power_;
+    return true;
+  }
   for (int i = 0; i < n_; ++i) {
     if (actuator == s.theta_actuator[i]) {
       *act_dot = d->act[s.rate_act[i]];
@@ -82,5 +88,7 @@ double MotorSide::KineticEnergy(const mjData* d) const {
 }
 
 double MotorSide::Power(const mjData* d) const { return ThetaRate(d).dot(Torque(d)); }
+
+double MotorSide::Work(const mjData* d) const { return params_.slots.work_act >= 0 ? d->act[params_.slots.work_act] : 0; }
 
 }  // namespace xstiff

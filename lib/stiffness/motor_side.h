@@ -36,6 +36,8 @@ struct MotorSlots {
   std::vector<int> theta_actuator;  // actuator id whose activation is θ_i
   std::vector<int> rate_actuator;   // actuator id whose activation is θ̇_i; its ctrl is the command
                                     // (τ_i for torque, θ̇_d,i for velocity_loop)
+  int work_act = -1;                // act address of W = ∫ θ̇ᵀτ dt, the motors' work, integrated
+  int work_actuator = -1;           // with the state (the energy balance to the integrator's accuracy)
 };
 
 struct MotorSideParams {
@@ -61,6 +63,7 @@ class MotorSide : public PassiveForce {
   Eigen::VectorXd Torque(const mjData* d) const;  // τ (n), N·m, from the control and the command
   double KineticEnergy(const mjData* d) const;    // ½ θ̇ᵀ B θ̇, J
   double Power(const mjData* d) const;            // θ̇ᵀ τ, W: the work rate of the motor torques
+  double Work(const mjData* d) const;             // J, ∫₀ᵗ θ̇ᵀτ dt as integrated (slots.work_act)
 
   const MotorSideParams& params() const { return params_; }
 
@@ -73,6 +76,7 @@ class MotorSide : public PassiveForce {
   int n_ = 0;
   // scratch and the stage's result, sized once
   Eigen::VectorXd tau_, theta_acc_;
+  double power_ = 0;  // θ̇ᵀτ this stage
 };
 
 }  // namespace xstiff

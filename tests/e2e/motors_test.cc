@@ -136,6 +136,26 @@ TEST_F(Motors, VelocityLoopFollowsItsProfile) {
   EXPECT_LT(std::abs(rec.at(last, rec.Find("thetad:joint1")) - 1), 2 * spring_load / 200 + 1e-3);
 }
 
+// Driven motors do work: E(t) − E(0) = W(t), the motors' work ∫θ̇ᵀτ dt that MuJoCo integrates
+// with the state (W:motor), for a constant K. RK4's error on the balance is of the order of
+// its energy drift on a passive run (≈1e-9 here): bounded at 1e-7 of the energy moved.
+TEST_F(Motors, DrivenMotorsEnergyBalanceClosesWithTheirWork) {
+  for (const std::string control : {"{control: velocity_loop, inertia: 0.05, kp: 5, profile: [[0, 0, 0], [1, 1, -1]]}",
+                                    "{control: torque, inertia: [[0.08, 0.01], [0.01, 0.05]], profile: [[0, 1, 0], [2, -1, 0.5]]}"}) {
+    SCOPED_TRACE(control);
+    const Scenario s = Load("duration: 3\ngravity: true\ninitial: {q: [0.4, -0.3], qd: [2, -1]}\n"
+                            "stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}\nmotors: " + control + "\n")
+                           .variants[0];
+    const RunResult run = RunFreeSimulation(s);
+    ASSERT_FALSE(run.diverged()) << run.reason;
+    const Eigen::VectorXd e = run.recording.Column("E:total"), w = run.recording.Column("W:motor");
+    const Eigen::ArrayXd residual = (e.array() - e[0] - w.array()).abs();
+    const double moved = w.cwiseAbs().maxCoeff();
+    EXPECT_GT(moved, 0.1);  // the motors did work: the balance is not trivially zero
+    EXPECT_LT(residual.maxCoeff(), 1e-7 * std::max(moved, std::abs(e[0])));
+  }
+}
+
 // The singular-perturbation check on a small Fig. 10 problem (N = 30, one start): the speed's
 // error against the ideal replay falls as ε¹ (Tikhonov: the slow states differ by O(ε)); the
 // initial step from rest to u(0) needs τ = K_P·|u(0)| at once.
