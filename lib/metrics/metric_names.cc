@@ -28,6 +28,8 @@ std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints
   return names;
 }
 
+std::vector<std::string> MotorThrowMetricNames() { return {"motor_tau_peak", "motor_rate_peak"}; }
+
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {
   std::vector<std::string> names = {"ee_straightness", "ee_planarity", "ee_align_push", "ee_align_mobility",
                                     "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",

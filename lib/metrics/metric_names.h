@@ -14,6 +14,8 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints);
 
 // An optimal-control run (Eq. 8-14): solver, throw speed, replay, switches, E_cross.
 std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints);
+// ... and with torque-controlled motors (Eq. 8-9) also: the replay's peak |τ| and |θ̇|
+std::vector<std::string> MotorThrowMetricNames();
 
 // A virtual-coupling run (Eq. 6-7) with these active joints: path shape, tracking, limits.
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active);

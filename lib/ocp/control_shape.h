@@ -8,7 +8,8 @@
 // bounds) and |c| ≤ θ̇_max (one linear row per joint and interval, here) bound u(t) everywhere.
 // It is sufficient, not necessary (u_a = u_b = 0, u_m = 0.6·θ̇_max stays within the bound with
 // c = 1.2·θ̇_max), so the optimum may lose a little; docs/optimal_control.md gives how much.
-// The rows are linear: their Hessian is zero, and they come after the defects.
+// The rows are linear: their Hessian is zero, and they come after the defects. With
+// torque-controlled motors the control is τ and the bound tau_max_i (ThrowTranscription::ControlBound).
 #pragma once
 
 #include "ocp/hermite_simpson.h"

@@ -55,8 +55,10 @@ void HermiteSimpsonDefects(const HermiteSimpsonLayout& layout, double h, const d
 
 void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
                             const std::vector<PointDynamics>* points, int* iRow, int* jCol,
-                            double* values) {
+                            double* values, const Eigen::MatrixXd* motor_jacobian) {
   const int n = layout.n, nx = layout.nx();
+  XSTIFF_CHECK(!layout.motor || points == nullptr ||
+               (motor_jacobian && motor_jacobian->rows() == n && motor_jacobian->cols() == 3 * n));
   int e = 0;
   auto emit = [&](int row, int col, double v) {
     if (iRow) {
@@ -77,12 +79,22 @@ void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
           const double cx = co.cx[p], cf = co.cf[p];
           if (i < 2 * n) {
             // θ̇ = u, q̇ = q̇: f_i is one variable of the point, u_i (column 3n + i) or
-            // q̇_(i−n) (column 2n + i − n)
+            // q̇_(i−n) (column 2n + i − n); with motors column 3n + i is the state θ̇_i
             if (cx != 0) emit(row, layout.Var(j, i), cx);
             if (cf != 0) emit(row, layout.Var(j, i < n ? 3 * n + i : n + i), cf);
+          } else if (i >= 3 * n) {
+            // motor row (Eq. 9): the x-term θ̇_i, then θ, q and τ of the point, constant
+            if (cx != 0) emit(row, layout.Var(j, i), cx);
+            if (cf != 0) {
+              for (int c = 0; c < 3 * n; ++c) {
+                const int col = c < 2 * n ? c : nx + c - 2 * n;  // [θ, q] then τ
+                const double dfdx = points ? (*motor_jacobian)(i - 3 * n, c) : 0.0;
+                emit(row, layout.Var(j, col), cf * dfdx);
+              }
+            }
           } else if (cf != 0) {
             // acceleration row: all of θ, q, q̇ of the point, x-term on the diagonal
-            for (int col = 0; col < nx; ++col) {
+            for (int col = 0; col < 3 * n; ++col) {
               const double dfdx = points ? (*points)[j].A(i - 2 * n, col) : 0.0;
               emit(row, layout.Var(j, col), cf * dfdx + (col == i ? cx : 0.0));
             }
@@ -116,10 +128,10 @@ std::vector<Eigen::VectorXd> AccelerationWeights(const HermiteSimpsonLayout& lay
 void HermiteSimpsonHessian(const HermiteSimpsonLayout& layout,
                            const std::vector<Eigen::MatrixXd>* blocks, int* iRow, int* jCol,
                            double* values) {
-  const int n = layout.n, nx = layout.nx();
+  const int n = layout.n;
   int e = 0;
   for (int j = 0; j < layout.NumPoints(); ++j) {
-    for (int r = 0; r < nx; ++r) {
+    for (int r = 0; r < 3 * n; ++r) {  // [θ, q, q̇]: the motor rows are linear
       for (int c = 0; c <= r; ++c) {
         if (!HessianEntry(n, r, c)) continue;
         if (iRow) {

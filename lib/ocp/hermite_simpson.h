@@ -18,6 +18,13 @@
 // interval: 15n² + 21n. Hessian of the Lagrangian: one lower-triangular (3n x 3n) block per
 // point over [θ, q, q̇] without its θθ and θq̇ blocks (zero in Eq. (12)): 3n(3n+1)/2 − n(n+1)/2 − n²
 // entries per point.
+//
+// Torque-controlled motors (motor = true, motor_dynamics.h): x = [θ, q, q̇, θ̇] (nx = 4n),
+// u = τ, w_j = [θ_j, q_j, q̇_j, θ̇_j, τ_j] (nw = 5n), 8n rows per interval (the same Simpson rows
+// for i < 4n, then the Hermite rows). The θ rows' f is θ̇, column 3n + i of the point, the
+// column u has without motors, so the θ, q and acceleration rows are unchanged; a motor row
+// θ̈ = B⁻¹(τ − K(θ − q)) touches θ, q and τ of a point through a constant (n x 3n) block:
+// 15n² + 5n more nonzeros per interval. The motor rows are linear: the Hessian is as above.
 #pragma once
 
 #include <vector>
@@ -29,20 +36,21 @@ namespace xstiff {
 struct HermiteSimpsonLayout {
   int n = 0;  // joints
   int N = 0;  // intervals
+  bool motor = false;  // torque-controlled motors: θ̇ a state, u = τ
 
-  int nx() const { return 3 * n; }
-  int nw() const { return 4 * n; }
+  int nx() const { return (motor ? 4 : 3) * n; }
+  int nw() const { return nx() + n; }
   int NumPoints() const { return 2 * N + 1; }
   int NumVariables() const { return NumPoints() * nw(); }
-  int NumConstraints() const { return N * 6 * n; }
+  int NumConstraints() const { return N * 2 * nx(); }
   int Var(int j, int c) const { return j * nw() + c; }
-  int Row(int k, int i) const { return k * 6 * n + i; }  // i < 3n Simpson, i ≥ 3n Hermite
-  int JacobianNonzeros() const { return N * (15 * n * n + 21 * n); }
+  int Row(int k, int i) const { return k * 2 * nx() + i; }  // i < nx Simpson, i ≥ nx Hermite
+  int JacobianNonzeros() const { return N * (15 * n * n + 21 * n + (motor ? 15 * n * n + 5 * n : 0)); }
   int HessianBlockNonzeros() const;
   int HessianNonzeros() const { return NumPoints() * HessianBlockNonzeros(); }
 };
 
-// per-point evaluation of the dynamics: xdot = f(x_j, u_j) (3n), A = ∂a/∂[θ, q, q̇] (n x 3n)
+// per-point evaluation of the dynamics: xdot = f(x_j, u_j) (nx), A = ∂a/∂[θ, q, q̇] (n x 3n)
 struct PointDynamics {
   Eigen::VectorXd xdot;
   Eigen::MatrixXd A;
@@ -53,10 +61,11 @@ void HermiteSimpsonDefects(const HermiteSimpsonLayout& layout, double h, const d
                            const std::vector<PointDynamics>& points, double* c);
 
 // one traversal fills the structure (points == nullptr: iRow, jCol) or the values
-// (values != nullptr); it checks that it visits exactly JacobianNonzeros() entries
+// (values != nullptr); it checks that it visits exactly JacobianNonzeros() entries.
+// motor_jacobian: with layout.motor, ∂θ̈/∂[θ, q, τ] (n x 3n, constant; motor_dynamics.h)
 void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
                             const std::vector<PointDynamics>* points, int* iRow, int* jCol,
-                            double* values);
+                            double* values, const Eigen::MatrixXd* motor_jacobian = nullptr);
 
 // weights μ_j (n per point, acceleration rows only) with which f's acceleration components of
 // point j enter λᵀc: the Lagrangian's curvature is Σ_j ∇²(μ_jᵀ a(x_j))

@@ -2,10 +2,12 @@
 #include "ocp/run_optimal_control.h"
 
 #include <cstdio>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 
 #include "common/errors.h"
+#include "ocp/motor_replay.h"
 #include "ocp/mujoco_replay.h"
 #include "ocp/solve_throw.h"
 #include "ocp/throw_metrics.h"
@@ -29,6 +31,14 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
   p.q_min = vec(spec.q_min);
   p.q_max = vec(spec.q_max);
   p.qd_max = vec(spec.link_velocity_max);
+  // torque-controlled motors: the problem on the full Eq. (8)-(9) dynamics (motor_dynamics.h)
+  if (s.motors && s.motors->control == MotorControl::kTorque) {
+    const std::vector<ScalarJoint> joints = ScalarJoints(m);
+    bool model_order = s.motors->joints.size() == joints.size();
+    for (size_t i = 0; model_order && i < joints.size(); ++i) model_order = s.motors->joints[i] == joints[i].name;
+    if (!model_order) throw InputError(s.name + "/" + s.variant + ": a torque-controlled throw needs a motor on every joint, in model order");
+    p.motor = MotorOcp{s.motors->inertia, vec(s.motors->torque_limit)};
+  }
   switch (spec.objective) {
     case OcpObjective::kSpeed: p.objective = ObjectiveKind::kSpeed; break;
     case OcpObjective::kSpeedSquared: p.objective = ObjectiveKind::kSpeedSquared; break;
@@ -99,13 +109,19 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
                                    result.starts.size(), result.stats.ee_speed, wall);
 
   const ElasticJointModel model = MakeElasticJointModel(m->get(), problem.K, problem.site);
-  ReplayOutcome replay = ReplayThrow(s, model, result.trajectory);
+  // torque-controlled motors: the Eq. (8)-(9) replay (motor_replay.h), its motor metrics below
+  std::optional<MotorReplayOutcome> motor_replay;
+  if (problem.motor) motor_replay = ReplayMotorThrow(s, model, problem, result.trajectory);
+  ReplayOutcome replay = motor_replay ? std::move(motor_replay->replay) : ReplayThrow(s, model, result.trajectory);
   std::vector<std::string> joints;
   for (const ScalarJoint& j : built.joints) joints.push_back(j.name);
 
   RunResult run;
   run.notes.push_back(note);
   run.extra_metrics = ComputeThrowMetrics(problem, result, model, replay, joints);
+  if (motor_replay) {
+    for (const auto& [name, value] : MotorThrowMetrics(*motor_replay)) run.extra_metrics[name] = value;
+  }
   run.not_applicable = StructurallyZeroThrowMetrics(problem.K, joints);
   run.recording = std::move(replay.recording);
   run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;

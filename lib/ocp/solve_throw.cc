@@ -15,6 +15,7 @@
 #include "common/cancellation.h"
 #include "common/errors.h"
 #include "ocp/kkt_linear_solver.h"
+#include "ocp/motor_guess.h"
 #include "ocp/throw_nlp.h"
 #include "ocp/trajectory_rollout.h"
 
@@ -27,6 +28,14 @@ Trajectory RestGuess(const ThrowTranscription& transcription, double T) {
   traj.time = Eigen::VectorXd::LinSpaced(points, 0, T);
   traj.x = transcription.x_init().transpose().replicate(points, 1);
   traj.u.setZero(points, layout.n);
+  if (layout.motor) {
+    // torque-controlled motors hold the springs that hold the links: τ = K(θ0 − q0) = g(q0)
+    // makes the rest state an equilibrium of Eq. (9) as it is of Eq. (8)
+    const Eigen::VectorXd& x0 = transcription.x_init();
+    const int n = layout.n;
+    const Eigen::VectorXd hold = transcription.model().K * (x0.head(n) - x0.segment(n, n));
+    traj.u = hold.transpose().replicate(points, 1);
+  }
   return traj;
 }
 
@@ -50,6 +59,16 @@ Trajectory RandomGuess(const ThrowProblem& problem, ThrowTranscription& transcri
   };
   Trajectory traj = RestGuess(transcription, problem.T);
   ElasticJointData data = MakeElasticJointData(transcription.model());
+  if (problem.motor) {
+    // torque-controlled motors: the same random θ̇_d(t), followed by a velocity loop (motor_guess.h)
+    const MotorRow row = MakeMotorRow(problem.motor->B, problem.K);
+    const MotorGuess guess = MotorRateLoopRollout(transcription.model(), data, row, problem.motor->B,
+                                                  problem.motor->tau_max, transcription.x_init(), u, transcription.h(),
+                                                  traj.time, transcription.h() / 8);
+    traj.x = guess.x;
+    traj.u = guess.tau;
+    return traj;
+  }
   traj.x = Rk4Rollout(transcription.model(), data, transcription.x_init(), u, traj.time,
                       transcription.h() / 8);
   for (int j = 0; j < traj.time.size(); ++j) traj.u.row(j) = u(traj.time[j]).transpose();

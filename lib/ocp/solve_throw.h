@@ -55,10 +55,12 @@ ThrowResult PickBestStart(const ThrowTranscription& transcription, std::vector<S
 SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcription,
                      const Eigen::VectorXd& z0, Eigen::VectorXd& z_out);
 
-// initial guesses on the collocation grid
+// initial guesses on the collocation grid; at rest, torque-controlled motors hold g(q0)
 Trajectory RestGuess(const ThrowTranscription& transcription, double T);
 // u_i(t) = θ̇_max·clip(a_i sin(ω_i t + φ_i), ±1) with a_i ∈ [1, 3], ω_i ∈ [2, 12] rad/s,
-// states integrated from x(0) by RK4: dynamically consistent, and in motion
+// states integrated from x(0) by RK4: dynamically consistent, and in motion. With
+// torque-controlled motors the same u is the motor speed a clipped velocity loop follows, τ the
+// loop's torque, the states Eq. (8)-(9) under it (motor_guess.h: why not a random τ)
 Trajectory RandomGuess(const ThrowProblem& problem, ThrowTranscription& transcription,
                        std::uint64_t seed);
 

@@ -52,7 +52,8 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   v["ee_speed_final"] = speed;
   v["ee_speed_replay"] = speed_replay;
   v["replay_speed_error"] = std::abs(speed_replay - speed) / std::max(speed, 1e-12);
-  v["replay_state_error"] = (xr.tail(2 * n) - x_T.tail(2 * n)).cwiseAbs().maxCoeff();
+  // [q, q̇]: columns n … 3n (with torque-controlled motors θ̇ follows them)
+  v["replay_state_error"] = (xr.segment(n, 2 * n) - x_T.segment(n, 2 * n)).cwiseAbs().maxCoeff();
   double q_error = 0;
   const Recording& rec = replay.recording;
   for (const std::string& j : joints) {
@@ -64,8 +65,16 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   v["ee_speed_ratio"] = speed / rigid;
 
   // bang-bang
-  const Eigen::VectorXd at_bound = FractionAtBound(traj, p.theta_dot_max, kAtBoundTolerance);
-  const Eigen::VectorXi switches = SignChanges(traj.u, 0.5 * p.theta_dot_max);
+  // the control is θ̇ within ±θ̇_max, or with torque-controlled motors τ_i within ±tau_max_i:
+  // read as τ_i/tau_max_i within ±1 (the tolerance then 1e-3 of the limit)
+  Trajectory control = traj;
+  double bound = p.theta_dot_max;
+  if (p.motor) {
+    control.u = traj.u * p.motor->tau_max.cwiseInverse().asDiagonal();
+    bound = 1;
+  }
+  const Eigen::VectorXd at_bound = FractionAtBound(control, bound, kAtBoundTolerance);
+  const Eigen::VectorXi switches = SignChanges(control.u, 0.5 * bound);
   for (int i = 0; i < n; ++i) {
     v["u_at_bound:" + joints[i]] = at_bound[i];
     v["u_switches:" + joints[i]] = switches[i];

@@ -9,7 +9,8 @@
 //               |v_replay − v_ocp| / v_ocp, replay_state_error max |[q, q̇]_replay(T) − [q, q̇](T)|,
 //               replay_q_error_max max_t |q_replay − q_ocp|, ee_speed_rigid_bound
 //               θ̇_max Σ_i ‖J_i(q0)‖ (a rigid arm, q̇ = θ̇, at q0), ee_speed_ratio
-//   bang-bang   u_at_bound:<j> (fraction of grid points with |u| ≥ θ̇_max − 1e-3),
+//   bang-bang   u_at_bound:<j> (fraction of grid points with |u| ≥ θ̇_max − 1e-3; with
+//               torque-controlled motors u is τ, read as τ_i/tau_max_i against 1),
 //               control_at_bound_fraction (mean), u_switches:<j> (sign changes outside
 //               |u| < θ̇_max/2), control_switches (sum)
 //   sequence    qd_peak_time:<j>, link_speed_peak_time:<j> (s), proximo_distal (1 if the link

@@ -4,6 +4,7 @@
 #include "common/cancellation.h"
 #include "common/errors.h"
 #include "ocp/control_shape.h"
+#include "ocp/motor_rate_shape.h"
 
 namespace xstiff {
 
@@ -14,8 +15,9 @@ bool ThrowNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_l
                             IndexStyleEnum& index_style) {
   const HermiteSimpsonLayout& layout = transcription_.layout();
   n = layout.NumVariables();
-  m = layout.NumConstraints() + ControlShapeRows(layout);  // defects, then the control's shape
-  nnz_jac_g = layout.JacobianNonzeros() + ControlShapeNonzeros(layout);
+  // defects, then the control's shape, then (torque-controlled motors) the motor speed's shape
+  m = layout.NumConstraints() + ControlShapeRows(layout) + MotorRateShapeRows(layout);
+  nnz_jac_g = layout.JacobianNonzeros() + ControlShapeNonzeros(layout) + MotorRateShapeNonzeros(layout);
   nnz_h_lag = layout.HessianNonzeros();
   index_style = C_STYLE;
   return true;
@@ -27,11 +29,17 @@ bool ThrowNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Numbe
   transcription_.Bounds(x_l, x_u);
   const HermiteSimpsonLayout& layout = transcription_.layout();
   const Index defects = layout.NumConstraints();
-  XSTIFF_CHECK(m == defects + ControlShapeRows(layout));
+  const Index shaped = defects + ControlShapeRows(layout);
+  XSTIFF_CHECK(m == shaped + MotorRateShapeRows(layout));
   for (Index i = 0; i < defects; ++i) g_l[i] = g_u[i] = 0;  // defects are equalities
-  for (Index i = defects; i < m; ++i) {                     // |u(t)| ≤ θ̇_max between the points
+  for (Index i = shaped; i < m; ++i) {                      // |θ̇(t)| ≤ θ̇_max between the points
     g_l[i] = -transcription_.theta_dot_max();
     g_u[i] = transcription_.theta_dot_max();
+  }
+  for (Index i = defects; i < shaped; ++i) {  // |u(t)| ≤ θ̇_max (τ: tau_max_i) between the points, row k·n + i
+    const double bound = transcription_.ControlBound(static_cast<int>((i - defects) % layout.n));
+    g_l[i] = -bound;
+    g_u[i] = bound;
   }
   return true;
 }
@@ -58,6 +66,9 @@ bool ThrowNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
   const HermiteSimpsonLayout& layout = transcription_.layout();
   transcription_.Constraints(x, g);
   ControlShapeValues(layout, x, g + layout.NumConstraints());
+  if (const MotorRow* row = transcription_.motor_row()) {
+    MotorRateShapeValues(layout, transcription_.h(), *row, x, g + layout.NumConstraints() + ControlShapeRows(layout));
+  }
   return true;
 }
 
@@ -65,13 +76,18 @@ bool ThrowNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, I
                           Index* jCol, Number* values) {
   const HermiteSimpsonLayout& layout = transcription_.layout();
   const Index defect_nonzeros = layout.JacobianNonzeros();
-  XSTIFF_CHECK(nele_jac == defect_nonzeros + ControlShapeNonzeros(layout));
+  const Index shape_nonzeros = defect_nonzeros + ControlShapeNonzeros(layout);  // where the motor speed's start
+  const int rate_row = layout.NumConstraints() + ControlShapeRows(layout);
+  XSTIFF_CHECK(nele_jac == shape_nonzeros + MotorRateShapeNonzeros(layout));
+  const MotorRow* row = transcription_.motor_row();
   if (values == nullptr) {
     transcription_.JacobianStructure(iRow, jCol);
     ControlShapeJacobian(layout, layout.NumConstraints(), iRow + defect_nonzeros, jCol + defect_nonzeros, nullptr);
+    if (row) MotorRateShapeJacobian(layout, transcription_.h(), *row, rate_row, iRow + shape_nonzeros, jCol + shape_nonzeros, nullptr);
   } else {
     transcription_.JacobianValues(x, values);
     ControlShapeJacobian(layout, layout.NumConstraints(), nullptr, nullptr, values + defect_nonzeros);
+    if (row) MotorRateShapeJacobian(layout, transcription_.h(), *row, rate_row, nullptr, nullptr, values + shape_nonzeros);
   }
   return true;
 }

@@ -1,7 +1,8 @@
 // Thin Ipopt TNLP adapter over ThrowTranscription: every call is forwarded, nothing is
 // computed here. Decision-vector and constraint layout: hermite_simpson.h. Constraints: the
 // defects, equalities (g_l = g_u = 0), then the control-shape rows of control_shape.h,
-// |2u_m − ½(u_a + u_b)| ≤ θ̇_max, which bound u(t) between the points; indices are C style.
+// |2u_m − ½(u_a + u_b)| ≤ θ̇_max, which bound u(t) between the points (τ: tau_max_i), then with
+// torque-controlled motors the motor-speed rows of motor_rate_shape.h; indices are C style.
 #pragma once
 
 #include <IpTNLP.hpp>

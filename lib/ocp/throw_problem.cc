@@ -33,12 +33,23 @@ void ValidateThrowProblem(const ThrowProblem& p, const mjModel* m) {
   Require(p.multistart >= 1, "multistart must be at least 1");
   Require(p.objective != ObjectiveKind::kDirection || p.direction.norm() > 0,
           "direction must be nonzero for the direction objective");
+  if (p.motor) {
+    // Eq. (9): B θ̈ = τ − K(θ − q) needs an invertible, physical B
+    const Eigen::MatrixXd& B = p.motor->B;
+    Require(B.rows() == n && B.cols() == n, "the motor inertia B must be " + nv + "x" + nv + " (kg·m²)");
+    Require(B.allFinite() && B.isApprox(B.transpose(), 1e-12), "the motor inertia B must be symmetric");
+    Require(B.llt().info() == Eigen::Success, "the motor inertia B must be positive definite (kg·m²)");
+    Require(p.motor->tau_max.size() == n && p.motor->tau_max.allFinite() && p.motor->tau_max.minCoeff() > 0,
+            "the torque limits must be nv = " + nv + " positive values (N·m)");
+  }
   if (p.initial_guess == InitialGuessKind::kGiven) {
     const long points = 2L * p.N + 1;
-    Require(p.guess.x.rows() == points && p.guess.x.cols() == 3 * n &&
+    const long nx = (p.motor ? 4 : 3) * n;
+    Require(p.guess.x.rows() == points && p.guess.x.cols() == nx &&
                 p.guess.u.rows() == points && p.guess.u.cols() == n,
-            "the given guess must have 2N+1 rows of [theta, q, qd] (3nv) and u (nv); "
-            "pass a previous solution of the same N");
+            std::string("the given guess must have 2N+1 rows of ") +
+                (p.motor ? "[theta, q, qd, theta_dot] (4nv) and tau (nv)" : "[theta, q, qd] (3nv) and u (nv)") +
+                "; pass a previous solution of the same N");
   }
 }
 

@@ -5,14 +5,21 @@
 //   θ0 = q0 + K⁻¹ g(q0) (the springs balance gravity at rest).
 //
 // Eq. (14) writes v_EE = J(q) q̇, a vector; the scalar maximised is a choice (ObjectiveKind).
+//
+// With torque-controlled motors (ThrowProblem::motor) the same problem on the full Eq. (8)-(9)
+// dynamics (motor_dynamics.h): x = [θ, q, q̇, θ̇] (4n), u = τ (n), x(0) = [θ0, q0, 0, 0],
+// |τ_i| ≤ tau_max_i, and |θ̇| ≤ θ̇_max becomes a bound on the state θ̇.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
+
+#include "ocp/motor_dynamics.h"
 
 namespace xstiff {
 
@@ -41,8 +48,9 @@ enum class InitialGuessKind {
 // a trajectory on the collocation grid (2N + 1 points: knots and midpoints)
 struct Trajectory {
   Eigen::VectorXd time;  // s (2N+1)
-  Eigen::MatrixXd x;     // (2N+1 x 3n) rows [θ, q, q̇]: rad, rad, rad/s
-  Eigen::MatrixXd u;     // (2N+1 x n) θ̇: rad/s
+  Eigen::MatrixXd x;     // (2N+1 x 3n) rows [θ, q, q̇]: rad, rad, rad/s;
+                         // torque-controlled motors: (2N+1 x 4n) rows [θ, q, q̇, θ̇]
+  Eigen::MatrixXd u;     // (2N+1 x n) θ̇: rad/s; torque-controlled motors: τ, N·m
 };
 
 struct ThrowProblem {
@@ -53,9 +61,11 @@ struct ThrowProblem {
   Eigen::VectorXd q0;           // rad (n), rest configuration at t = 0
   double T = 1.0;               // s, final time
   int N = 100;                  // collocation intervals
-  double theta_dot_max = 2.0;   // rad/s, |u| bound
+  double theta_dot_max = 2.0;   // rad/s, |u| bound (with motor: the bound on the state θ̇)
   Eigen::VectorXd q_min, q_max; // rad (n); empty: the model's jnt_range where limited, else free
   Eigen::VectorXd qd_max;       // rad/s (n), |q̇_i| bound (the paper's box set X); empty: none
+  // torque-controlled motors (Eq. 9, motor_dynamics.h); none: ideal motors, θ̇ = u (Eq. 12)
+  std::optional<MotorOcp> motor;
 
   ObjectiveKind objective = ObjectiveKind::kSpeed;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // for kDirection (normalised)

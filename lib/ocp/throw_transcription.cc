@@ -22,10 +22,12 @@ ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
   const int n = model.n;
   layout_.n = n;
   layout_.N = problem.N;
+  layout_.motor = problem.motor.has_value();
+  if (problem.motor) motor_row_ = MakeMotorRow(problem.motor->B, problem.K);
   h_ = problem.T / problem.N;
   if (problem_.objective == ObjectiveKind::kDirection) problem_.direction.normalize();
 
-  x_init_.setZero(3 * n);
+  x_init_.setZero(layout_.nx());  // at rest: q̇ = 0 (and θ̇ = 0)
   x_init_.head(n) = BalancedTheta(model, data_, problem.q0);
   x_init_.segment(n, n) = problem.q0;
 
@@ -56,12 +58,16 @@ void ThrowTranscription::Bounds(double* z_l, double* z_u) const {
       z_u[layout_.Var(j, n + i)] = q_max_[i];
       z_l[layout_.Var(j, 2 * n + i)] = -qd_max_[i];  // q̇
       z_u[layout_.Var(j, 2 * n + i)] = qd_max_[i];
-      z_l[layout_.Var(j, 3 * n + i)] = -problem_.theta_dot_max;  // u = θ̇
+      z_l[layout_.Var(j, 3 * n + i)] = -problem_.theta_dot_max;  // u = θ̇, or the state θ̇ with motors
       z_u[layout_.Var(j, 3 * n + i)] = problem_.theta_dot_max;
+      if (problem_.motor) {
+        z_l[layout_.Var(j, 4 * n + i)] = -problem_.motor->tau_max[i];  // u = τ
+        z_u[layout_.Var(j, 4 * n + i)] = problem_.motor->tau_max[i];
+      }
     }
   }
   // the initial state is fixed: at rest at q0, springs balancing gravity
-  for (int c = 0; c < 3 * n; ++c) z_l[layout_.Var(0, c)] = z_u[layout_.Var(0, c)] = x_init_[c];
+  for (int c = 0; c < layout_.nx(); ++c) z_l[layout_.Var(0, c)] = z_u[layout_.Var(0, c)] = x_init_[c];
 }
 
 double ThrowTranscription::ObjectiveAt(const Eigen::VectorXd& qqd) {
@@ -125,14 +131,15 @@ void ThrowTranscription::EvaluatePoints(const double* z, bool with_jacobian) {
   for (int j = 0; j < layout_.NumPoints(); ++j) {
     const double* w = z + layout_.Var(j, 0);
     PointDynamics& p = points_[j];
-    p.xdot.resize(3 * n);
+    p.xdot.resize(layout_.nx());
     if (with_jacobian) {
       AccelerationJacobian(model_, data_, w, a_, p.A);
-      p.xdot << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
+      p.xdot.head(3 * n) << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
           Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n), a_;
     } else {
-      Dynamics(model_, data_, w, w + 3 * n, p.xdot.data());
+      Dynamics(model_, data_, w, w + 3 * n, p.xdot.data());  // θ̇ = w[3n..4n): u, or the state with motors
     }
+    if (problem_.motor) p.xdot.tail(n) = MotorAcceleration(motor_row_, w, w + n, w + 4 * n);
   }
 }
 
@@ -147,7 +154,8 @@ void ThrowTranscription::JacobianStructure(int* iRow, int* jCol) const {
 
 void ThrowTranscription::JacobianValues(const double* z, double* values) {
   EvaluatePoints(z, true);
-  HermiteSimpsonJacobian(layout_, h_, &points_, nullptr, nullptr, values);
+  HermiteSimpsonJacobian(layout_, h_, &points_, nullptr, nullptr, values,
+                         problem_.motor ? &motor_row_.jacobian : nullptr);
 }
 
 void ThrowTranscription::HessianStructure(int* iRow, int* jCol) const {
@@ -217,27 +225,27 @@ double ThrowTranscription::MaxDefect(const double* z) {
 }
 
 Eigen::VectorXd ThrowTranscription::Pack(const Trajectory& traj) const {
-  const int n = layout_.n;
-  XSTIFF_CHECK(traj.x.rows() == layout_.NumPoints() && traj.x.cols() == 3 * n);
+  const int n = layout_.n, nx = layout_.nx();
+  XSTIFF_CHECK(traj.x.rows() == layout_.NumPoints() && traj.x.cols() == nx);
   XSTIFF_CHECK(traj.u.rows() == layout_.NumPoints() && traj.u.cols() == n);
   Eigen::VectorXd z(layout_.NumVariables());
   for (int j = 0; j < layout_.NumPoints(); ++j) {
-    z.segment(layout_.Var(j, 0), 3 * n) = traj.x.row(j).transpose();
-    z.segment(layout_.Var(j, 3 * n), n) = traj.u.row(j).transpose();
+    z.segment(layout_.Var(j, 0), nx) = traj.x.row(j).transpose();
+    z.segment(layout_.Var(j, nx), n) = traj.u.row(j).transpose();
   }
   return z;
 }
 
 Trajectory ThrowTranscription::Unpack(const double* z) const {
-  const int n = layout_.n, points = layout_.NumPoints();
+  const int n = layout_.n, nx = layout_.nx(), points = layout_.NumPoints();
   Trajectory traj;
   traj.time.resize(points);
-  traj.x.resize(points, 3 * n);
+  traj.x.resize(points, nx);
   traj.u.resize(points, n);
   for (int j = 0; j < points; ++j) {
     traj.time[j] = j * h_ / 2;
-    traj.x.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 0), 3 * n).transpose();
-    traj.u.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 3 * n), n).transpose();
+    traj.x.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 0), nx).transpose();
+    traj.u.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, nx), n).transpose();
   }
   return traj;
 }

@@ -6,6 +6,8 @@
 //   bounds     w_0 = [θ0, q0, 0] fixed (θ0 = q0 + K⁻¹ g(q0)),  |u_j| ≤ θ̇_max,
 //              q_min ≤ q_j ≤ q_max,  |q̇_j| ≤ q̇_max (if given),  θ free
 //   Hessian    σ ∇²J + Σ_j ∇²(μ_jᵀ a(x_j)), μ_j from the multipliers (AccelerationWeights)
+// With torque-controlled motors (problem.motor, motor_dynamics.h): w_0 = [θ0, q0, 0, 0] fixed,
+// |θ̇_j| ≤ θ̇_max (a state bound), |τ_j,i| ≤ tau_max_i; the motor rows add nothing to the Hessian.
 #pragma once
 
 #include <vector>
@@ -27,7 +29,11 @@ class ThrowTranscription {
   const ElasticJointModel& model() const { return model_; }
   double h() const { return h_; }                      // s, interval length T/N
   const Eigen::VectorXd& x_init() const { return x_init_; }
-  double theta_dot_max() const { return problem_.theta_dot_max; }  // rad/s, |u| bound
+  double theta_dot_max() const { return problem_.theta_dot_max; }  // rad/s, |θ̇| bound
+  // the bound on control i between the points (control_shape.h): θ̇_max, or tau_max_i (N·m) with motors
+  // Eq. (9)'s row with torque-controlled motors, else nullptr
+  const MotorRow* motor_row() const { return problem_.motor ? &motor_row_ : nullptr; }
+  double ControlBound(int i) const { return problem_.motor ? problem_.motor->tau_max[i] : problem_.theta_dot_max; }
 
   void Bounds(double* z_l, double* z_u) const;
 
@@ -61,7 +67,8 @@ class ThrowTranscription {
   ElasticJointData data_;
   HermiteSimpsonLayout layout_;
   double h_ = 0;
-  Eigen::VectorXd x_init_;            // (3n) [θ0, q0, 0]
+  Eigen::VectorXd x_init_;            // (nx) [θ0, q0, 0], with motors [θ0, q0, 0, 0]
+  MotorRow motor_row_;                // Eq. (9) with motors (motor_dynamics.h), else empty
   Eigen::VectorXd q_min_, q_max_;     // rad (n)
   Eigen::VectorXd qd_max_;            // rad/s (n), kInf where unbounded
   std::vector<PointDynamics> points_;

@@ -66,15 +66,19 @@ Eigen::VectorXd ControlIntegral(const Trajectory& traj, double t0, double t1) {
 }
 
 Eigen::VectorXd StateAt(const ElasticJointModel& model, ElasticJointData& data,
-                        const Trajectory& traj, double t) {
-  const int nx = 3 * model.n;
+                        const Trajectory& traj, double t, const MotorRow* motor) {
+  const int nx = (motor ? 4 : 3) * model.n;
   const IntervalPoint p = Locate(traj, t);
   Eigen::VectorXd f[3];
   for (int i = 0; i < 3; ++i) {
     const int j = 2 * p.k + i;
     const Eigen::VectorXd x = traj.x.row(j).transpose(), u = traj.u.row(j).transpose();
     f[i].resize(nx);
-    Dynamics(model, data, x.data(), u.data(), f[i].data());
+    if (motor) {
+      FullDynamics(model, data, *motor, x.data(), u.data(), f[i].data());
+    } else {
+      Dynamics(model, data, x.data(), u.data(), f[i].data());
+    }
   }
   const double tau = p.s * p.h;
   return traj.x.row(2 * p.k).transpose() + f[0] * tau +
@@ -84,14 +88,19 @@ Eigen::VectorXd StateAt(const ElasticJointModel& model, ElasticJointData& data,
 
 Eigen::MatrixXd Rk4Rollout(const ElasticJointModel& model, ElasticJointData& data,
                            const Eigen::VectorXd& x0, const ControlFunction& u,
-                           const Eigen::VectorXd& samples, double dt) {
-  const int nx = 3 * model.n;
+                           const Eigen::VectorXd& samples, double dt, const MotorRow* motor) {
+  const int nx = (motor ? 4 : 3) * model.n;
+  XSTIFF_CHECK(x0.size() == nx);
   Eigen::MatrixXd out(samples.size(), nx);
   Eigen::VectorXd x = x0, k1(nx), k2(nx), k3(nx), k4(nx), xs(nx);
   double t = 0;
   auto f = [&](const Eigen::VectorXd& xx, double tt, Eigen::VectorXd& dx) {
     const Eigen::VectorXd uu = u(tt);
-    Dynamics(model, data, xx.data(), uu.data(), dx.data());
+    if (motor) {
+      FullDynamics(model, data, *motor, xx.data(), uu.data(), dx.data());
+    } else {
+      Dynamics(model, data, xx.data(), uu.data(), dx.data());
+    }
   };
   for (int s = 0; s < samples.size(); ++s) {
     // integrate to the sample time with steps of at most dt, the last one shortened

@@ -34,6 +34,9 @@ std::vector<std::string> KnownMetricNames(const std::vector<std::string>& joints
   // the run's own metrics cover the joints that take part; a throw's cover every joint
   std::vector<std::string> known = MetricNames(s.joints.empty() ? joints : s.joints);
   if (s.optimal_control()) for (const std::string& name : ThrowMetricNames(joints)) known.push_back(name);
+  if (s.optimal_control() && s.motors && s.motors->control == MotorControl::kTorque) {
+    for (const std::string& name : MotorThrowMetricNames()) known.push_back(name);
+  }
   if (s.virtual_coupling()) {
     for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
   }

@@ -9,7 +9,7 @@
 namespace xstiff {
 namespace {
 
-const std::vector<std::string> kKeys = {"control", "joints", "inertia", "kp", "profile", "theta_rate"};
+const std::vector<std::string> kKeys = {"control", "joints", "inertia", "kp", "profile", "theta_rate", "torque_limit"};
 
 std::string Str(double v) {
   std::ostringstream out;
@@ -65,6 +65,7 @@ class MotorsParser {
         r_.Fail(node["theta_rate"], Path(".theta_rate"), "expected one value or one per motor (" + std::to_string(n) + ")");
       }
     }
+    if (node["torque_limit"]) spec.torque_limit = TorqueLimit(node["torque_limit"], n);
     CheckAgainstControl(node, s, spec);
     return spec;
   }
@@ -108,6 +109,20 @@ class MotorsParser {
     return B;
   }
 
+  // |τ_i| ≤ torque_limit_i of a torque-controlled throw: one value or one per motor, each > 0
+  std::vector<double> TorqueLimit(const YAML::Node& node, int n) const {
+    const std::string path = Path(".torque_limit");
+    std::vector<double> limit = r_.Numbers(node, path);
+    if (limit.size() == 1) limit.assign(n, limit[0]);
+    if (static_cast<int>(limit.size()) != n) {
+      r_.Fail(node, path, "expected one value or one per motor (" + std::to_string(n) + ": " + Join(s_joints_, ", ") + ")");
+    }
+    for (double t : limit) {
+      if (!(t > 0)) r_.Fail(node, path, "expected a torque limit > 0 (N·m): |τ_i| ≤ torque_limit_i, got " + Str(t));
+    }
+    return limit;
+  }
+
   std::vector<std::vector<double>> Profile(const YAML::Node& node, int n) const {
     const std::string path = Path(".profile");
     if (!node.IsSequence() || node.size() == 0) r_.Fail(node, path, "expected rows [t, c_1, …, c_n] (s, then one command per motor)");
@@ -146,18 +161,28 @@ class MotorsParser {
     if (!spec.has_motor_side() && !spec.theta_rate.empty()) {
       r_.Fail(node["theta_rate"], Path(".theta_rate"), "ideal motors have no state of their own (θ̇ = u)");
     }
+    if (!spec.torque_limit.empty() && !(throw_run && spec.control == MotorControl::kTorque)) {
+      r_.Fail(node["torque_limit"], Path(".torque_limit"),
+              "torque_limit bounds the optimised τ of a throw with control: torque; " +
+                  std::string(throw_run ? "this throw's motors are not torque-controlled"
+                                        : "a free run's torque is its profile, not optimised"));
+    }
     if (throw_run) {
       if (spec.control == MotorControl::kFree) {
-        r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12) or velocity_loop "
-                                           "(Eq. 11, tracking the optimal u)");
+        r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12), velocity_loop "
+                                           "(Eq. 11, tracking the optimal u) or torque (τ optimised, Eq. 8-9)");
       }
-      if (spec.control == MotorControl::kTorque) {
-        r_.Fail(control, Path(".control"), "a throw with torque-controlled motors (the Eq. 13-14 problem on the full Eq. 8-9 "
-                                           "dynamics) is not solved yet; use velocity_loop to replay the optimal u "
-                                           "through Eq. (11)");
+      // torque control: the Eq. 13-14 problem on the full Eq. 8-9 dynamics, τ the control (ocp/motor_dynamics.h)
+      if (spec.control == MotorControl::kTorque && spec.torque_limit.empty()) {
+        r_.Fail(control, Path(".control"), "a throw with torque-controlled motors optimises τ within |τ_i| ≤ torque_limit_i: "
+                                           "set torque_limit (N·m, one value or one per motor)");
       }
       if (!spec.profile.empty()) {
         r_.Fail(node["profile"], Path(".profile"), "a throw's velocity loop tracks the optimal u: no profile");
+      }
+      if (spec.control == MotorControl::kTorque && !spec.theta_rate.empty()) {
+        r_.Fail(node["theta_rate"], Path(".theta_rate"),
+                "a torque-controlled throw starts at rest, x(0) = [θ0, q0, 0, 0]: no theta_rate");
       }
     }
   }
@@ -216,6 +241,7 @@ void WriteMotorsSection(YAML::Emitter& out, const Scenario& s) {
     out << YAML::EndSeq;
   }
   if (!spec.theta_rate.empty()) out << YAML::Key << "theta_rate" << YAML::Value << YAML::Flow << spec.theta_rate;
+  if (!spec.torque_limit.empty()) out << YAML::Key << "torque_limit" << YAML::Value << YAML::Flow << spec.torque_limit;
   out << YAML::EndMap;
 }
 

@@ -23,6 +23,9 @@ struct MotorsSpec {
   // Empty: zero. A throw's velocity loop tracks the optimal u instead.
   std::vector<std::vector<double>> profile;
   std::vector<double> theta_rate;   // rad/s θ̇(0) per motor; empty = at rest
+  // N·m per motor, |τ_i| ≤ torque_limit_i: a throw with control: torque only (the Eq. 13-14
+  // problem on the full Eq. 8-9 dynamics, ocp/motor_dynamics.h); written one value or one per motor
+  std::vector<double> torque_limit;
   bool driven() const { return control == MotorControl::kTorque || control == MotorControl::kVelocityLoop; }
   bool has_motor_side() const { return control != MotorControl::kIdeal; }  // θ, θ̇ are states
 };

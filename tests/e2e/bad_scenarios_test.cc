@@ -75,6 +75,10 @@ const std::map<std::string, std::string> kExpected = {
     {"missing_matrix", R"(:2:12: stiffness\.K: missing required key for law matrix)"},
     {"missing_model", R"(: model: missing required key: the MJCF model file)"},
     {"missing_stiffness", R"(: stiffness: missing required key \(use law: none for no spring\))"},
+    // a throw with torque-controlled motors (Eq. 8-9): its torque limit, required there only
+    {"motors_torque_limit_free_run", R"(:4:55: motors\.torque_limit: torque_limit bounds the optimised τ of a throw with control: torque; a free run's torque is its profile)"},
+    {"motors_torque_limit_zero", R"(:4:55: motors\.torque_limit: expected a torque limit > 0 \(N·m\): \|τ_i\| ≤ torque_limit_i, got 0)"},
+    {"motors_torque_throw_without_limit", R"(:4:19: motors\.control: a throw with torque-controlled motors optimises τ within \|τ_i\| ≤ torque_limit_i: set torque_limit)"},
     {"model_bad_inertia", R"(:1:8: model: MuJoCo rejected model .*bad_inertia\.xml: Error: inertia must satisfy A \+ B >= C)"},
     {"model_is_directory", R"(:1:8: model: .*models: the model file is a directory; expected a regular file)"},
     {"model_massless_geoms", R"(:1:8: model: MuJoCo rejected model .*massless_geoms\.xml: Error: mass and inertia of moving bodies must be larger than mjMINVAL\nObject name = link1, id = 1, line = 3)"},
