@@ -37,8 +37,11 @@ std::vector<std::string> KnownMetricNames(const std::vector<std::string>& joints
   if (s.motor_side() && !s.optimal_control()) {
     for (const std::string& name : MotorModeMetricNames()) known.push_back(name);
   }
-  if (s.motor_side() && s.optimal_control()) {
+  if (s.optimal_control() && s.motors && s.motors->control == MotorControl::kVelocityLoop) {
     for (const std::string& name : MotorLoopMetricNames(!s.motors->loop_sweep.empty())) known.push_back(name);
+  }
+  if (s.optimal_control() && s.motors && s.motors->control == MotorControl::kTorque) {
+    for (const std::string& name : MotorThrowMetricNames()) known.push_back(name);
   }
   if (s.virtual_coupling()) {
     for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);

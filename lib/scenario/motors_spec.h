@@ -26,6 +26,9 @@ struct MotorsSpec {
   // a throw with velocity_loop: the optimum replayed through the loop at each of these K_P
   // (N·m·s/rad, every motor), the singular-perturbation check (ocp/loop_sweep.h): loop_sweep.csv
   std::vector<double> loop_sweep;
+  // N·m per motor, |τ_i| ≤ torque_limit_i: a throw with control: torque only (the Eq. 13-14
+  // problem on the full Eq. 8-9 dynamics, ocp/motor_dynamics.h); written one value or one per motor
+  std::vector<double> torque_limit;
   bool driven() const { return control == MotorControl::kTorque || control == MotorControl::kVelocityLoop; }
   bool has_motor_side() const { return control != MotorControl::kIdeal; }  // θ, θ̇ are states
 };
