@@ -57,6 +57,16 @@ report:
     label: "Real motors: Fig. 2 with free motors"
     numbers: "K = 50·M(q0), B = 0.5·M(q0): one frequency {coupled.omega:joint1|5} rad/s (closed form √150 = 12.247, spread {coupled.freq_spread}); diagonal B: fit {coupled_diagonal_b.fit_min|2}; uncoupled spread {uncoupled.freq_spread|2}"
   title: "Beyond the paper: real motors — free oscillation with motor inertia"
+  summary: >-
+    With free motors of inertia B = 0.5·M(q0) the coupled links swing at one frequency,
+    {coupled.omega:joint1|5} and {coupled.omega:joint2|5} rad/s against the predicted
+    {coupled.motor_mode_omega_low|5} (√(λ(1 + 1/β)) = √150; spread {coupled.freq_spread|2}, fit
+    {coupled.fit_min|6}): the single resonance survives finite motor inertia, raised by the
+    factor √(1 + 1/β). A diagonal B of the same diagonal splits it (predicted
+    {coupled_diagonal_b.motor_mode_omega_low|3} and {coupled_diagonal_b.motor_mode_omega_high|3} rad/s,
+    fit {coupled_diagonal_b.fit_min|2}); the series-elastic design stays multi-frequency
+    (spread {uncoupled.freq_spread|2}). Links, springs and motors together conserve energy to
+    {coupled.energy_drift|2} (coupled) and {uncoupled.energy_drift|2} (uncoupled).
   metrics: [motor_mode_omega_low, motor_mode_omega_high, motor_mode_spread, fit_min, freq_spread, omega:joint1, omega:joint2, energy_drift]
   note: >-
     freq_spread compares each joint's dominant frequency only: with a diagonal B both joints are

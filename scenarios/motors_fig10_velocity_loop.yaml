@@ -74,6 +74,19 @@ report:
     label: "Real motors: Fig. 10 through a velocity loop"
     numbers: "speed error ∝ ε^{coupled_b01.loop_convergence_rate|2} (uncoupled ε^{uncoupled_b01.loop_convergence_rate|2}); K_P = 100: {coupled_b01.ee_speed_replay|3} vs {uncoupled_b01.ee_speed_replay|3} m/s (ideal {coupled_b01.motor_ee_speed_ideal|3} vs {uncoupled_b01.motor_ee_speed_ideal|3}); within 1 % from K_P = {coupled_b01.loop_kp_speed_1pct|4}, peak torque {coupled_b01.loop_tau_peak_1pct|4} N·m (Panda: 87)"
   title: "Beyond the paper: real motors — Fig. 10 through a finite velocity loop"
+  summary: >-
+    The ideal-motor optimum (θ̇ = u, Eq. 12) replayed through a motor velocity loop (Eq. 11)
+    converges to the ideal throw at first order in ε = 1/K_P: the speed error falls as
+    ε^{coupled_b01.loop_convergence_rate|2} coupled and ε^{uncoupled_b01.loop_convergence_rate|2}
+    uncoupled (B = 0.1 kg·m²; ε^{coupled_b1.loop_convergence_rate|2} and
+    ε^{uncoupled_b1.loop_convergence_rate|2} at B = 1). At K_P = 100 N·m·s/rad the throws lose
+    {coupled_b01.motor_speed_error|2} and {uncoupled_b01.motor_speed_error|2} of their speed
+    ({coupled_b01.ee_speed_replay|3} and {uncoupled_b01.ee_speed_replay|3} m/s against
+    {coupled_b01.motor_ee_speed_ideal|3} and {uncoupled_b01.motor_ee_speed_ideal|3}); the
+    uncoupled throw stays the faster one and the coupled one keeps its link order. Within 1 %
+    of the ideal speed needs K_P = {coupled_b01.loop_kp_speed_1pct|4} and a peak motor torque of
+    {coupled_b01.loop_tau_peak_1pct|4} N·m, set by the start from rest (K_P·|u(0)|), against the
+    Panda's 87 N·m: the θ̇ = u idealisation is far from a real drive of that class.
   metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, loop_convergence_rate, loop_kp_speed_1pct, loop_tau_peak_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp]
   claims:
     - text: As ε = 1/K_P → 0 the throw through a finite velocity loop converges to the ideal-motor throw (θ̇ = u) at first order.

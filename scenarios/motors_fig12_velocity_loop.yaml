@@ -45,6 +45,15 @@ report:
     label: "Real motors: Fig. 12 through a velocity loop"
     numbers: "speed error ∝ ε^{coupled_b01.loop_convergence_rate|2} (uncoupled ε^{uncoupled_b01.loop_convergence_rate|2}); K_P = 100: {coupled_b01.ee_speed_replay|3} vs {uncoupled_b01.ee_speed_replay|3} m/s; coupled link order as ideal from K_P = {coupled_b01.loop_kp_sequence|4}; within 1 % from K_P = {coupled_b01.loop_kp_speed_1pct|4}"
   title: "Beyond the paper: real motors — Fig. 12 through a finite velocity loop"
+  summary: >-
+    Through a motor velocity loop (B = 0.1 kg·m²) the shoulder's ideal-motor optimum converges
+    at first order too: ε^{coupled_b01.loop_convergence_rate|2} coupled,
+    ε^{uncoupled_b01.loop_convergence_rate|2} uncoupled. At K_P = 100 N·m·s/rad the throws reach
+    {coupled_b01.ee_speed_replay|3} and {uncoupled_b01.ee_speed_replay|3} m/s (ideal
+    {coupled_b01.motor_ee_speed_ideal|3} and {uncoupled_b01.motor_ee_speed_ideal|3}): uncoupled
+    is still faster. The coupled arm's order of link speed peaks, Fig. 13's sequence, is the
+    ideal one only from K_P = {coupled_b01.loop_kp_sequence|4} on; 1 % of the ideal speed needs
+    K_P = {coupled_b01.loop_kp_speed_1pct|4} and {coupled_b01.loop_tau_peak_1pct|4} N·m.
   metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, motor_peak_order_same, loop_convergence_rate, loop_kp_speed_1pct, loop_tau_peak_1pct, loop_kp_sequence, loop_tau_peak_max_kp, loop_speed_error_max_kp]
   claims:
     - text: As ε = 1/K_P → 0 the throw through a finite velocity loop converges to the ideal-motor throw (θ̇ = u) at first order.

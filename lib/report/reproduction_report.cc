@@ -228,6 +228,7 @@ std::string Markdown(const std::vector<Section>& sections) {
       md << s.outcomes->front().scenario.description << "\n\n";
     }
     md << "**Verdict: " << VerdictName(s.verdict) << ".**\n\n";
+    if (r.summary) md << FillResultsLine(*r.summary, *s.outcomes, s.points) << "\n\n";
     if (!s.paper_png.empty()) md << "![" << s.paper_png << "](" << s.paper_png << ")\n\n";
     if (!s.paper_png.empty() && !s.paper_caption.empty()) md << "*" << s.paper_caption << "*\n\n";
     for (size_t k = 0; k < s.claims.size(); ++k) {
@@ -277,6 +278,7 @@ std::string Html(const std::vector<Section>& sections) {
     h << "<h2 id=\"" << s.file->name << "\">" << Figures(r) << " — " << Escape(r.title.empty() ? s.file->name : r.title)
       << "</h2>\n";
     h << "<p class=\"" << css(s.verdict) << "\"><b>Verdict: " << VerdictName(s.verdict) << ".</b></p>\n";
+    if (r.summary) h << "<p>" << Escape(FillResultsLine(*r.summary, *s.outcomes, s.points)) << "</p>\n";
     if (!s.paper_svg.empty()) {
       h << "<figure><a href=\"" << s.paper_svg << "\"><img src=\"" << s.paper_svg << "\" alt=\"" << s.paper_svg
         << "\"></a>";

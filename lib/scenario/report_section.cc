@@ -88,22 +88,21 @@ std::vector<ClaimCheck> ParseCheck(const YamlReader& r, const YAML::Node& node, 
 
 // report.readme: {label, numbers}; every field of the numbers names a run (or variant), a
 // metric it reports, or a claim of a sweep (scenario/results_row.h)
-ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
-                          const std::vector<std::vector<std::string>>& metric_names, size_t claims) {
-  r.RejectUnknownKeys(node, "report.readme", {"label", "numbers"});
-  if (!node["label"] || !node["numbers"]) r.Fail(node, "report.readme", "expected label and numbers");
+// A line of text with {run.metric|P} fields (report.readme.numbers, report.summary), each field
+// checked against the file's runs and their metrics.
+ResultsRow ParseResultsFields(const YamlReader& r, const YAML::Node& numbers, const std::string& path,
+                              const ScenarioFile& file, const std::vector<std::vector<std::string>>& metric_names,
+                              size_t claims) {
   ResultsRow row;
-  row.label = r.String(node["label"], "report.readme.label");
-  row.source = r.String(node["numbers"], "report.readme.numbers");
-  const std::string path = "report.readme.numbers";
-  if (const std::string error = ParseResultsLine(row.source, row.numbers); !error.empty()) r.Fail(node["numbers"], path, error);
+  row.source = r.String(numbers, path);
+  if (const std::string error = ParseResultsLine(row.source, row.numbers); !error.empty()) r.Fail(numbers, path, error);
   for (const ResultsField& f : row.numbers) {
     using Kind = ResultsField::Kind;
     if (f.kind == Kind::kText) continue;
     if (f.kind == Kind::kHolds || f.kind == Kind::kUpTo) {
-      if (file.sweep.empty()) r.Fail(node["numbers"], path, "{holds N} and {upto N} count grid points: this file has no sweep");
+      if (file.sweep.empty()) r.Fail(numbers, path, "{holds N} and {upto N} count grid points: this file has no sweep");
       if (f.claim >= static_cast<int>(claims)) {
-        r.Fail(node["numbers"], path, "claim " + std::to_string(f.claim + 1) + ": the file has " + std::to_string(claims) + " claims");
+        r.Fail(numbers, path, "claim " + std::to_string(f.claim + 1) + ": the file has " + std::to_string(claims) + " claims");
       }
       continue;
     }
@@ -115,15 +114,24 @@ ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const Sce
     if (runs.empty()) {
       std::vector<std::string> names;
       for (const Scenario& s : file.variants) names.push_back(s.variant);
-      r.Fail(node["numbers"], path, "unknown run '" + f.run + "'; expected one of: " + Join(f.kind == Kind::kValue ? names : file.base_variants.empty() ? names : file.base_variants, ", "));
+      r.Fail(numbers, path, "unknown run '" + f.run + "'; expected one of: " + Join(f.kind == Kind::kValue ? names : file.base_variants.empty() ? names : file.base_variants, ", "));
     }
     for (const std::string& run : runs) {
       const std::vector<std::string>& known = MetricsOf(file, metric_names, run);
       if (!Has(known, f.metric)) {
-        r.Fail(node["numbers"], path, "unknown metric '" + f.metric + "' for run " + run + "; expected one of: " + Join(known, ", "));
+        r.Fail(numbers, path, "unknown metric '" + f.metric + "' for run " + run + "; expected one of: " + Join(known, ", "));
       }
     }
   }
+  return row;
+}
+
+ResultsRow ParseReadmeRow(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
+                          const std::vector<std::vector<std::string>>& metric_names, size_t claims) {
+  r.RejectUnknownKeys(node, "report.readme", {"label", "numbers"});
+  if (!node["label"] || !node["numbers"]) r.Fail(node, "report.readme", "expected label and numbers");
+  ResultsRow row = ParseResultsFields(r, node["numbers"], "report.readme.numbers", file, metric_names, claims);
+  row.label = r.String(node["label"], "report.readme.label");
   return row;
 }
 
@@ -178,7 +186,7 @@ PaperFigureDecl ParsePaperFigure(const YamlReader& r, const YAML::Node& node, co
 
 ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const ScenarioFile& file,
                               const std::vector<std::vector<std::string>>& metric_names) {
-  r.RejectUnknownKeys(node, "report", {"figures", "figure_width", "title", "variants", "metrics", "claims", "note", "readme"});
+  r.RejectUnknownKeys(node, "report", {"figures", "figure_width", "title", "variants", "metrics", "claims", "note", "readme", "summary"});
   ReportSpec spec;
   if (node["figure_width"]) {
     const std::string width = r.Choice(node["figure_width"], "report.figure_width", {"column", "text"});
@@ -244,6 +252,9 @@ ReportSpec ParseReportSection(const YamlReader& r, const YAML::Node& node, const
     }
   }
   if (node["readme"]) spec.readme = ParseReadmeRow(r, node["readme"], file, metric_names, spec.claims.size());
+  if (node["summary"]) {
+    spec.summary = ParseResultsFields(r, node["summary"], "report.summary", file, metric_names, spec.claims.size());
+  }
   return spec;
 }
 

@@ -52,6 +52,9 @@ struct ReportSpec {
   std::vector<Claim> claims;
   std::string note;                    // what the numbers mean beyond the claims
   std::optional<ResultsRow> readme;    // this file's row of the README's results table
+  // a results paragraph, its numbers filled from the runs like readme's ({run.metric|P}), shown
+  // under the verdict: the findings in words, with no number typed by hand
+  std::optional<ResultsRow> summary;
 };
 
 }  // namespace xstiff
