@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "dynamics/motor_modes.h"
@@ -85,6 +86,7 @@ class MotorsParser {
     }
     if (node["torque_limit"]) spec.torque_limit = TorqueLimit(node["torque_limit"], n);
     CheckAgainstControl(node, s, spec);
+    if (s.optimal_control() && spec.control == MotorControl::kVelocityLoop) CheckLoopReplaySteps(node, s, spec);
     return spec;
   }
 
@@ -182,6 +184,31 @@ class MotorsParser {
       rows.push_back(std::move(row));
     }
     return rows;
+  }
+
+  // A throw's loop replays split each step until the loop's pole p = max eig(B⁻¹K_P) gives
+  // p·h ≤ 0.25 (ocp/mujoco_replay.h LoopSubsteps): a K_P or a B that would need more steps than
+  // a run may take (kMaxRunSteps) is a typo, refused here rather than found minutes into a run.
+  void CheckLoopReplaySteps(const YAML::Node& node, const Scenario& s, const MotorsSpec& spec) const {
+    const int n = static_cast<int>(spec.joints.size());
+    const double steps = std::round(s.optimal_control()->T / s.timestep);
+    auto fastest = [&](const Eigen::VectorXd& kp) {
+      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> loop(Eigen::MatrixXd(kp.asDiagonal()), spec.inertia);
+      return loop.info() == Eigen::Success ? loop.eigenvalues().maxCoeff() : std::numeric_limits<double>::infinity();
+    };
+    auto check = [&](const Eigen::VectorXd& kp, const YAML::Node& at, const std::string& path) {
+      const double p = fastest(kp);
+      const double substeps = std::max(1.0, std::ceil(s.timestep * p / 0.25));
+      if (!(steps * substeps <= kMaxRunSteps)) {
+        std::ostringstream msg;
+        msg << std::setprecision(3) << "the loop's pole max eig(B⁻¹K_P) = " << p << " 1/s needs steps of " << 0.25 / p
+            << " s (p·h ≤ 0.25) for its replay: " << steps * substeps << " steps over T, more than "
+            << kMaxRunSteps << "; lower K_P or raise B";
+        r_.Fail(at, path, msg.str());
+      }
+    };
+    check(Eigen::VectorXd::Map(spec.kp.data(), n), node["kp"], Path(".kp"));
+    for (double k : spec.loop_sweep) check(Eigen::VectorXd::Constant(n, k), node["loop_sweep"], Path(".loop_sweep"));
   }
 
   void CheckAgainstControl(const YAML::Node& node, const Scenario& s, const MotorsSpec& spec) const {

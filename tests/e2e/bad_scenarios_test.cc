@@ -42,6 +42,7 @@ const std::map<std::string, std::string> kExpected = {
     {"motors_kp_missing", R"(:3:9: motors: control: velocity_loop needs kp)"},
     {"motors_kp_zero", R"(:3:52: motors\.kp: expected K_P > 0)"},
     {"motors_loop_sweep_on_free_run", R"(:3:68: motors\.loop_sweep: .*only on a throw with control: velocity_loop)"},
+    {"motors_loop_too_stiff", R"(:4:70: motors\.loop_sweep: the loop's pole max eig\(B⁻¹K_P\) = 1e\+15 1/s needs steps of)"},
     {"motors_no_springs", R"(:3:1: motors: the run has no springs \(stiffness\.law: none\))"},
     {"motors_on_virtual_run", R"(:5:1: motors: a virtual-coupling run has no joint springs)"},
     {"motors_unknown_key", R"(:3:39: motors\.gear: unknown key; expected one of: control, joints, inertia)"},
