@@ -106,15 +106,18 @@ LoopSweepPoint MeasureLoopReplay(const Scenario& s, const ElasticJointModel& ocp
   const Eigen::VectorXd time = rec.Column("time");
   const double T = traj.time[traj.time.size() - 1];
   Eigen::VectorXd tracking(time.size() * n);
+  // the ideal motor's θ at each sample: θ0 + ∫u, exact for the collocation's piecewise quadratic
+  Eigen::MatrixXd theta_ideal(time.size(), n);
+  for (int k = 0; k < time.size(); ++k) {
+    theta_ideal.row(k) = traj.x.row(0).head(n) + ControlIntegral(traj, 0, std::min(time[k], T)).transpose();
+  }
   for (int i = 0; i < n; ++i) {
     const Eigen::VectorXd theta = rec.Column("theta:" + joints[i].name);
     const Eigen::VectorXd rate = rec.Column("thetad:" + joints[i].name);
     const Eigen::VectorXd u = rec.Column("u:" + joints[i].name);
     const Eigen::VectorXd tau = rec.Column("tau:" + joints[i].name);
     for (int k = 0; k < time.size(); ++k) {
-      // the ideal motor's θ: θ0 + ∫u, exact for the collocation's piecewise quadratic
-      const double theta_ideal = traj.x(0, i) + ControlIntegral(traj, 0, std::min(time[k], T))[i];
-      p.theta_lag_max = std::max(p.theta_lag_max, std::abs(theta[k] - theta_ideal));
+      p.theta_lag_max = std::max(p.theta_lag_max, std::abs(theta[k] - theta_ideal(k, i)));
       tracking[i * time.size() + k] = rate[k] - u[k];
     }
     p.tau_peak = std::max(p.tau_peak, tau.cwiseAbs().maxCoeff());

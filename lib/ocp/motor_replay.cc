@@ -121,12 +121,7 @@ MotorReplayOutcome ReplayMotorThrow(const Scenario& s, const ElasticJointModel& 
     out.x_final[n + i] = d->qpos[joints[i].qpos_adr];
     out.x_final[2 * n + i] = d->qvel[joints[i].dof_adr];
   }
-  for (int w = 0; w < mjNWARNING; ++w) {
-    if (d->warning[w].number > 0) {
-      out.warnings.push_back("MuJoCo warning type " + std::to_string(w) + " raised " +
-                             std::to_string(d->warning[w].number) + " times");
-    }
-  }
+  for (std::string& line : MujocoWarningLines(d)) out.warnings.push_back(std::move(line));
   return result;
 }
 

@@ -82,6 +82,17 @@ void Simulation::SetMotorCommand(const Eigen::VectorXd& command) {
   for (int i = 0; i < command.size(); ++i) d_->ctrl[motor_->params().slots.rate_actuator[i]] = command[i];
 }
 
+std::vector<std::string> MujocoWarningLines(const mjData* d) {
+  std::vector<std::string> lines;
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d->warning[w].number > 0) {
+      lines.push_back("MuJoCo warning type " + std::to_string(w) + " raised " + std::to_string(d->warning[w].number) +
+                      " times");
+    }
+  }
+  return lines;
+}
+
 std::string DivergenceReason(const mjModel* m, const mjData* d) {
   for (int i = 0; i < m->nq; ++i) {
     if (!std::isfinite(d->qpos[i])) return "non-finite joint position";

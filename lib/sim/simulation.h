@@ -57,6 +57,10 @@ class Simulation {
   std::vector<std::string> warnings_;
 };
 
+// One line per MuJoCo warning raised in d ("MuJoCo warning type 3 raised 12 times"), for a
+// replay's warnings.
+std::vector<std::string> MujocoWarningLines(const mjData* d);
+
 // Why a state can no longer be trusted: non-finite positions or velocities, or MuJoCo's
 // bad-acceleration warning (it resets the state); "" while the run is healthy.
 std::string DivergenceReason(const mjModel* m, const mjData* d);
