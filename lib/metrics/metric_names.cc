@@ -46,6 +46,10 @@ std::vector<std::string> MotorModeMetricNames() {
 
 std::vector<std::string> MotorThrowMetricNames() { return {"motor_tau_peak", "motor_rate_peak"}; }
 
+std::vector<std::string> VsaThrowMetricNames() {
+  return {"vsa_stiffness_work", "vsa_motor_work", "vsa_s_min", "vsa_s_max", "vsa_s_final"};
+}
+
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {
   std::vector<std::string> names = {"ee_straightness", "ee_planarity", "ee_align_push", "ee_align_mobility",
                                     "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",

@@ -16,6 +16,8 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints);
 std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints);
 // ... and with torque-controlled motors (Eq. 8-9) also: the replay's peak |τ| and |θ̇|
 std::vector<std::string> MotorThrowMetricNames();
+// a throw with a variable stiffness (optimal_control.vsa, ocp/stiffness_power.h)
+std::vector<std::string> VsaThrowMetricNames();
 
 // A throw whose motors have a velocity loop (`motors:`, Eq. 9 and 11; ocp/loop_sweep.h): its
 // readings against the ideal replay, and with `loop_sweep` the sweep's summary.

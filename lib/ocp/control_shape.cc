@@ -3,7 +3,7 @@
 namespace xstiff {
 
 void ControlShapeValues(const HermiteSimpsonLayout& L, const double* z, double* c) {
-  const int n = L.n;
+  const int n = L.nu();
   for (int k = 0; k < L.N; ++k) {
     for (int i = 0; i < n; ++i) {
       const double ua = z[L.Var(2 * k, L.nx() + i)], um = z[L.Var(2 * k + 1, L.nx() + i)],
@@ -14,7 +14,7 @@ void ControlShapeValues(const HermiteSimpsonLayout& L, const double* z, double* 
 }
 
 void ControlShapeJacobian(const HermiteSimpsonLayout& L, int first_row, int* iRow, int* jCol, double* values) {
-  const int n = L.n;
+  const int n = L.nu();
   int e = 0;
   for (int k = 0; k < L.N; ++k) {
     for (int i = 0; i < n; ++i) {

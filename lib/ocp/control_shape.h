@@ -10,15 +10,16 @@
 // c = 1.2·θ̇_max), so the optimum may lose a little; docs/optimal_control.md gives how much.
 // The rows are linear: their Hessian is zero, and they come after the defects. With
 // torque-controlled motors the control is τ and the bound tau_max_i (ThrowTranscription::ControlBound).
+// With a variable stiffness the controls are [u, w] (nu = n + ns) and w's rows bound |ṡ| ≤ w_max.
 #pragma once
 
 #include "ocp/hermite_simpson.h"
 
 namespace xstiff {
 
-// rows: N·n, row k·n + i for joint i on interval k
-inline int ControlShapeRows(const HermiteSimpsonLayout& L) { return L.N * L.n; }
-inline int ControlShapeNonzeros(const HermiteSimpsonLayout& L) { return 3 * L.N * L.n; }
+// rows: N·nu, row k·nu + i for control i on interval k
+inline int ControlShapeRows(const HermiteSimpsonLayout& L) { return L.N * L.nu(); }
+inline int ControlShapeNonzeros(const HermiteSimpsonLayout& L) { return 3 * L.N * L.nu(); }
 
 // c_ki = 2 u_m − ½(u_a + u_b) into c (ControlShapeRows)
 void ControlShapeValues(const HermiteSimpsonLayout& L, const double* z, double* c);

@@ -16,9 +16,10 @@ struct DefectCoefficients {
 DefectCoefficients Simpson(double h) { return {{-1, 0, 1}, {-h / 6, -4 * h / 6, -h / 6}}; }
 DefectCoefficients Hermite(double h) { return {{-0.5, 1, -0.5}, {-h / 8, 0, h / 8}}; }
 
-// Hessian entry (r, c), r ≥ c, of a point's [θ, q, q̇] block is structurally nonzero
+// Hessian entry (r, c), r ≥ c, of a point's [θ, q, q̇, s] block is structurally nonzero
 bool HessianEntry(int n, int r, int c) {
   const bool r_theta = r < n, c_theta = c < n;
+  if (r >= 3 * n) return c < 2 * n;  // s: only sθ and sq (a is linear in s, q̇-free in K(s)(q − θ))
   const bool r_qd = r >= 2 * n, c_qd = c >= 2 * n;
   if (r_theta && c_theta) return false;                      // θθ
   if ((r_theta && c_qd) || (c_theta && r_qd)) return false;  // θq̇
@@ -29,7 +30,7 @@ bool HessianEntry(int n, int r, int c) {
 
 int HermiteSimpsonLayout::HessianBlockNonzeros() const {
   int count = 0;
-  for (int r = 0; r < 3 * n; ++r)
+  for (int r = 0; r < nh(); ++r)
     for (int c = 0; c <= r; ++c) count += HessianEntry(n, r, c);
   return count;
 }
@@ -81,7 +82,13 @@ void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
             // θ̇ = u, q̇ = q̇: f_i is one variable of the point, u_i (column 3n + i) or
             // q̇_(i−n) (column 2n + i − n); with motors column 3n + i is the state θ̇_i
             if (cx != 0) emit(row, layout.Var(j, i), cx);
-            if (cf != 0) emit(row, layout.Var(j, i < n ? 3 * n + i : n + i), cf);
+            // (with a variable stiffness u sits after s: column nx + i)
+            const int theta_rate = layout.motor ? 3 * n + i : layout.nx() + i;
+            if (cf != 0) emit(row, layout.Var(j, i < n ? theta_rate : n + i), cf);
+          } else if (i >= layout.sx()) {
+            // stiffness row ṡ = w: the x-term s, the f-term w (column wx + i − sx)
+            if (cx != 0) emit(row, layout.Var(j, i), cx);
+            if (cf != 0) emit(row, layout.Var(j, layout.wx() + i - layout.sx()), cf);
           } else if (i >= 3 * n) {
             // motor row (Eq. 9): the x-term θ̇_i, then θ, q and τ of the point, constant
             if (cx != 0) emit(row, layout.Var(j, i), cx);
@@ -93,10 +100,10 @@ void HermiteSimpsonJacobian(const HermiteSimpsonLayout& layout, double h,
               }
             }
           } else if (cf != 0) {
-            // acceleration row: all of θ, q, q̇ of the point, x-term on the diagonal
-            for (int col = 0; col < 3 * n; ++col) {
+            // acceleration row: all of θ, q, q̇ (and s) of the point, x-term on the diagonal
+            for (int col = 0; col < layout.nh(); ++col) {
               const double dfdx = points ? (*points)[j].A(i - 2 * n, col) : 0.0;
-              emit(row, layout.Var(j, col), cf * dfdx + (col == i ? cx : 0.0));
+              emit(row, layout.Var(j, layout.HessianColumn(col)), cf * dfdx + (col == i ? cx : 0.0));
             }
           } else {
             emit(row, layout.Var(j, i), cx);
@@ -131,12 +138,12 @@ void HermiteSimpsonHessian(const HermiteSimpsonLayout& layout,
   const int n = layout.n;
   int e = 0;
   for (int j = 0; j < layout.NumPoints(); ++j) {
-    for (int r = 0; r < 3 * n; ++r) {  // [θ, q, q̇]: the motor rows are linear
+    for (int r = 0; r < layout.nh(); ++r) {  // [θ, q, q̇, s]: the motor and s rows are linear
       for (int c = 0; c <= r; ++c) {
         if (!HessianEntry(n, r, c)) continue;
         if (iRow) {
-          iRow[e] = layout.Var(j, r);
-          jCol[e] = layout.Var(j, c);
+          iRow[e] = layout.Var(j, layout.HessianColumn(r));
+          jCol[e] = layout.Var(j, layout.HessianColumn(c));
         }
         if (values) values[e] = blocks ? (*blocks)[j](r, c) : 0.0;
         ++e;

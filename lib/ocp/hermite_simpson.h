@@ -25,6 +25,13 @@
 // column u has without motors, so the θ, q and acceleration rows are unchanged; a motor row
 // θ̈ = B⁻¹(τ − K(θ − q)) touches θ, q and τ of a point through a constant (n x 3n) block:
 // 15n² + 5n more nonzeros per interval. The motor rows are linear: the Hessian is as above.
+//
+// Variable stiffness (ns > 0, issue 30): ns stiffness states s last in x and their rates w = ṡ
+// last in u: x = [θ, q, q̇, (θ̇,) s], u = [u, w], w_j = [x_j, u_j] (nw = nx + n + ns). An
+// acceleration row touches s too (a = M⁻¹(−h − K(s)(q − θ))): 5n·ns more nonzeros per
+// interval; an s row is linear like a θ row (ṡ = w): 10 nonzeros per interval each. The
+// Hessian block of a point is over [θ, q, q̇, s] ((3n + ns) square): the ss and sq̇ blocks are
+// zero (a is linear in s, and K(s)(q − θ) does not involve q̇), the sθ and sq blocks are not.
 #pragma once
 
 #include <vector>
@@ -37,20 +44,28 @@ struct HermiteSimpsonLayout {
   int n = 0;  // joints
   int N = 0;  // intervals
   bool motor = false;  // torque-controlled motors: θ̇ a state, u = τ
+  int ns = 0;          // stiffness states (variable stiffness), 0: K constant
 
-  int nx() const { return (motor ? 4 : 3) * n; }
-  int nw() const { return nx() + n; }
+  int sx() const { return (motor ? 4 : 3) * n; }  // first s column of a point
+  int nx() const { return sx() + ns; }
+  int nu() const { return n + ns; }                // controls [u, w]
+  int wx() const { return nx() + n; }              // first w column of a point
+  int nw() const { return nx() + nu(); }
+  int nh() const { return 3 * n + ns; }            // a point's Hessian block: [θ, q, q̇, s]
+  int HessianColumn(int r) const { return r < 3 * n ? r : sx() + r - 3 * n; }
   int NumPoints() const { return 2 * N + 1; }
   int NumVariables() const { return NumPoints() * nw(); }
   int NumConstraints() const { return N * 2 * nx(); }
   int Var(int j, int c) const { return j * nw() + c; }
   int Row(int k, int i) const { return k * 2 * nx() + i; }  // i < nx Simpson, i ≥ nx Hermite
-  int JacobianNonzeros() const { return N * (15 * n * n + 21 * n + (motor ? 15 * n * n + 5 * n : 0)); }
+  int JacobianNonzeros() const {
+    return N * (15 * n * n + 21 * n + (motor ? 15 * n * n + 5 * n : 0) + 5 * n * ns + 10 * ns);
+  }
   int HessianBlockNonzeros() const;
   int HessianNonzeros() const { return NumPoints() * HessianBlockNonzeros(); }
 };
 
-// per-point evaluation of the dynamics: xdot = f(x_j, u_j) (nx), A = ∂a/∂[θ, q, q̇] (n x 3n)
+// per-point evaluation of the dynamics: xdot = f(x_j, u_j) (nx), A = ∂a/∂[θ, q, q̇, s] (n x 3n + ns)
 struct PointDynamics {
   Eigen::VectorXd xdot;
   Eigen::MatrixXd A;
@@ -73,7 +88,7 @@ std::vector<Eigen::VectorXd> AccelerationWeights(const HermiteSimpsonLayout& lay
                                                  const double* lambda);
 
 // one traversal over the Hessian's lower triangle: structure (blocks == nullptr) or values
-// from one symmetric (3n x 3n) block per point
+// from one symmetric (nh x nh) block per point
 void HermiteSimpsonHessian(const HermiteSimpsonLayout& layout,
                            const std::vector<Eigen::MatrixXd>* blocks, int* iRow, int* jCol,
                            double* values);

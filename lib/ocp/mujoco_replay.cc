@@ -8,6 +8,8 @@
 #include "common/errors.h"
 #include "ocp/throw_energies.h"
 #include "ocp/trajectory_rollout.h"
+#include "ocp/vsa_dynamics.h"
+#include "ocp/vsa_spring.h"
 #include "scenario/scenario_model.h"
 #include "sim/constraint_log.h"
 #include "sim/recording_row.h"
@@ -31,7 +33,8 @@ std::vector<int> MotorActAddresses(const mjModel* m, const std::vector<ScalarJoi
   return adr;
 }
 
-std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints, bool motor_side) {
+std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints, bool motor_side,
+                                       int vsa_states) {
   std::vector<std::string> columns = RecordingColumns(joints);
   for (const char* prefix : {"theta:", "u:"}) {
     for (const ScalarJoint& j : joints) columns.push_back(prefix + j.name);
@@ -54,6 +57,8 @@ std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<Scala
     columns.push_back("P:motor");
     columns.push_back("W:motor");
   }
+  for (int j = 0; j < vsa_states; ++j) columns.push_back("vsa:s" + std::to_string(j));
+  if (vsa_states > 0) columns.push_back("P:stiffness");
   return columns;
 }
 
@@ -114,12 +119,21 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
   for (const ScalarJoint& j : joints) names.push_back(j.name);
   const MotorSlots slots = motors ? FindMotorSlots(m, names) : MotorSlots{};
   const std::vector<int> act_adr = motors ? slots.theta_act : MotorActAddresses(m, joints);
+  // a variable stiffness (vsa_spring.h): K(s(t)) at every RK4 stage instead of the law's K
+  const std::optional<VsaOcp> vsa = VsaOfScenario(s, m, built.K_ref);
+  XSTIFF_CHECK(!(vsa && motors));  // the loader allows vsa with ideal motors only
+  const int ns = vsa ? vsa->ns() : 0;
   auto spring_owned = std::make_unique<SpringForce>(m, built.joints, std::move(built.law),
                                                     SpringAnchor{built.q_ref, act_adr});
   const SpringForce* spring = spring_owned.get();
   PassiveForceSet forces(m, d);
   const MotorSide* motor = nullptr;
-  if (motors) {
+  const VsaSpring* vsa_spring = nullptr;
+  if (vsa) {
+    auto owned = std::make_unique<VsaSpring>(*vsa, traj, joints, act_adr);
+    vsa_spring = owned.get();
+    forces.Push(std::move(owned));  // the law's spring is kept for nothing but its checks
+  } else if (motors) {
     auto motor_owned = std::make_unique<MotorSide>(MotorSideParams{motors->B, MotorControl::kVelocityLoop, motors->kp, slots},
                                                    *spring_owned);
     motor = motor_owned.get();
@@ -139,7 +153,7 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
   if (motor) d->act[slots.work_act] = 0;
 
   ReplayOutcome out;
-  out.recording = Recording(ReplayColumns(m, joints, motor != nullptr));
+  out.recording = Recording(ReplayColumns(m, joints, motor != nullptr, ns));
   out.warnings = built.warnings;
   ElasticJointData ocp_data = MakeElasticJointData(ocp_model);
   std::vector<double> row(out.recording.columns().size());
@@ -155,11 +169,11 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
       theta[i] = d->act[act_adr[i]];
       q[i] = d->qpos[joints[i].qpos_adr];
     }
-    RunEnergies energies = ComputeRunEnergies(m, d, spring->Energy(m, d));
+    RunEnergies energies = ComputeRunEnergies(m, d, vsa_spring ? vsa_spring->Energy(d) : spring->Energy(m, d));
     if (motor) energies.motor = motor->KineticEnergy(d);
     mjtNum vel[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, site, vel, 0);
-    const Eigen::VectorXd x_ocp = StateAt(ocp_model, ocp_data, traj, d->time);
+    const Eigen::VectorXd x_ocp = StateAt(ocp_model, ocp_data, traj, d->time, nullptr, vsa ? &*vsa : nullptr);
     const Eigen::VectorXd u = ControlAt(traj, d->time);
 
     size_t c = FillRecordingRow(d, joints, site, energies, row.data());
@@ -168,7 +182,8 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
     row[c++] = mju_norm3(vel + 3);
     for (int i = 0; i < 2 * n; ++i) row[c++] = x_ocp[n + i];
     row[c++] = EeVelocity(ocp_model, ocp_data, x_ocp.data() + n, x_ocp.data() + 2 * n).norm();
-    const Eigen::VectorXd e_cross = CrossCouplingEnergies(spring->Stiffness(m, d), theta, q);
+    const Eigen::VectorXd e_cross =
+        CrossCouplingEnergies(vsa_spring ? vsa_spring->Stiffness(d) : spring->Stiffness(m, d), theta, q);
     for (int i = 0; i < n; ++i) row[c++] = e_cross[i];
     const Eigen::VectorXd e_link = LinkKineticEnergies(m, d);
     for (int b = 0; b < e_link.size(); ++b) row[c++] = e_link[b];
@@ -180,6 +195,11 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
       row[c++] = energies.motor;
       row[c++] = motor->Power(d);
       row[c++] = motor->Work(d);
+    }
+    if (vsa_spring) {
+      const Eigen::VectorXd s_now = vsa_spring->S(d->time);
+      for (int j = 0; j < ns; ++j) row[c++] = s_now[j];
+      row[c++] = vsa_spring->Power(d);
     }
     XSTIFF_CHECK(c == row.size());
     out.recording.Append(row.data());

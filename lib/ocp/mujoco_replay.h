@@ -41,9 +41,11 @@ struct ReplayOutcome {
 // time, q:, qd:, ee:x|y|z, E:kin, E:spring, E:gravity, E:total (the core columns), then
 // theta:<j>, u:<j>, ee:speed, ocp:q:<j>, ocp:qd:<j>, ocp:ee:speed (the collocation interpolant
 // at the same times), E_cross:<j> (throw_energies.h), E:kin:<body>; with a motor side (Eq. 9)
-// then thetad:<j>, tau:<j>, E:motor (also in E:total), P:motor, W:motor
+// then thetad:<j>, tau:<j>, E:motor (also in E:total), P:motor, W:motor; with a variable
+// stiffness (vsa_states = ns > 0) then vsa:s<j> (λ or k_j, the schedule the spring follows) and
+// P:stiffness (p_stiffness = ½ (θ − q)ᵀ K̇ (θ − q), stiffness_power.h); E:spring is ½ δᵀK(s)δ
 std::vector<std::string> ReplayColumns(const mjModel* m, const std::vector<ScalarJoint>& joints,
-                                       bool motor_side = false);
+                                       bool motor_side = false, int vsa_states = 0);
 
 // The motors a replay runs with: Eq. (9) with the velocity loop of Eq. (11) tracking θ̇_d = u.
 // θ̇(0) = 0, the motors at rest with the links; the ideal model's θ̇ jumps to u(0) instead, so
@@ -58,7 +60,8 @@ struct LoopMotors {
 // (sim/timestep_advice.h HighestMotorModeFrequency), so the loop's boundary layer is resolved.
 int LoopSubsteps(const Scenario& s, double kp);
 
-// Replays traj (from x(0) = traj.x.row(0)) over [0, T] with the scenario's stiffness,
+// Replays traj (from x(0) = traj.x.row(0)) over [0, T] with the scenario's stiffness (with
+// optimal_control.vsa: K(s(t)) of traj at every RK4 stage, vsa_spring.h),
 // sampling at record.rate. ocp_model evaluates the collocation interpolant for the ocp: columns.
 // With `motors:` velocity_loop, through the scenario's loop (LoopMotors from motors:), its
 // step split by LoopSubsteps(s, 0) (metrics.json `motor_replay_timestep`).

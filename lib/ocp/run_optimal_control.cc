@@ -11,7 +11,9 @@
 #include "ocp/motor_replay.h"
 #include "ocp/mujoco_replay.h"
 #include "ocp/solve_throw.h"
+#include "ocp/stiffness_power.h"
 #include "ocp/throw_metrics.h"
+#include "ocp/vsa_dynamics.h"
 #include "scenario/scenario_model.h"
 #include "stiffness/stiffness_builder.h"
 
@@ -39,6 +41,12 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
     for (size_t i = 0; model_order && i < joints.size(); ++i) model_order = s.motors->joints[i] == joints[i].name;
     if (!model_order) throw InputError(s.name + "/" + s.variant + ": a torque-controlled throw needs a motor on every joint, in model order");
     p.motor = MotorOcp{s.motors->inertia, vec(s.motors->torque_limit)};
+  }
+  // a variable stiffness (issue 30): K(s) = Σ s_j K_j, s(0) the scenario's (vsa_dynamics.h)
+  if (std::optional<VsaOcp> v = VsaOfScenario(s, m, K)) {
+    // the fit's round-off (≤ 1e-9 relative, the loader's check) must not move θ0: K is K(s0) exactly
+    p.K = v->K(v->s0.data());
+    p.vsa = std::move(v);
   }
   switch (spec.objective) {
     case OcpObjective::kSpeed: p.objective = ObjectiveKind::kSpeed; break;
@@ -149,6 +157,9 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   if (s.motor_side() && s.motors->control == MotorControl::kVelocityLoop) AddLoopReadings(s, model, result.trajectory, replay, run);
   if (motor_replay) {
     for (const auto& [name, value] : MotorThrowMetrics(*motor_replay)) run.extra_metrics[name] = value;
+  }
+  if (problem.vsa) {
+    for (const auto& [name, value] : VsaThrowMetrics(*problem.vsa, result.trajectory)) run.extra_metrics[name] = value;
   }
   run.not_applicable = StructurallyZeroThrowMetrics(problem.K, joints);
   run.recording = std::move(replay.recording);

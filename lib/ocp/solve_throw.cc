@@ -27,7 +27,7 @@ Trajectory RestGuess(const ThrowTranscription& transcription, double T) {
   const int points = layout.NumPoints();
   traj.time = Eigen::VectorXd::LinSpaced(points, 0, T);
   traj.x = transcription.x_init().transpose().replicate(points, 1);
-  traj.u.setZero(points, layout.n);
+  traj.u.setZero(points, layout.nu());  // with a variable stiffness w ≡ 0: s ≡ s0
   if (layout.motor) {
     // torque-controlled motors hold the springs that hold the links: τ = K(θ0 − q0) = g(q0)
     // makes the rest state an equilibrium of Eq. (9) as it is of Eq. (8)
@@ -69,9 +69,11 @@ Trajectory RandomGuess(const ThrowProblem& problem, ThrowTranscription& transcri
     traj.u = guess.tau;
     return traj;
   }
-  traj.x = Rk4Rollout(transcription.model(), data, transcription.x_init(), u, traj.time,
-                      transcription.h() / 8);
-  for (int j = 0; j < traj.time.size(); ++j) traj.u.row(j) = u(traj.time[j]).transpose();
+  // with a variable stiffness the guess keeps s ≡ s0 (w ≡ 0, the columns RestGuess wrote):
+  // the fixed-stiffness guess, K(s0) = K, so w_max = 0 starts where the fixed problem starts
+  traj.x.leftCols(3 * n) = Rk4Rollout(transcription.model(), data, transcription.x_init().head(3 * n), u, traj.time,
+                                      transcription.h() / 8);
+  for (int j = 0; j < traj.time.size(); ++j) traj.u.row(j).head(n) = u(traj.time[j]).transpose();
   return traj;
 }
 

@@ -4,6 +4,9 @@
 //     Jacobian  A = ∂a/∂x (n x 3n)
 //     Hessian   ∇²(μᵀa) (3n x 3n, symmetric); its θθ and θq̇ blocks are zero (a is affine in
 //               θ with the coefficient M⁻¹K), so only the q and q̇ directions are swept
+//   With a variable stiffness (basis K_1..K_ns, issue 30) K = Σ_j s_j K_j and s are ns more
+//   inputs, x = [θ, q, q̇, s]: A is (n x 3n + ns), the Hessian (3n + ns) square, swept along
+//   q, q̇ and s (its θθ, θq̇, ss and sq̇ blocks are zero).
 //   TapedSiteVelocity    Eq. (14)'s v = J(q) q̇ of the end-effector site, y = [q, q̇]
 //     Jacobian  ∂v/∂y (3 x 2n)
 // Exact, and a few sweeps of a tape a few hundred operations long per collocation point: the
@@ -23,13 +26,19 @@ namespace xstiff {
 class TapedAcceleration {
  public:
   TapedAcceleration(const KinematicTree& tree, const Eigen::MatrixXd& K);
+  // K(s) = Σ_j s_j basis_j, s the inputs 3n..3n + ns
+  TapedAcceleration(const KinematicTree& tree, const std::vector<Eigen::MatrixXd>& basis);
 
+  void Value(const double* x, Eigen::VectorXd& a, TapeWork& work) const;
   void Jacobian(const double* x, Eigen::VectorXd& a, Eigen::MatrixXd& A, TapeWork& work) const;
   void Hessian(const double* x, const double* mu, Eigen::MatrixXd& H, TapeWork& work) const;
   int tape_size() const { return tape_.size(); }
 
  private:
+  void Record(const KinematicTree& tree, const Eigen::MatrixXd* K, const std::vector<Eigen::MatrixXd>& basis);
+
   int n_ = 0;
+  int ns_ = 0;  // stiffness inputs
   ExpressionTape tape_;
   std::vector<int> directions_;  // the inputs q and q̇
 };

@@ -68,9 +68,10 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   // the control is θ̇ within ±θ̇_max, or with torque-controlled motors τ_i within ±tau_max_i:
   // read as τ_i/tau_max_i within ±1 (the tolerance then 1e-3 of the limit)
   Trajectory control = traj;
+  control.u = traj.u.leftCols(n);  // θ̇ or τ (a variable stiffness's w follows)
   double bound = p.theta_dot_max;
   if (p.motor) {
-    control.u = traj.u * p.motor->tau_max.cwiseInverse().asDiagonal();
+    control.u = traj.u.leftCols(n) * p.motor->tau_max.cwiseInverse().asDiagonal();
     bound = 1;
   }
   const Eigen::VectorXd at_bound = FractionAtBound(control, bound, kAtBoundTolerance);

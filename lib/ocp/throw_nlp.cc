@@ -5,6 +5,7 @@
 #include "common/errors.h"
 #include "ocp/control_shape.h"
 #include "ocp/motor_rate_shape.h"
+#include "ocp/stiffness_shape.h"
 
 namespace xstiff {
 
@@ -16,8 +17,10 @@ bool ThrowNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_l
   const HermiteSimpsonLayout& layout = transcription_.layout();
   n = layout.NumVariables();
   // defects, then the control's shape, then (torque-controlled motors) the motor speed's shape
-  m = layout.NumConstraints() + ControlShapeRows(layout) + MotorRateShapeRows(layout);
-  nnz_jac_g = layout.JacobianNonzeros() + ControlShapeNonzeros(layout) + MotorRateShapeNonzeros(layout);
+  // (variable stiffness) s's shape
+  m = layout.NumConstraints() + ControlShapeRows(layout) + MotorRateShapeRows(layout) + StiffnessShapeRows(layout);
+  nnz_jac_g = layout.JacobianNonzeros() + ControlShapeNonzeros(layout) + MotorRateShapeNonzeros(layout) +
+              StiffnessShapeNonzeros(layout);
   nnz_h_lag = layout.HessianNonzeros();
   index_style = C_STYLE;
   return true;
@@ -30,14 +33,20 @@ bool ThrowNlp::get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Numbe
   const HermiteSimpsonLayout& layout = transcription_.layout();
   const Index defects = layout.NumConstraints();
   const Index shaped = defects + ControlShapeRows(layout);
-  XSTIFF_CHECK(m == shaped + MotorRateShapeRows(layout));
+  const Index stiffness = shaped + MotorRateShapeRows(layout);  // the s rows' start
+  XSTIFF_CHECK(m == stiffness + StiffnessShapeRows(layout));
   for (Index i = 0; i < defects; ++i) g_l[i] = g_u[i] = 0;  // defects are equalities
-  for (Index i = shaped; i < m; ++i) {                      // |θ̇(t)| ≤ θ̇_max between the points
+  for (Index i = stiffness; i < m; ++i) {  // s_min ≤ s(t) ≤ s_max between the points, row k·2ns + side·ns + j
+    const int j = static_cast<int>((i - stiffness) % layout.ns);
+    g_l[i] = transcription_.vsa()->s_min[j];
+    g_u[i] = transcription_.vsa()->s_max[j];
+  }
+  for (Index i = shaped; i < stiffness; ++i) {  // |θ̇(t)| ≤ θ̇_max between the points
     g_l[i] = -transcription_.theta_dot_max();
     g_u[i] = transcription_.theta_dot_max();
   }
   for (Index i = defects; i < shaped; ++i) {  // |u(t)| ≤ θ̇_max (τ: tau_max_i) between the points, row k·n + i
-    const double bound = transcription_.ControlBound(static_cast<int>((i - defects) % layout.n));
+    const double bound = transcription_.ControlBound(static_cast<int>((i - defects) % layout.nu()));
     g_l[i] = -bound;
     g_u[i] = bound;
   }
@@ -69,6 +78,8 @@ bool ThrowNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
   if (const MotorRow* row = transcription_.motor_row()) {
     MotorRateShapeValues(layout, transcription_.h(), *row, x, g + layout.NumConstraints() + ControlShapeRows(layout));
   }
+  StiffnessShapeValues(layout, transcription_.h(), x,
+                       g + layout.NumConstraints() + ControlShapeRows(layout) + MotorRateShapeRows(layout));
   return true;
 }
 
@@ -78,16 +89,21 @@ bool ThrowNlp::eval_jac_g(Index, const Number* x, bool, Index, Index nele_jac, I
   const Index defect_nonzeros = layout.JacobianNonzeros();
   const Index shape_nonzeros = defect_nonzeros + ControlShapeNonzeros(layout);  // where the motor speed's start
   const int rate_row = layout.NumConstraints() + ControlShapeRows(layout);
-  XSTIFF_CHECK(nele_jac == shape_nonzeros + MotorRateShapeNonzeros(layout));
+  const Index stiffness_nonzeros = shape_nonzeros + MotorRateShapeNonzeros(layout);  // where s's shape starts
+  const int stiffness_row = rate_row + MotorRateShapeRows(layout);
+  XSTIFF_CHECK(nele_jac == stiffness_nonzeros + StiffnessShapeNonzeros(layout));
   const MotorRow* row = transcription_.motor_row();
   if (values == nullptr) {
     transcription_.JacobianStructure(iRow, jCol);
     ControlShapeJacobian(layout, layout.NumConstraints(), iRow + defect_nonzeros, jCol + defect_nonzeros, nullptr);
     if (row) MotorRateShapeJacobian(layout, transcription_.h(), *row, rate_row, iRow + shape_nonzeros, jCol + shape_nonzeros, nullptr);
+    StiffnessShapeJacobian(layout, transcription_.h(), stiffness_row, iRow + stiffness_nonzeros,
+                           jCol + stiffness_nonzeros, nullptr);
   } else {
     transcription_.JacobianValues(x, values);
     ControlShapeJacobian(layout, layout.NumConstraints(), nullptr, nullptr, values + defect_nonzeros);
     if (row) MotorRateShapeJacobian(layout, transcription_.h(), *row, rate_row, nullptr, nullptr, values + shape_nonzeros);
+    StiffnessShapeJacobian(layout, transcription_.h(), stiffness_row, nullptr, nullptr, values + stiffness_nonzeros);
   }
   return true;
 }

@@ -1,6 +1,8 @@
 // User-facing checks of a ThrowProblem: each message says what was wrong and how to fix it.
 #include "ocp/throw_problem.h"
 
+#include <cmath>
+
 #include <IpReturnCodes.hpp>
 
 #include "common/errors.h"
@@ -42,15 +44,40 @@ void ValidateThrowProblem(const ThrowProblem& p, const mjModel* m) {
     Require(p.motor->tau_max.size() == n && p.motor->tau_max.allFinite() && p.motor->tau_max.minCoeff() > 0,
             "the torque limits must be nv = " + nv + " positive values (N·m)");
   }
+  if (p.vsa) {
+    const VsaOcp& v = *p.vsa;
+    const long ns = v.ns();
+    Require(!p.motor, "a variable stiffness (vsa) works with ideal motors only; remove motors or vsa");
+    Require(ns >= 1, "vsa needs at least one stiffness matrix K_j");
+    for (const Eigen::MatrixXd& Kj : v.basis) {
+      Require(Kj.rows() == n && Kj.cols() == n && Kj.allFinite() && Kj.isApprox(Kj.transpose(), 1e-12),
+              "each vsa matrix K_j must be a symmetric " + nv + "x" + nv + " matrix");
+    }
+    Require(v.s0.size() == ns && v.s_min.size() == ns && v.s_max.size() == ns, "vsa s0, min, max need one value per K_j");
+    Require(v.s_min.allFinite() && v.s_max.allFinite() && v.s_min.minCoeff() > 0,
+            "vsa min must be positive: the spring must stay positive definite");
+    Require((v.s_min.array() <= v.s_max.array()).all(), "vsa min must not exceed vsa max");
+    Require((v.s0.array() >= v.s_min.array()).all() && (v.s0.array() <= v.s_max.array()).all(),
+            "the scenario's stiffness must lie within [vsa min, vsa max]");
+    Require(std::isfinite(v.w_max) && v.w_max >= 0, "vsa w_max must be zero or positive");
+    Require((v.K(v.s0.data()) - p.K).norm() <= 1e-9 * (1 + p.K.norm()), "K must equal K(s0) of the vsa");
+  }
   if (p.initial_guess == InitialGuessKind::kGiven) {
     const long points = 2L * p.N + 1;
-    const long nx = (p.motor ? 4 : 3) * n;
+    const long ns = p.vsa ? p.vsa->ns() : 0;
+    const long nx = (p.motor ? 4 : 3) * n + ns;
     Require(p.guess.x.rows() == points && p.guess.x.cols() == nx &&
-                p.guess.u.rows() == points && p.guess.u.cols() == n,
+                p.guess.u.rows() == points && p.guess.u.cols() == n + ns,
             std::string("the given guess must have 2N+1 rows of ") +
                 (p.motor ? "[theta, q, qd, theta_dot] (4nv) and tau (nv)" : "[theta, q, qd] (3nv) and u (nv)") +
                 "; pass a previous solution of the same N");
   }
+}
+
+Eigen::MatrixXd VsaOcp::K(const double* s) const {
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(basis.at(0).rows(), basis.at(0).cols());
+  for (int j = 0; j < ns(); ++j) K += s[j] * basis[j];
+  return K;
 }
 
 const char* ToString(ObjectiveKind kind) {

@@ -9,6 +9,11 @@
 // With torque-controlled motors (ThrowProblem::motor) the same problem on the full Eq. (8)-(9)
 // dynamics (motor_dynamics.h): x = [θ, q, q̇, θ̇] (4n), u = τ (n), x(0) = [θ0, q0, 0, 0],
 // |τ_i| ≤ tau_max_i, and |θ̇| ≤ θ̇_max becomes a bound on the state θ̇.
+//
+// With a variable stiffness (ThrowProblem::vsa, issue 30) K is a state too: K(s) = Σ_j s_j K_j
+// with constant K_j, ṡ = w a control, s_min ≤ s ≤ s_max, |w| ≤ w_max; x = [θ, q, q̇, s],
+// u = [θ̇, w], s(0) = s0 with K(s0) = K (so θ0 is the same). Coupled VSA: one K_1 = M(q0),
+// s = λ; uncoupled: K_j = e_j e_jᵀ, s_j = k_j; common: K_1 = I, s = k.
 #pragma once
 
 #include <cstdint>
@@ -49,8 +54,20 @@ enum class InitialGuessKind {
 struct Trajectory {
   Eigen::VectorXd time;  // s (2N+1)
   Eigen::MatrixXd x;     // (2N+1 x 3n) rows [θ, q, q̇]: rad, rad, rad/s;
-                         // torque-controlled motors: (2N+1 x 4n) rows [θ, q, q̇, θ̇]
-  Eigen::MatrixXd u;     // (2N+1 x n) θ̇: rad/s; torque-controlled motors: τ, N·m
+                         // torque-controlled motors: (2N+1 x 4n) rows [θ, q, q̇, θ̇];
+                         // variable stiffness: ns more columns s last
+  Eigen::MatrixXd u;     // (2N+1 x n) θ̇: rad/s; torque-controlled motors: τ, N·m;
+                         // variable stiffness: ns more columns w = ṡ last
+};
+
+// a stiffness that is a state of the throw: K(s) = Σ_j s_j basis_j (ThrowProblem::vsa)
+struct VsaOcp {
+  std::vector<Eigen::MatrixXd> basis;  // K_j, (n x n) each, symmetric positive semidefinite
+  Eigen::VectorXd s0;                  // (ns) s(0): K(s0) = ThrowProblem::K
+  Eigen::VectorXd s_min, s_max;        // (ns) bounds on s at every instant
+  double w_max = 0;                    // |ṡ_j| ≤ w_max (units of s per second)
+  int ns() const { return static_cast<int>(basis.size()); }
+  Eigen::MatrixXd K(const double* s) const;  // Σ_j s_j K_j
 };
 
 struct ThrowProblem {
@@ -66,6 +83,8 @@ struct ThrowProblem {
   Eigen::VectorXd qd_max;       // rad/s (n), |q̇_i| bound (the paper's box set X); empty: none
   // torque-controlled motors (Eq. 9, motor_dynamics.h); none: ideal motors, θ̇ = u (Eq. 12)
   std::optional<MotorOcp> motor;
+  // variable stiffness (issue 30); none: K constant. Not with motor (Eq. 9's row would turn nonlinear)
+  std::optional<VsaOcp> vsa;
 
   ObjectiveKind objective = ObjectiveKind::kSpeed;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // for kDirection (normalised)

@@ -23,6 +23,14 @@ ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
   layout_.n = n;
   layout_.N = problem.N;
   layout_.motor = problem.motor.has_value();
+  layout_.ns = problem.vsa ? problem.vsa->ns() : 0;
+  if (problem.vsa) {
+    if (!model.exact_derivatives) {
+      throw InputError("optimal control: a variable stiffness (vsa) needs exact derivatives, a tree of hinge and "
+                       "slide joints (" + model.derivatives_note + ")");
+    }
+    vsa_tape_ = std::make_shared<TapedAcceleration>(model.tree, problem.vsa->basis);
+  }
   if (problem.motor) motor_row_ = MakeMotorRow(problem.motor->B, problem.K);
   h_ = problem.T / problem.N;
   if (problem_.objective == ObjectiveKind::kDirection) problem_.direction.normalize();
@@ -30,6 +38,7 @@ ThrowTranscription::ThrowTranscription(const ThrowProblem& problem,
   x_init_.setZero(layout_.nx());  // at rest: q̇ = 0 (and θ̇ = 0)
   x_init_.head(n) = BalancedTheta(model, data_, problem.q0);
   x_init_.segment(n, n) = problem.q0;
+  if (problem.vsa) x_init_.tail(layout_.ns) = problem.vsa->s0;  // K(s0) = K: θ0 as without vsa
 
   // joint ranges: the problem's, else the model's limited joints
   q_min_ = Eigen::VectorXd::Constant(n, -kInf);
@@ -58,12 +67,19 @@ void ThrowTranscription::Bounds(double* z_l, double* z_u) const {
       z_u[layout_.Var(j, n + i)] = q_max_[i];
       z_l[layout_.Var(j, 2 * n + i)] = -qd_max_[i];  // q̇
       z_u[layout_.Var(j, 2 * n + i)] = qd_max_[i];
-      z_l[layout_.Var(j, 3 * n + i)] = -problem_.theta_dot_max;  // u = θ̇, or the state θ̇ with motors
-      z_u[layout_.Var(j, 3 * n + i)] = problem_.theta_dot_max;
+      const int theta_rate = problem_.motor ? 3 * n + i : layout_.nx() + i;  // the state θ̇ with motors, else u
+      z_l[layout_.Var(j, theta_rate)] = -problem_.theta_dot_max;
+      z_u[layout_.Var(j, theta_rate)] = problem_.theta_dot_max;
       if (problem_.motor) {
         z_l[layout_.Var(j, 4 * n + i)] = -problem_.motor->tau_max[i];  // u = τ
         z_u[layout_.Var(j, 4 * n + i)] = problem_.motor->tau_max[i];
       }
+    }
+    for (int c = 0; c < layout_.ns; ++c) {  // variable stiffness: s_min ≤ s ≤ s_max, |w| ≤ w_max
+      z_l[layout_.Var(j, layout_.sx() + c)] = problem_.vsa->s_min[c];
+      z_u[layout_.Var(j, layout_.sx() + c)] = problem_.vsa->s_max[c];
+      z_l[layout_.Var(j, layout_.wx() + c)] = -problem_.vsa->w_max;
+      z_u[layout_.Var(j, layout_.wx() + c)] = problem_.vsa->w_max;
     }
   }
   // the initial state is fixed: at rest at q0, springs balancing gravity
@@ -132,6 +148,17 @@ void ThrowTranscription::EvaluatePoints(const double* z, bool with_jacobian) {
     const double* w = z + layout_.Var(j, 0);
     PointDynamics& p = points_[j];
     p.xdot.resize(layout_.nx());
+    if (vsa_tape_) {
+      // x = [θ, q, q̇, s], u = [θ̇, w]: f = [θ̇; q̇; a(θ, q, q̇, s); w]
+      if (with_jacobian) {
+        vsa_tape_->Jacobian(w, a_, p.A, data_.tape_work);
+      } else {
+        vsa_tape_->Value(w, a_, data_.tape_work);
+      }
+      p.xdot << Eigen::Map<const Eigen::VectorXd>(w + layout_.nx(), n), Eigen::Map<const Eigen::VectorXd>(w + 2 * n, n),
+          a_, Eigen::Map<const Eigen::VectorXd>(w + layout_.wx(), layout_.ns);
+      continue;
+    }
     if (with_jacobian) {
       AccelerationJacobian(model_, data_, w, a_, p.A);
       p.xdot.head(3 * n) << Eigen::Map<const Eigen::VectorXd>(w + 3 * n, n),
@@ -166,7 +193,11 @@ void ThrowTranscription::HessianValues(const double* z, double sigma, const doub
                                        double* values) {
   const std::vector<Eigen::VectorXd> mu = AccelerationWeights(layout_, h_, lambda);
   for (int j = 0; j < layout_.NumPoints(); ++j) {
-    AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+    if (vsa_tape_) {
+      vsa_tape_->Hessian(z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j], data_.tape_work);
+    } else {
+      AccelerationHessian(model_, data_, z + layout_.Var(j, 0), mu[j].data(), hess_blocks_[j]);
+    }
   }
   if (sigma != 0) AddObjectiveHessian(z, sigma, hess_blocks_[2 * problem_.N]);
   HermiteSimpsonHessian(layout_, &hess_blocks_, nullptr, nullptr, values);
@@ -189,7 +220,7 @@ void ThrowTranscription::AddObjectiveHessian(const double* z, double sigma, Eige
       if (exact) hess.col(i) = (g_plus - g_minus) / (2 * kObjectiveGradientStep);
     }
     if (exact) {
-      H.bottomRightCorner(2 * n, 2 * n) += sigma * 0.5 * (hess + hess.transpose());
+      H.block(n, n, 2 * n, 2 * n) += sigma * 0.5 * (hess + hess.transpose());  // [q, q̇] (s follows with vsa)
       return;
     }
   }
@@ -225,27 +256,27 @@ double ThrowTranscription::MaxDefect(const double* z) {
 }
 
 Eigen::VectorXd ThrowTranscription::Pack(const Trajectory& traj) const {
-  const int n = layout_.n, nx = layout_.nx();
+  const int nu = layout_.nu(), nx = layout_.nx();
   XSTIFF_CHECK(traj.x.rows() == layout_.NumPoints() && traj.x.cols() == nx);
-  XSTIFF_CHECK(traj.u.rows() == layout_.NumPoints() && traj.u.cols() == n);
+  XSTIFF_CHECK(traj.u.rows() == layout_.NumPoints() && traj.u.cols() == nu);
   Eigen::VectorXd z(layout_.NumVariables());
   for (int j = 0; j < layout_.NumPoints(); ++j) {
     z.segment(layout_.Var(j, 0), nx) = traj.x.row(j).transpose();
-    z.segment(layout_.Var(j, nx), n) = traj.u.row(j).transpose();
+    z.segment(layout_.Var(j, nx), nu) = traj.u.row(j).transpose();
   }
   return z;
 }
 
 Trajectory ThrowTranscription::Unpack(const double* z) const {
-  const int n = layout_.n, nx = layout_.nx(), points = layout_.NumPoints();
+  const int nu = layout_.nu(), nx = layout_.nx(), points = layout_.NumPoints();
   Trajectory traj;
   traj.time.resize(points);
   traj.x.resize(points, nx);
-  traj.u.resize(points, n);
+  traj.u.resize(points, nu);
   for (int j = 0; j < points; ++j) {
     traj.time[j] = j * h_ / 2;
     traj.x.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, 0), nx).transpose();
-    traj.u.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, nx), n).transpose();
+    traj.u.row(j) = Eigen::Map<const Eigen::VectorXd>(z + layout_.Var(j, nx), nu).transpose();
   }
   return traj;
 }

@@ -8,8 +8,12 @@
 //   Hessian    σ ∇²J + Σ_j ∇²(μ_jᵀ a(x_j)), μ_j from the multipliers (AccelerationWeights)
 // With torque-controlled motors (problem.motor, motor_dynamics.h): w_0 = [θ0, q0, 0, 0] fixed,
 // |θ̇_j| ≤ θ̇_max (a state bound), |τ_j,i| ≤ tau_max_i; the motor rows add nothing to the Hessian.
+// With a variable stiffness (problem.vsa): s_min ≤ s_j ≤ s_max, |w_j| ≤ w_max, s_0 = s0; a and
+// its derivatives from a tape with s among its inputs (taped_acceleration.h), so exact
+// derivatives are required (hinge and slide trees).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -33,7 +37,12 @@ class ThrowTranscription {
   // the bound on control i between the points (control_shape.h): θ̇_max, or tau_max_i (N·m) with motors
   // Eq. (9)'s row with torque-controlled motors, else nullptr
   const MotorRow* motor_row() const { return problem_.motor ? &motor_row_ : nullptr; }
-  double ControlBound(int i) const { return problem_.motor ? problem_.motor->tau_max[i] : problem_.theta_dot_max; }
+  // control i ≥ n is the stiffness rate w (vsa): w_max
+  double ControlBound(int i) const {
+    if (i >= layout_.n) return problem_.vsa->w_max;
+    return problem_.motor ? problem_.motor->tau_max[i] : problem_.theta_dot_max;
+  }
+  const VsaOcp* vsa() const { return problem_.vsa ? &*problem_.vsa : nullptr; }
 
   void Bounds(double* z_l, double* z_u) const;
 
@@ -71,6 +80,7 @@ class ThrowTranscription {
   MotorRow motor_row_;                // Eq. (9) with motors (motor_dynamics.h), else empty
   Eigen::VectorXd q_min_, q_max_;     // rad (n)
   Eigen::VectorXd qd_max_;            // rad/s (n), kInf where unbounded
+  std::shared_ptr<const TapedAcceleration> vsa_tape_;  // a(θ, q, q̇, s) with a variable stiffness
   std::vector<PointDynamics> points_;
   std::vector<Eigen::MatrixXd> hess_blocks_;
   Eigen::VectorXd a_;  // work: one point's acceleration

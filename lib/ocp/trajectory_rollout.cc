@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "ocp/vsa_dynamics.h"
 
 namespace xstiff {
 namespace {
@@ -66,8 +67,9 @@ Eigen::VectorXd ControlIntegral(const Trajectory& traj, double t0, double t1) {
 }
 
 Eigen::VectorXd StateAt(const ElasticJointModel& model, ElasticJointData& data,
-                        const Trajectory& traj, double t, const MotorRow* motor) {
-  const int nx = (motor ? 4 : 3) * model.n;
+                        const Trajectory& traj, double t, const MotorRow* motor, const VsaOcp* vsa) {
+  const int nx = (motor ? 4 : 3) * model.n + (vsa ? vsa->ns() : 0);
+  XSTIFF_CHECK(traj.x.cols() == nx);
   const IntervalPoint p = Locate(traj, t);
   Eigen::VectorXd f[3];
   for (int i = 0; i < 3; ++i) {
@@ -76,6 +78,8 @@ Eigen::VectorXd StateAt(const ElasticJointModel& model, ElasticJointData& data,
     f[i].resize(nx);
     if (motor) {
       FullDynamics(model, data, *motor, x.data(), u.data(), f[i].data());
+    } else if (vsa) {
+      VsaDynamics(model, data, *vsa, x.data(), u.data(), f[i].data());
     } else {
       Dynamics(model, data, x.data(), u.data(), f[i].data());
     }

@@ -29,9 +29,11 @@ Eigen::VectorXd ControlAt(const Trajectory& traj, double t);
 // ∫_{t0}^{t1} u(t) dt (n), rad, exact for the piecewise quadratic; 0 ≤ t0 ≤ t1 ≤ T
 Eigen::VectorXd ControlIntegral(const Trajectory& traj, double t0, double t1);
 
-// x(t) (3n, or 4n with motor) from the cubic above; f at the interval's three points
+// x(t) (3n, or 4n with motor, 3n + ns with vsa) from the cubic above; f at the interval's three
+// points (with vsa, Eq. 12 at K(s): vsa_dynamics.h)
 Eigen::VectorXd StateAt(const ElasticJointModel& model, ElasticJointData& data,
-                        const Trajectory& traj, double t, const MotorRow* motor = nullptr);
+                        const Trajectory& traj, double t, const MotorRow* motor = nullptr,
+                        const VsaOcp* vsa = nullptr);
 
 // RK4 of ẋ = f(x, u(t)) from x0 over [0, T] in steps of at most dt; returns the states at the
 // times in `samples` (ascending, within [0, T]) as rows (samples x 3n, or 4n with motor)

@@ -210,6 +210,11 @@ class MotorsParser {
                                         : "a free run's torque is its profile, not optimised"));
     }
     if (throw_run) {
+      // a variable stiffness (optimal_control.vsa) is transcribed with ideal motors only: Eq. (9)'s
+      // row K(s)(θ − q) would turn nonlinear, and the replays hold K fixed
+      if (s.optimal_control()->vsa && spec.control != MotorControl::kIdeal) {
+        r_.Fail(control, Path(".control"), "optimal_control.vsa works with ideal motors only: set control ideal or remove vsa");
+      }
       if (spec.control == MotorControl::kFree) {
         r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12), velocity_loop "
                                            "(Eq. 11, tracking the optimal u) or torque (τ optimised, Eq. 8-9)");

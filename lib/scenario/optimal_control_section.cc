@@ -11,7 +11,8 @@ namespace {
 
 const std::vector<std::string> kKeys = {"T",     "N",          "theta_dot_max", "objective", "direction",
                                         "hessian", "guess",    "seed",          "multistart", "q_min",
-                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver"};
+                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver", "vsa"};
+const std::vector<std::string> kVsaKeys = {"kind", "min", "max", "w_max"};
 constexpr double kNoBound = 1e20;  // Ipopt reads |bound| ≥ 1e19 as none
 
 // a whole number in [lo, hi]
@@ -86,12 +87,49 @@ class SectionParser {
       }
     }
     CheckScenario(node, s, spec);
+    if (node["vsa"]) spec.vsa = ParseVsa(node["vsa"], s, spec);
     return spec;
   }
 
  private:
   std::string Path(const std::string& key) const {
     return (key.empty() ? "optimal_control" : "optimal_control." + key) + label_;
+  }
+
+  // vsa: {kind, min, max, w_max}, all required but kind (coupled)
+  OcpVsaSpec ParseVsa(const YAML::Node& node, const Scenario& s, const OptimalControlSpec&) const {
+    const std::string path = Path("vsa");
+    if (!node.IsMap()) r_.Fail(node, path, "expected a map {kind, min, max, w_max}");
+    r_.RejectUnknownKeys(node, path, kVsaKeys);
+    OcpVsaSpec v;
+    if (node["kind"]) v.kind = r_.Enum(node["kind"], path + ".kind", kVsaKindNames);
+    for (const char* key : {"min", "max", "w_max"}) {
+      if (!node[key]) r_.Fail(node, path, std::string("missing ") + key + " (vsa needs min, max and w_max)");
+    }
+    v.min = r_.Number(node["min"], path + ".min");
+    v.max = r_.Number(node["max"], path + ".max");
+    v.w_max = r_.Number(node["w_max"], path + ".w_max");
+    if (!(v.min > 0)) r_.Fail(node["min"], path + ".min", "must be positive: K(t) must stay positive definite");
+    if (!(v.max >= v.min)) r_.Fail(node["max"], path + ".max", "must be at least vsa.min");
+    if (!(v.w_max >= 0)) r_.Fail(node["w_max"], path + ".w_max", "must be zero or positive (0: the stiffness stays fixed)");
+    // the scenario's K must be a member of the family, and inside [min, max]
+    const BuiltStiffness built = r_.Located(node, path, [&] { return BuildStiffness(m_, s.stiffness, s.initial.q); });
+    const VsaFamily family = MakeVsaFamily(v.kind, built.M_ref, built.K_ref);
+    if (family.residual > 1e-9) {  // round-off of the law's own K
+      r_.Fail(node["kind"] ? node["kind"] : node, path + ".kind",
+              std::string("the scenario's K is not of the ") + NameOf(kVsaKindNames, v.kind) +
+                  " form (coupled: stiffness.law scaled_inertia; uncoupled_common: diagonal with equal k; "
+                  "uncoupled_each: diagonal)");
+    }
+    for (Eigen::Index j = 0; j < family.s0.size(); ++j) {
+      if (family.s0[j] < v.min * (1 - 1e-12) || family.s0[j] > v.max * (1 + 1e-12)) {
+        std::ostringstream msg;
+        msg << "the scenario's stiffness (" << family.s0[j] << ") lies outside [min, max] = [" << v.min << ", " << v.max
+            << "]; s(0) is the scenario's K";
+        r_.Fail(node, path, msg.str());
+      }
+    }
+    return v;
   }
 
   // what Eq. (12) as transcribed can and cannot represent
@@ -168,6 +206,14 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   Numbers(out, spec.link_velocity_max);
   out << YAML::Key << "tol" << YAML::Value << spec.tol;
   out << YAML::Key << "max_iter" << YAML::Value << spec.max_iter;
+  if (spec.vsa) {
+    out << YAML::Key << "vsa" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "kind" << YAML::Value << NameOf(kVsaKindNames, spec.vsa->kind);
+    out << YAML::Key << "min" << YAML::Value << spec.vsa->min;
+    out << YAML::Key << "max" << YAML::Value << spec.vsa->max;
+    out << YAML::Key << "w_max" << YAML::Value << spec.vsa->w_max;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 

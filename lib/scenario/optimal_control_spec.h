@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/enum_names.h"
+#include "stiffness/vsa_family.h"
 
 namespace xstiff {
 
@@ -26,6 +28,16 @@ inline constexpr EnumName<OcpLinearSolver> kOcpLinearSolverNames[] = {{OcpLinear
 // rest (stays at the trivial stationary point) | random
 enum class OcpGuess { kRest, kRandom };
 inline constexpr EnumName<OcpGuess> kOcpGuessNames[] = {{OcpGuess::kRest, "rest"}, {OcpGuess::kRandom, "random"}};
+
+// `vsa:` a variable stiffness as a control of the throw (issue 30, stiffness/vsa_family.h):
+// K(t) = Σ_j s_j(t) K_j, ṡ = w, min ≤ s_j ≤ max at every instant, |w_j| ≤ w_max; s(0) from the
+// scenario's stiffness. Units of s: λ (1/s²) for coupled, k (N·m/rad) for the uncoupled kinds.
+struct OcpVsaSpec {
+  VsaKind kind = VsaKind::kCoupled;
+  double min = 0;     // s_min > 0: K stays positive definite
+  double max = 0;     // s_max ≥ min
+  double w_max = 0;   // s per second, ≥ 0 (0: the fixed-stiffness throw)
+};
 
 struct OptimalControlSpec {
   double T = 1.0;                 // s, final time; the replay runs [0, T]
@@ -46,6 +58,7 @@ struct OptimalControlSpec {
 
   double tol = 1e-8;              // Ipopt tol
   int max_iter = 3000;            // Ipopt max_iter; hitting it is a failed run
+  std::optional<OcpVsaSpec> vsa;  // none: K constant (Eq. 10)
 };
 
 }  // namespace xstiff

@@ -1,0 +1,5 @@
+model: ../../models/double_pendulum.xml
+stiffness: {law: scaled_inertia, lambda: 50, mode: fixed}
+optimal_control:
+  T: 0.5
+  vsa: {kind: coupled, min: 0, max: 100, w_max: 50}
