@@ -3,8 +3,8 @@
 #   fixed coupled      K = 50·M(q0)
 #   fixed uncoupled    K = k·I, the Frobenius twin of 50·M(q0) (‖K‖_F equal; docs/stiffness.md)
 #   coupled VSA        K(t) = λ(t)·M(q0),  λ ∈ [25, 100] 1/s²
-#   uncoupled VSA      K(t) = k(t)·I,      k ∈ [25, 100]·c, c = ‖M(q0)‖_F/√2 = 1.1157 N·m·s²/rad
-# The Frobenius twin is linear in λ, so the one factor c maps λ's range, its start (50 → 55.79)
+#   uncoupled VSA      K(t) = k(t)·I,      k ∈ [25, 100]·c, c = ‖M(q0)‖_F/√2 = 1.11696 kg·m²
+# The Frobenius twin is linear in λ, so the one factor c maps λ's range, its start (50 → 55.848)
 # and its rate (w_max) alike: at every instant ‖K_uncoupled‖_F equals ‖K_coupled‖_F of the same λ.
 # A slow (w_max = 50 1/s³: the whole range in 1.5 s, longer than the throw) and a fast
 # (w_max = 1000: the whole range in 75 ms) mechanism.
@@ -19,13 +19,13 @@ initial:
   q: [0, 0]
 optimal_control:
   T: 1.0
-  N: 50
+  N: 100
   theta_dot_max: 2.0
   objective: speed
   hessian: exact
   guess: random
   seed: 1
-  multistart: 4
+  multistart: 8
 
 variants:
   fixed_coupled:
@@ -40,7 +40,7 @@ variants:
     optimal_control: {vsa: {kind: coupled, min: 25, max: 100, w_max: 1000}}
   vsa_uncoupled_slow:
     stiffness: {law: uncoupled_twin, lambda: 50, match: frobenius}
-    optimal_control: {vsa: {kind: uncoupled_common, min: 27.893, max: 111.57, w_max: 55.786}}
+    optimal_control: {vsa: {kind: uncoupled_common, min: 27.924, max: 111.696, w_max: 55.848}}
   vsa_uncoupled_fast:
     stiffness: {law: uncoupled_twin, lambda: 50, match: frobenius}
-    optimal_control: {vsa: {kind: uncoupled_common, min: 27.893, max: 111.57, w_max: 1115.7}}
+    optimal_control: {vsa: {kind: uncoupled_common, min: 27.924, max: 111.696, w_max: 1116.96}}
