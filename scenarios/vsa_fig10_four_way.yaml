@@ -26,6 +26,12 @@ optimal_control:
   guess: random
   seed: 1
   multistart: 8
+expect:
+  ipopt_status: {max: 1}
+  constraint_violation: {max: 1.0e-6}
+  # every design's replay follows its optimum to 1.7e-3 (measured) but the fast uncoupled VSA's
+  # (3.6e-2 at N = 100: its switching stiffness is not resolved yet; docs/optimal_control.md)
+  replay_speed_error: {max: 0.05}
 
 variants:
   fixed_coupled:

@@ -4,7 +4,6 @@
 // the points.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <random>
 
 #include "ocp/solve_throw.h"
@@ -211,9 +210,9 @@ TEST_F(VsaTest, ZeroRateGivesTheFixedStiffnessOptimum) {
   for (VsaKind kind : {VsaKind::kCoupled}) {
     const ThrowResult b = SolveThrow(WithVsa(fixed, kind, 0.5, 2, 0));
     ASSERT_TRUE(b.success()) << b.stats.status_name;
-    // 1e-6 relative (issue 30): Ipopt's tol is 1e-8, the two iterate alike
+    // 1e-6 relative (issue 30): Ipopt's tol is 1e-8, the two iterate alike; measured 4e-10
+    // (8.039900087 against 8.039900084 m/s), uncoupled equal to the printed digits
     EXPECT_NEAR(b.stats.ee_speed, a.stats.ee_speed, 1e-6 * a.stats.ee_speed);
-    std::printf("measured: fixed %.9f vsa(w_max=0) %.9f m/s\n", a.stats.ee_speed, b.stats.ee_speed);
     EXPECT_LT((b.trajectory.x.col(6).array() - 50).abs().maxCoeff(), 1e-9);
   }
   // the uncoupled Fig. 10 spring, diag(K_c) (the paper's equal-λ uncoupled throw), each k its own state
@@ -224,7 +223,6 @@ TEST_F(VsaTest, ZeroRateGivesTheFixedStiffnessOptimum) {
   const ThrowResult e = SolveThrow(WithVsa(uncoupled, VsaKind::kUncoupledEach, 0.5, 2, 0));
   ASSERT_TRUE(e.success()) << e.stats.status_name;
   EXPECT_NEAR(e.stats.ee_speed, c.stats.ee_speed, 1e-6 * c.stats.ee_speed);
-  std::printf("measured: uncoupled fixed %.9f vsa(w_max=0) %.9f m/s\n", c.stats.ee_speed, e.stats.ee_speed);
 }
 
 // E = ½ q̇ᵀM q̇ + V_g(q) + ½ δᵀK(s)δ at grid point j
@@ -252,10 +250,10 @@ TEST_F(VsaTest, EnergyBalanceClosesWithTheStiffnessWork) {
   // the stiffness varies on the optimum, and its mechanism does work worth resolving
   EXPECT_GT((traj.x.col(6).array() - 50).abs().maxCoeff(), 1.0);
   EXPECT_GT(std::abs(work.W_stiffness), 1e-3 * std::abs(dE)) << work.W_stiffness << " of " << dE;
-  // closes to the transcription's accuracy: Simpson's rule of the powers on the N = 30 grid
+  // closes to the transcription's accuracy: Simpson's rule of the powers on the N = 30 grid.
+  // Measured: ΔE = 163.87 J, W_motor = 141.61 J, W_stiffness = 22.51 J, gap 0.25 J (1.5e-3);
+  // 1e-2 leaves room for the grid, and is 9 times below W_stiffness: leaving it out fails
   const double gap = std::abs(dE - work.W_motor - work.W_stiffness);
-  std::printf("measured: v %.6f dE %.6f W_motor %.6f W_stiffness %.6f gap %.3e lambda [%.3f, %.3f]\n", r.stats.ee_speed, dE,
-              work.W_motor, work.W_stiffness, gap, traj.x.col(6).minCoeff(), traj.x.col(6).maxCoeff());
   EXPECT_LT(gap, 1e-2 * std::abs(dE)) << "dE " << dE << " W_motor " << work.W_motor << " W_stiffness " << work.W_stiffness;
   // s(t) keeps [s_min, s_max] between the points: the cubic with slopes w (stiffness_shape.h)
   const double h = p.T / p.N;
