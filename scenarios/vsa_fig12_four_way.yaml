@@ -46,3 +46,43 @@ variants:
   vsa_uncoupled_fast:
     stiffness: {law: uncoupled_twin, lambda: 75, match: frobenius}
     optimal_control: {vsa: {kind: uncoupled_common, min: 22.498, max: 89.993, w_max: 899.93}}
+  # uncoupled_each (a k_i(t) per joint) is Fig. 10's (scenarios/vsa_fig10_four_way.yaml): here it
+  # costs 74 s (slow) and over 10 min (fast: 1400-2600 iterations a start, 40.8-46.3 m/s, not
+  # resolved by the grid), measured 2026-12-25; docs/optimal_control.md
+
+report:
+  figure_width: text
+  figures:
+    - {layout: variable_stiffness, file: vsa_fig12,
+       variants: [vsa_coupled_slow, vsa_uncoupled_slow, vsa_coupled_fast, vsa_uncoupled_fast, fixed_coupled, fixed_uncoupled]}
+  readme:
+    label: "Variable stiffness: Fig. 12 four ways"
+    numbers: "fixed {fixed_coupled.ee_speed_replay|3} coupled vs {fixed_uncoupled.ee_speed_replay|3} uncoupled m/s; slow VSA {vsa_coupled_slow.ee_speed_replay|3} vs {vsa_uncoupled_slow.ee_speed_replay|3}; fast VSA {vsa_coupled_fast.ee_speed_replay|3} vs {vsa_uncoupled_fast.ee_speed_replay|3}"
+  title: "Beyond the paper: variable stiffness — Fig. 12 four ways"
+  summary: >-
+    The shoulder/elbow throw (T = 0.75 s, θ̇_max = 2 rad/s, 4 starts) with equal bounds:
+    λ ∈ [37.5, 150] 1/s², and for the uncoupled springs k = 0.599955·λ, the Frobenius twin.
+    Fixed springs: {fixed_coupled.ee_speed_replay|4} m/s coupled, {fixed_uncoupled.ee_speed_replay|4}
+    uncoupled. A slow mechanism (the whole range in 1.5 s): coupled VSA
+    {vsa_coupled_slow.ee_speed_replay|4}, uncoupled {vsa_uncoupled_slow.ee_speed_replay|4} with one
+    common k(t). A fast one (75 ms): {vsa_coupled_fast.ee_speed_replay|4} and
+    {vsa_uncoupled_fast.ee_speed_replay|4}, with the stiffness mechanism doing
+    {vsa_coupled_fast.vsa_stiffness_work|3} J of work against the motors'
+    {vsa_coupled_fast.vsa_motor_work|3} J (coupled). The multistart spread is wide on this arm
+    (multistart_speed_min in the table): these are the best optima found, not proven global.
+  metrics: [ee_speed_final, ee_speed_replay, replay_speed_error, vsa_motor_work, vsa_stiffness_work, vsa_s_min, vsa_s_max, control_switches, vsa_switches, proximo_distal, multistart_speed_min, multistart_at_best, ipopt_iterations]
+  claims:
+    - text: With equal bounds, a coupled VSA (K = λ(t)·M(q0)) throws faster than either fixed spring.
+      checks:
+        - {variant: vsa_coupled_slow, metric: ee_speed_replay, above: fixed_uncoupled}
+        - {variant: vsa_coupled_slow, metric: ee_speed_replay, above: fixed_coupled}
+        - {variant: vsa_coupled_fast, metric: ee_speed_replay, above: fixed_uncoupled}
+        - {variant: vsa_coupled_fast, metric: ee_speed_replay, above: fixed_coupled}
+    - text: With equal bounds and the same rate w_max, the coupled VSA throws faster than an uncoupled VSA.
+      checks:
+        - {variant: vsa_coupled_slow, metric: ee_speed_replay, above: vsa_uncoupled_slow}
+        - {variant: vsa_coupled_fast, metric: ee_speed_replay, above: vsa_uncoupled_fast}
+    - text: The coupled VSA's throw is proximo-distal (the links peak in order down the chain).
+      checks:
+        - {variant: vsa_coupled_slow, metric: proximo_distal, min: 1}
+        - {variant: vsa_coupled_fast, metric: proximo_distal, min: 1}

@@ -18,7 +18,7 @@ std::vector<std::string> MetricNames(const std::vector<std::string>& joints) {
 std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints) {
   std::vector<std::string> names = {
       "ipopt_status",      "ipopt_iterations",       "objective",          "constraint_violation",
-      "multistart_successes", "exact_derivatives", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
+      "multistart_successes", "multistart_speed_min", "multistart_speed_spread", "multistart_at_best", "exact_derivatives", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
       "replay_state_error", "replay_q_error_max",    "ee_speed_rigid_bound", "ee_speed_ratio",
       "control_at_bound_fraction", "control_switches", "proximo_distal",   "kinetic_fraction_final"};
   for (const char* prefix : {"u_at_bound:", "u_switches:", "qd_peak_time:", "link_speed_peak_time:",
@@ -47,7 +47,7 @@ std::vector<std::string> MotorModeMetricNames() {
 std::vector<std::string> MotorThrowMetricNames() { return {"motor_tau_peak", "motor_rate_peak"}; }
 
 std::vector<std::string> VsaThrowMetricNames() {
-  return {"vsa_stiffness_work", "vsa_motor_work", "vsa_s_min", "vsa_s_max", "vsa_s_final"};
+  return {"vsa_stiffness_work", "vsa_motor_work", "vsa_s_min", "vsa_s_max", "vsa_s_final", "vsa_switches"};
 }
 
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {

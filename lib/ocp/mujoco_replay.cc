@@ -73,7 +73,11 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
 
 int LoopSubsteps(const Scenario& s, double kp) {
   XSTIFF_CHECK(s.motor_side());
-  const BuiltStiffness built = BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q);
+  BuiltStiffness built = BuildStiffness(PreparedModelOf(s)->get(), s.stiffness, s.initial.q);
+  // a variable stiffness: its stiffest K, s = s_max, has the fastest spring mode of the throw
+  if (const std::optional<VsaOcp> vsa = VsaOfScenario(s, PreparedModelOf(s)->get(), built.K_ref)) {
+    built.K_ref = vsa->K(vsa->s_max.data());
+  }
   MotorsSpec motors = *s.motors;
   if (kp > 0) motors.kp.assign(motors.joints.size(), kp);
   // RK4 on a real pole p: the per-step error of the fast state is about (p·h)⁵/120, below 1e-5
@@ -121,7 +125,6 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
   const std::vector<int> act_adr = motors ? slots.theta_act : MotorActAddresses(m, joints);
   // a variable stiffness (vsa_spring.h): K(s(t)) at every RK4 stage instead of the law's K
   const std::optional<VsaOcp> vsa = VsaOfScenario(s, m, built.K_ref);
-  XSTIFF_CHECK(!(vsa && motors));  // the loader allows vsa with ideal motors only
   const int ns = vsa ? vsa->ns() : 0;
   auto spring_owned = std::make_unique<SpringForce>(m, built.joints, std::move(built.law),
                                                     SpringAnchor{built.q_ref, act_adr});
@@ -129,18 +132,22 @@ ReplayOutcome Replay(const Scenario& s, const ElasticJointModel& ocp_model, cons
   PassiveForceSet forces(m, d);
   const MotorSide* motor = nullptr;
   const VsaSpring* vsa_spring = nullptr;
+  // the spring: K(s(t)) of a variable stiffness, else the law's (kept for its checks only then)
+  const Eigen::VectorXd* link_torque = &spring_owned->last_torque();
   if (vsa) {
     auto owned = std::make_unique<VsaSpring>(*vsa, traj, joints, act_adr);
     vsa_spring = owned.get();
-    forces.Push(std::move(owned));  // the law's spring is kept for nothing but its checks
-  } else if (motors) {
-    auto motor_owned = std::make_unique<MotorSide>(MotorSideParams{motors->B, MotorControl::kVelocityLoop, motors->kp, slots},
-                                                   *spring_owned);
-    motor = motor_owned.get();
-    forces.Push(std::move(spring_owned));
-    forces.Push(std::move(motor_owned));  // after the spring: it reads the stage's link torque
+    link_torque = &owned->last_torque();
+    forces.Push(std::move(owned));
   } else {
     forces.Push(std::move(spring_owned));
+  }
+  if (motors) {
+    // after the spring: the motor side reads the stage's link torque, fixed K or K(s(t))
+    auto motor_owned =
+        std::make_unique<MotorSide>(MotorSideParams{motors->B, MotorControl::kVelocityLoop, motors->kp, slots}, *link_torque);
+    motor = motor_owned.get();
+    forces.Push(std::move(motor_owned));
   }
 
   // x(0) = [θ0, q0, 0] of the solution; a motor side's θ̇(0) = 0 (LoopMotors)

@@ -41,7 +41,21 @@ StiffnessWork StiffnessWorkOf(const VsaOcp& vsa, const Trajectory& traj) {
 std::map<std::string, double> VsaThrowMetrics(const VsaOcp& vsa, const Trajectory& traj) {
   const StiffnessWork work = StiffnessWorkOf(vsa, traj);
   const Eigen::MatrixXd s = traj.x.rightCols(vsa.ns());
+  // the stiffness's switching, counted as control_switches counts u's (throw_metrics.h): sign
+  // changes of w = ṡ on the grid outside |w| < w_max/2, summed over the s_j
+  const Eigen::MatrixXd w = traj.u.rightCols(vsa.ns());
+  int switches = 0;
+  for (int j = 0; j < vsa.ns(); ++j) {
+    int sign = 0;
+    for (int k = 0; k < w.rows(); ++k) {
+      if (!(std::abs(w(k, j)) >= 0.5 * vsa.w_max) || vsa.w_max <= 0) continue;
+      const int now = w(k, j) > 0 ? 1 : -1;
+      switches += sign != 0 && now != sign ? 1 : 0;
+      sign = now;
+    }
+  }
   return {{"vsa_stiffness_work", work.W_stiffness},
+          {"vsa_switches", static_cast<double>(switches)},
           {"vsa_motor_work", work.W_motor},
           {"vsa_s_min", s.minCoeff()},
           {"vsa_s_max", s.maxCoeff()},

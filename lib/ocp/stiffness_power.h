@@ -36,7 +36,8 @@ StiffnessWork StiffnessWorkOf(const VsaOcp& vsa, const Trajectory& traj);
 
 // metrics.json of a variable-stiffness throw (metrics/metric_names.h VsaThrowMetricNames), on
 // the collocated trajectory: vsa_stiffness_work, vsa_motor_work (J), vsa_s_min, vsa_s_max,
-// vsa_s_final (over every s_j and grid point; λ in 1/s² or k in N·m/rad)
+// vsa_s_final (over every s_j and grid point; λ in 1/s² or k in N·m/rad), vsa_switches (sign
+// changes of w = ṡ outside |w| < w_max/2, summed over the s_j)
 std::map<std::string, double> VsaThrowMetrics(const VsaOcp& vsa, const Trajectory& traj);
 
 }  // namespace xstiff

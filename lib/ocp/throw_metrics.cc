@@ -42,6 +42,21 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   int successes = 0;
   for (const SolveStats& s : result.starts) successes += s.success ? 1 : 0;
   v["multistart_successes"] = successes;
+  // how sure the kept optimum is: the slowest successful start, the spread (v_max − v_min)/v_max,
+  // and how many starts reached the kept objective (within 1e-4 relative; a unique best of
+  // many starts is the least certain optimum: issue 30's multistart spread)
+  double v_min = INFINITY, v_max = -INFINITY;
+  int at_best = 0;
+  for (const SolveStats& s : result.starts) {
+    if (!s.success) continue;
+    v_min = std::min(v_min, s.ee_speed), v_max = std::max(v_max, s.ee_speed);
+    at_best += std::abs(s.objective - result.stats.objective) <= 1e-4 * std::max(std::abs(result.stats.objective), 1e-12) ? 1 : 0;
+  }
+  if (successes > 0) {
+    v["multistart_speed_min"] = v_min;
+    v["multistart_speed_spread"] = v_max > 0 ? (v_max - v_min) / v_max : 0;
+    v["multistart_at_best"] = at_best;
+  }
   v["exact_derivatives"] = result.exact_derivatives ? 1 : 0;
 
   // speed: collocation against the MuJoCo replay

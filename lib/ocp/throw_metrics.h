@@ -4,7 +4,9 @@
 //   solver      ipopt_status (Ipopt::ApplicationReturnStatus, 0 = Solve_Succeeded),
 //               ipopt_iterations, objective, constraint_violation (max |defect|),
 //               multistart_successes, exact_derivatives (1: automatic differentiation,
-//               0: finite differences, why in the console)
+//               0: finite differences, why in the console); over the successful starts:
+//               multistart_speed_min (m/s), multistart_speed_spread (v_max − v_min)/v_max,
+//               multistart_at_best (starts within 1e-4 of the kept objective)
 //   speed       ee_speed_final (collocation, m/s), ee_speed_replay (MuJoCo), replay_speed_error
 //               |v_replay − v_ocp| / v_ocp, replay_state_error max |[q, q̇]_replay(T) − [q, q̇](T)|,
 //               replay_q_error_max max_t |q_replay − q_ocp|, ee_speed_rigid_bound

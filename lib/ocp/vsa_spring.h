@@ -24,6 +24,10 @@ class VsaSpring : public PassiveForce {
 
   void Add(const mjModel* m, mjData* d) override;
 
+  // the torque K(s)(θ − q) the last Add() put on the links, per joint: what a motor side
+  // (stiffness/motor_side.h, a velocity loop) feels back, −K(s)(θ − q), at the same stage
+  const Eigen::VectorXd& last_torque() const { return tau_; }
+
   // at the state held in d, t = d->time (these may allocate)
   Eigen::VectorXd S(double t) const;                  // s(t) (ns)
   Eigen::VectorXd SDot(double t) const;               // w(t) (ns)

@@ -429,6 +429,7 @@ PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& fi
     case PaperKind::kEnergyTransfer: return EnergyTransfer(spec, file, runs);
     case PaperKind::kThrow: return Throw(spec, file, runs);
     case PaperKind::kSlingshot: return SlingshotFigure(spec, file, runs);
+    case PaperKind::kVariableStiffness: return VariableStiffnessFigure(spec, file, runs);
   }
   return {};
 }

@@ -20,7 +20,8 @@ std::optional<PaperFigureSpec> PaperFigureFor(const ScenarioFile& file) {
                                                      {"joint_phases", PaperKind::kJointPhases},
                                                      {"energy_transfer", PaperKind::kEnergyTransfer},
                                                      {"throw", PaperKind::kThrow},
-                                                     {"slingshot", PaperKind::kSlingshot}};
+                                                     {"slingshot", PaperKind::kSlingshot},
+                                                     {"variable_stiffness", PaperKind::kVariableStiffness}};
   PaperKind kind = PaperKind::kPhasePlots;
   for (const auto& [name, k] : kinds) kind = d.layout == name ? k : kind;
   return PaperFigureSpec{d.paper, d.file, kind, d.variants, d.parts};

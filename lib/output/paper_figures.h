@@ -22,6 +22,7 @@ enum class PaperKind {
   kEnergyTransfer,  // Figs. 7-8: q2 and q4 phase plots and each joint's energy over time
   kThrow,           // Figs. 10, 12: motor positions, link velocities, link energies, E_cross
   kSlingshot,       // §3.1: the drawn path and the released motion, per draw direction and pose
+  kVariableStiffness,  // issue 30: per VSA design, s(t), u, q̇ and v_EE beside the fixed spring
 };
 
 struct PaperFigureSpec {
@@ -51,6 +52,9 @@ PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& fi
 
 // The slingshot's figure (output/slingshot_figure.cc), which BuildPaperFigure calls.
 PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
+
+// The variable-stiffness designs' figure (output/vsa_figure.cc), which BuildPaperFigure calls.
+PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
 
 // The page width the scenario's `report: figure_width:` asks for, pt.
 double PaperWidthPt(const ScenarioFile& file);

@@ -43,7 +43,7 @@ std::string WindowOf(const Scenario& s, const MetricValues& metrics, const std::
       return "at the throw's end T (the replay's last sample)";
     }
     if (StartsWith(name, "ipopt_") || name == "objective" || name == "constraint_violation" ||
-        name == "multistart_successes" || name == "exact_derivatives") {
+        StartsWith(name, "multistart_") || name == "exact_derivatives") {
       return "the optimiser's solution (no time window)";
     }
     return "the throw, [0, T]";

@@ -237,10 +237,13 @@ class MotorsParser {
                                         : "a free run's torque is its profile, not optimised"));
     }
     if (throw_run) {
-      // a variable stiffness (optimal_control.vsa) is transcribed with ideal motors only: Eq. (9)'s
-      // row K(s)(θ − q) would turn nonlinear, and the replays hold K fixed
-      if (s.optimal_control()->vsa && spec.control != MotorControl::kIdeal) {
-        r_.Fail(control, Path(".control"), "optimal_control.vsa works with ideal motors only: set control ideal or remove vsa");
+      // a variable stiffness (optimal_control.vsa) is optimised with ideal motors (θ̇ = u) and may be
+      // replayed through a velocity loop (K(s(t)) on both sides of the spring, ocp/vsa_spring.h);
+      // torque control would put Eq. (9)'s row K(s)(θ − q), bilinear in s, into the transcription,
+      // which the torque-controlled throw (ocp/motor_dynamics.h) does not have
+      if (s.optimal_control()->vsa && spec.control == MotorControl::kTorque) {
+        r_.Fail(control, Path(".control"), "optimal_control.vsa is optimised with ideal motors: control ideal, or "
+                                           "velocity_loop to replay it through a finite loop; torque is not available with vsa");
       }
       if (spec.control == MotorControl::kFree) {
         r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12), velocity_loop "

@@ -165,7 +165,7 @@ PaperFigureDecl ParsePaperFigure(const YamlReader& r, const YAML::Node& node, co
       d.paper.push_back(FigureNumber(r, paper, path + ".paper"));
     }
   }
-  d.layout = r.Choice(node["layout"], path + ".layout", {"phase_plots", "joint_phases", "energy_transfer", "throw", "slingshot"});
+  d.layout = r.Choice(node["layout"], path + ".layout", {"phase_plots", "joint_phases", "energy_transfer", "throw", "slingshot", "variable_stiffness"});
   d.file = FigureFileName(r, node["file"], path + ".file");
   if (node["parts"]) {
     const YAML::Node& parts = node["parts"];

@@ -42,7 +42,7 @@ Simulation::Simulation(const Scenario& s, std::shared_ptr<const PreparedModel> m
     auto spring = std::make_unique<SpringForce>(m_.get(), std::move(built.joints), std::move(built.law),
                                                 SpringAnchor{q_ref, params.slots.theta_act});
     spring_ = spring.get();
-    auto motor = std::make_unique<MotorSide>(std::move(params), *spring);
+    auto motor = std::make_unique<MotorSide>(std::move(params), spring->last_torque());
     motor_ = motor.get();
     forces_->Push(std::move(spring));
     forces_->Push(std::move(motor));  // after the spring: it reads the stage's link torque

@@ -4,9 +4,10 @@
 
 namespace xstiff {
 
-MotorSide::MotorSide(MotorSideParams params, const SpringForce& spring)
-    : params_(std::move(params)), spring_(spring), n_(static_cast<int>(spring.joints().size())) {
+MotorSide::MotorSide(MotorSideParams params, const Eigen::VectorXd& stage_link_torque)
+    : params_(std::move(params)), link_torque_(stage_link_torque), n_(static_cast<int>(params_.B.rows())) {
   XSTIFF_CHECK(params_.control != MotorControl::kIdeal);
+  XSTIFF_CHECK(link_torque_.size() == n_);
   XSTIFF_CHECK(params_.B.rows() == n_ && params_.B.cols() == n_);
   const MotorSlots& s = params_.slots;
   XSTIFF_CHECK(static_cast<int>(s.theta_act.size()) == n_ && static_cast<int>(s.rate_act.size()) == n_ &&
@@ -34,7 +35,7 @@ void MotorSide::TorqueInto(const mjData* d, Eigen::VectorXd& tau) const {
 void MotorSide::Add(const mjModel*, mjData* d) {
   TorqueInto(d, tau_);
   // the spring's link torque this stage is −K(q − θ) = K(θ − q); on the motor it acts as −K(θ − q)
-  const Eigen::VectorXd& link = spring_.last_torque();
+  const Eigen::VectorXd& link = link_torque_;
   const double* Binv = B_inverse_.data();  // column-major; plain loops for small n, as SpringForce
   for (int r = 0; r < n_; ++r) {
     double acc = 0;

@@ -49,8 +49,10 @@ struct MotorSideParams {
 
 class MotorSide : public PassiveForce {
  public:
-  // spring: the SpringForce anchored at slots.theta_act, pushed before this force in the same set
-  MotorSide(MotorSideParams params, const SpringForce& spring);
+  // stage_link_torque: the torque K(θ − q) the springs put on the links this stage, per joint
+  // (SpringForce::last_torque(), or a variable stiffness's: ocp/vsa_spring.h), held by a force
+  // anchored at slots.theta_act and pushed before this one in the same set
+  MotorSide(MotorSideParams params, const Eigen::VectorXd& stage_link_torque);
 
   // θ̈ = B⁻¹(τ − K(θ − q)) at this stage (Eq. 9); no allocation
   void Add(const mjModel* m, mjData* d) override;
@@ -71,7 +73,7 @@ class MotorSide : public PassiveForce {
   void TorqueInto(const mjData* d, Eigen::VectorXd& tau) const;
 
   MotorSideParams params_;
-  const SpringForce& spring_;
+  const Eigen::VectorXd& link_torque_;
   Eigen::MatrixXd B_inverse_;
   int n_ = 0;
   // scratch and the stage's result, sized once

@@ -132,5 +132,31 @@ TEST_F(VsaThrowRun, ReplayedStiffnessWorkIsTheOptimisersWork) {
   EXPECT_NEAR(W_stiffness, W_ocp, 2e-2 * std::abs(E[E.size() - 1] - E[0])) << W_stiffness << " vs " << W_ocp;
 }
 
+// Issue 30 with issue 29's motors: the VSA optimum (ideal motors) replayed through a motor
+// velocity loop, K(s(t)) on links and motors alike. As ε = 1/K_P → 0 the throw tends to its
+// ideal replay at first order (Tikhonov): a tenfold K_P cuts the speed error about tenfold
+// (measured 0.99-1.05 in the exponent on scenarios/vsa_fig10_velocity_loop.yaml at N = 100).
+TEST(VsaThroughVelocityLoop, ConvergesToTheIdealReplayAtFirstOrder) {
+  const Scenario s = Load("vsa_loop", Yaml() + "motors: {control: velocity_loop, inertia: 0.1, kp: 100, loop_sweep: [100, 1000]}\n")
+                         .variants.at(0);
+  const RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.diverged()) << r.reason;
+  for (const char* c : {"vsa:s0", "P:stiffness", "thetad:joint1", "tau:joint1"}) EXPECT_GE(r.recording.Find(c), 0) << c;
+  // λ(t) in the loop replay is the optimum's schedule, as in the ideal replay
+  const Eigen::VectorXd lambda = r.recording.Column("vsa:s0");
+  EXPECT_GT(lambda.maxCoeff() - lambda.minCoeff(), 1.0);
+  // the loop lags: a finite K_P loses speed, and loses it at first order in ε
+  const double error = r.extra_metrics.at("motor_speed_error");
+  EXPECT_GT(error, 1e-3);
+  const double rate = r.extra_metrics.at("loop_convergence_rate");
+  EXPECT_GT(rate, 0.8) << rate;
+  EXPECT_LT(rate, 1.2) << rate;
+}
+
+TEST(VsaThroughVelocityLoop, TorqueControlIsRefusedLocated) {
+  const std::string e = LoadError("vsa_torque", Yaml() + "motors: {control: torque, inertia: 0.1, torque_limit: 10}\n");
+  EXPECT_TRUE(std::regex_search(e, std::regex(R"(:8:\d+: motors\.control: optimal_control\.vsa is optimised with ideal motors)"))) << e;
+}
+
 }  // namespace
 }  // namespace xstiff::test

@@ -19,7 +19,7 @@ namespace xstiff::test {
 // A recording with every column a paper figure reads, each joint oscillating around `offset`
 // with amplitude `amplitude` (the awkward cases: tiny spans far from zero, huge values).
 inline Recording Synthetic(const std::vector<std::string>& joints, double offset, double amplitude, double phase) {
-  std::vector<std::string> columns = {"time", "ee:x", "ee:y", "ee:z", "E:spring"};
+  std::vector<std::string> columns = {"time", "ee:x", "ee:y", "ee:z", "ee:speed", "E:spring", "vsa:s0"};
   for (const std::string& j : joints) {
     for (const char* prefix : {"q:", "qd:", "theta:", "u:", "E_joint:", "E_cross:"}) columns.push_back(prefix + j);
   }

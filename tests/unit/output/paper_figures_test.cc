@@ -63,7 +63,8 @@ TEST(PaperLayoutCheck, FindsOverlapsAndTextOffThePage) {
 
 TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
   const std::vector<test::Shipped> shipped = test::ShippedFigures();
-  ASSERT_EQ(shipped.size(), 8u);  // Figs. 2 (two files), 3|4, 5|6, 7-8, 10, 12 and the slingshot
+  // Figs. 2 (two files), 3|4, 5|6, 7-8, 10, 12, the slingshot and the two variable-stiffness files
+  ASSERT_EQ(shipped.size(), 10u);
   for (const test::Shipped& s : shipped) {
     SCOPED_TRACE(s.file.name);
     // every variant the figure puts side by side exists in the file
@@ -160,6 +161,35 @@ TEST(PaperFigures, ThrowsHaveAControlPanelWithBoundsAndASpeedPanel) {
     EXPECT_TRUE(control) << s.spec->stem;
     EXPECT_TRUE(speed) << s.spec->stem;
   }
+}
+
+// Issue 30: a row per VSA design, its stiffness s(t) between its bounds first, then u, q̇ and
+// v_EE, with the fixed spring of the same side beside the design's speed.
+TEST(PaperFigures, VariableStiffnessRowsShowEachDesignsStiffnessWithinItsBounds) {
+  int figures = 0;
+  for (const test::Shipped& s : test::ShippedFigures()) {
+    if (s.spec->kind != PaperKind::kVariableStiffness) continue;
+    ++figures;
+    const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, 0, 1));
+    int designs = 0;
+    for (const std::string& v : s.spec->variants) designs += PaperVariant(s.file, v)->optimal_control()->vsa ? 1 : 0;
+    ASSERT_EQ(fig.rows, designs) << s.spec->stem;
+    ASSERT_EQ(fig.columns, 4);
+    for (int row = 0; row < fig.rows; ++row) {
+      const PaperPanel& stiffness = fig.panels[row * 4];
+      ASSERT_EQ(stiffness.y_bounds.size(), 2u);
+      EXPECT_LT(stiffness.y_bounds[0], stiffness.y_bounds[1]);
+      EXPECT_FALSE(stiffness.series.empty());
+      EXPECT_TRUE(stiffness.y_label.find("λ (1/s²)") == 0 || stiffness.y_label.find("k (N·m/rad)") == 0) << stiffness.y_label;
+      EXPECT_EQ(fig.panels[row * 4 + 1].y_bounds.size(), 2u);  // ±θ̇_max
+      const PaperPanel& speed = fig.panels[row * 4 + 3];
+      ASSERT_EQ(speed.series.size(), 2u) << speed.title;  // the design and its fixed spring
+      EXPECT_EQ(speed.series[1].style, 6);                  // the fixed spring in grey
+      EXPECT_NE(speed.series[0].style, 6);
+    }
+    EXPECT_NE(fig.caption.find("Rows: a) coupled VSA"), std::string::npos) << fig.caption;
+  }
+  EXPECT_EQ(figures, 2);  // Fig. 10's and Fig. 12's four ways
 }
 
 // The push and the hold are shaded (from the scenario's timing).
