@@ -50,6 +50,8 @@ std::vector<std::string> VsaThrowMetricNames() {
   return {"vsa_stiffness_work", "vsa_motor_work", "vsa_s_min", "vsa_s_max", "vsa_s_final", "vsa_switches"};
 }
 
+std::vector<std::string> RefineMetricNames() { return {"ee_speed_coarse"}; }
+
 std::vector<std::string> VirtualCouplingMetricNames(const std::vector<std::string>& active) {
   std::vector<std::string> names = {"ee_straightness", "ee_planarity", "ee_align_push", "ee_align_mobility",
                                     "fit_min_active", "omega_common", "freq_spread_active", "ellipse_residual",

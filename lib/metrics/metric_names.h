@@ -18,6 +18,8 @@ std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints
 std::vector<std::string> MotorThrowMetricNames();
 // a throw with a variable stiffness (optimal_control.vsa, ocp/stiffness_power.h)
 std::vector<std::string> VsaThrowMetricNames();
+// a throw with optimal_control.refine: ee_speed_coarse, the N-grid optimum's speed (m/s)
+std::vector<std::string> RefineMetricNames();
 
 // A throw whose motors have a velocity loop (`motors:`, Eq. 9 and 11; ocp/loop_sweep.h): its
 // readings against the ideal replay, and with `loop_sweep` the sweep's summary.

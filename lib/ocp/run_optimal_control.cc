@@ -9,6 +9,7 @@
 #include "common/errors.h"
 #include "ocp/loop_sweep.h"
 #include "ocp/motor_replay.h"
+#include "ocp/refine_throw.h"
 #include "ocp/mujoco_replay.h"
 #include "ocp/solve_throw.h"
 #include "ocp/stiffness_power.h"
@@ -133,7 +134,10 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   const std::shared_ptr<const PreparedModel> m = PreparedModelOf(s);  // the replay's too
   const BuiltStiffness built = ConstantStiffnessOnEveryJoint(s, m->get());
   const ThrowProblem problem = MakeThrowProblem(s, m->get(), built.K_ref);
-  const ThrowResult result = SolveThrow(problem, starts);
+  ThrowResult result = SolveThrow(problem, starts);
+  // optimal_control.refine: the best start once more on the finer grid (refine_throw.h)
+  const double coarse_speed = result.stats.ee_speed;
+  if (s.optimal_control()->refine > 0) result = RefineThrow(problem, result, s.optimal_control()->refine);
 
   // console only: wall time must never reach the outputs (a start given as solved has none)
   double wall = 0;
@@ -161,6 +165,7 @@ RunResult RunOptimalControl(const Scenario& s, const StartStore& starts) {
   if (problem.vsa) {
     for (const auto& [name, value] : VsaThrowMetrics(*problem.vsa, result.trajectory)) run.extra_metrics[name] = value;
   }
+  if (s.optimal_control()->refine > 0) run.extra_metrics["ee_speed_coarse"] = coarse_speed;
   run.not_applicable = StructurallyZeroThrowMetrics(problem.K, joints);
   run.recording = std::move(replay.recording);
   run.ending = replay.diverged ? RunEnding::kDiverged : RunEnding::kOk;

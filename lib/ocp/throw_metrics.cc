@@ -45,12 +45,16 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
   // how sure the kept optimum is: the slowest successful start, the spread (v_max − v_min)/v_max,
   // and how many starts reached the kept objective (within 1e-4 relative; a unique best of
   // many starts is the least certain optimum: issue 30's multistart spread)
-  double v_min = INFINITY, v_max = -INFINITY;
+  // (the best start's objective, not result.stats': optimal_control.refine solves that again)
+  double v_min = INFINITY, v_max = -INFINITY, best = INFINITY;
+  for (const SolveStats& s : result.starts) {
+    if (s.success) best = std::min(best, s.objective);
+  }
   int at_best = 0;
   for (const SolveStats& s : result.starts) {
     if (!s.success) continue;
     v_min = std::min(v_min, s.ee_speed), v_max = std::max(v_max, s.ee_speed);
-    at_best += std::abs(s.objective - result.stats.objective) <= 1e-4 * std::max(std::abs(result.stats.objective), 1e-12) ? 1 : 0;
+    at_best += std::abs(s.objective - best) <= 1e-4 * std::max(std::abs(best), 1e-12) ? 1 : 0;
   }
   if (successes > 0) {
     v["multistart_speed_min"] = v_min;

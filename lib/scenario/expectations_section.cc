@@ -46,6 +46,9 @@ std::vector<std::string> KnownMetricNames(const std::vector<std::string>& joints
   if (s.optimal_control() && s.optimal_control()->vsa) {
     for (const std::string& name : VsaThrowMetricNames()) known.push_back(name);
   }
+  if (s.optimal_control() && s.optimal_control()->refine > 0) {
+    for (const std::string& name : RefineMetricNames()) known.push_back(name);
+  }
   if (s.virtual_coupling()) {
     for (const std::string& name : VirtualCouplingMetricNames(s.stiffness.joints)) known.push_back(name);
   }

@@ -245,6 +245,10 @@ class MotorsParser {
         r_.Fail(control, Path(".control"), "optimal_control.vsa is optimised with ideal motors: control ideal, or "
                                            "velocity_loop to replay it through a finite loop; torque is not available with vsa");
       }
+      // the refinement interpolates [θ, q, q̇] (and s), the ideal-motor state (ocp/refine_throw.h)
+      if (s.optimal_control()->refine > 0 && spec.control == MotorControl::kTorque) {
+        r_.Fail(control, Path(".control"), "optimal_control.refine refines throws with ideal motors (θ̇ = u); not with torque control");
+      }
       if (spec.control == MotorControl::kFree) {
         r_.Fail(control, Path(".control"), "a throw drives its motors: control ideal (θ̇ = u, Eq. 12), velocity_loop "
                                            "(Eq. 11, tracking the optimal u) or torque (τ optimised, Eq. 8-9)");

@@ -11,7 +11,7 @@ namespace {
 
 const std::vector<std::string> kKeys = {"T",     "N",          "theta_dot_max", "objective", "direction",
                                         "hessian", "guess",    "seed",          "multistart", "q_min",
-                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver", "vsa"};
+                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver", "vsa", "refine"};
 const std::vector<std::string> kVsaKeys = {"kind", "min", "max", "w_max"};
 constexpr double kNoBound = 1e20;  // Ipopt reads |bound| ≥ 1e19 as none
 
@@ -60,6 +60,12 @@ class SectionParser {
     if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
     if (node["tol"]) spec.tol = r_.PositiveNumber(node["tol"], Path("tol"));
     if (node["max_iter"]) spec.max_iter = static_cast<int>(Integer(r_, node["max_iter"], Path("max_iter"), 1, 1e6));
+    if (node["refine"]) {
+      spec.refine = static_cast<int>(Integer(r_, node["refine"], Path("refine"), 1, 100000));
+      if (spec.refine <= spec.N) {
+        r_.Fail(node["refine"], Path("refine"), "must be more intervals than N = " + std::to_string(spec.N) + " (the grid it refines)");
+      }
+    }
 
     std::vector<double> lo(joints_.size(), -kNoBound), hi(joints_.size(), kNoBound);
     for (int j = 0; j < m_->njnt; ++j) {
@@ -206,6 +212,7 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   Numbers(out, spec.link_velocity_max);
   out << YAML::Key << "tol" << YAML::Value << spec.tol;
   out << YAML::Key << "max_iter" << YAML::Value << spec.max_iter;
+  if (spec.refine > 0) out << YAML::Key << "refine" << YAML::Value << spec.refine;
   if (spec.vsa) {
     out << YAML::Key << "vsa" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "kind" << YAML::Value << NameOf(kVsaKindNames, spec.vsa->kind);

@@ -59,6 +59,9 @@ struct OptimalControlSpec {
   double tol = 1e-8;              // Ipopt tol
   int max_iter = 3000;            // Ipopt max_iter; hitting it is a failed run
   std::optional<OcpVsaSpec> vsa;  // none: K constant (Eq. 10)
+  // 0: none; > N: the multistart's best solved once more on `refine` intervals, from its own
+  // collocation interpolant (ocp/refine_throw.h): an optimum the N-grid does not resolve
+  int refine = 0;
 };
 
 }  // namespace xstiff

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "ocp/refine_throw.h"
 #include "ocp/solve_throw.h"
 #include "ocp/stiffness_power.h"
 #include "ocp/taped_acceleration.h"
@@ -272,6 +273,38 @@ TEST_F(VsaTest, EnergyBalanceClosesWithTheStiffnessWork) {
   EXPECT_GE(s_lo, 25 * (1 - 1e-7));
   EXPECT_LE(s_hi, 100 * (1 + 1e-7));
   EXPECT_LE(traj.u.col(2).cwiseAbs().maxCoeff(), 200 * (1 + 1e-7));
+}
+
+}  // namespace
+}  // namespace xstiff::test
+
+namespace xstiff::test {
+namespace {
+
+// optimal_control.refine (ocp/refine_throw.h): the interpolant carried to a grid twice as fine
+// passes through the coarse grid's own points (every second fine point is a coarse one), and the
+// refined solve from it ends where the coarse optimum is, to the finer transcription's change.
+TEST_F(VsaTest, RefinementStartsOnTheCoarseOptimumAndEndsNearIt) {
+  const ThrowProblem p = WithVsa(Fig10Coarse(model_.get(), 20), VsaKind::kCoupled, 0.5, 2.0, 200);
+  const ThrowResult coarse = SolveThrow(p);
+  ASSERT_TRUE(coarse.stats.success);
+  const Trajectory fine = InterpolatedTrajectory(p, coarse.trajectory, 40);
+  ASSERT_EQ(fine.x.rows(), 81);
+  for (int k = 0; k < coarse.trajectory.x.rows(); ++k) {
+    // to the collocation's defects: θ and s are θ_a + ∫u and s_a + ∫w over the interval, which
+    // meet the stored points as the defects let them (measured 7e-7 here; Ipopt's tol 1e-8 is on
+    // the scaled problem)
+    const double tol = 1e-5;
+    EXPECT_LT((fine.x.row(2 * k) - coarse.trajectory.x.row(k)).cwiseAbs().maxCoeff(), tol) << k;
+    EXPECT_LT((fine.u.row(2 * k) - coarse.trajectory.u.row(k)).cwiseAbs().maxCoeff(), 1e-9) << k;
+  }
+  const ThrowResult refined = RefineThrow(p, coarse, 40);
+  ASSERT_TRUE(refined.stats.success) << refined.stats.status_name;
+  EXPECT_EQ(refined.trajectory.x.rows(), 81);
+  EXPECT_EQ(refined.starts.size(), coarse.starts.size());  // the multistart's, for its metrics
+  // HS at N = 20 vs 40 on a bang-bang throw: the optimum moves by the transcription's error
+  // (measured below 1 %), not to another local optimum
+  EXPECT_NEAR(refined.stats.ee_speed, coarse.stats.ee_speed, 0.05 * coarse.stats.ee_speed);
 }
 
 }  // namespace
