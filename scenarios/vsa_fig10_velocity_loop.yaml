@@ -50,21 +50,23 @@ variants:
 report:
   readme:
     label: "Variable stiffness through a velocity loop (Fig. 10)"
-    numbers: "speed error ∝ ε^{vsa_coupled_slow.loop_convergence_rate|2} … ε^{vsa_uncoupled_fast.loop_convergence_rate|2}; K_P = 100: coupled slow {vsa_coupled_slow.ee_speed_replay|3} of {vsa_coupled_slow.motor_ee_speed_ideal|3} m/s, fast {vsa_coupled_fast.ee_speed_replay|3} of {vsa_coupled_fast.motor_ee_speed_ideal|3}"
+    numbers: "speed error ∝ ε^{vsa_coupled_slow.loop_convergence_rate|3} … ε^{vsa_uncoupled_fast.loop_convergence_rate|3}; K_P = 100: coupled slow {vsa_coupled_slow.ee_speed_replay|3} of {vsa_coupled_slow.motor_ee_speed_ideal|3} m/s, fast {vsa_coupled_fast.ee_speed_replay|3} of {vsa_coupled_fast.motor_ee_speed_ideal|3}"
   title: "Beyond the paper: variable stiffness — through a finite velocity loop"
   summary: >-
     The VSA optima (ideal motors) replayed through a velocity loop on motors of
     B = 0.1 kg·m², the spring K(s(t)) acting on links and motors alike, converge to their
     ideal replays at first order in ε = 1/K_P: the speed error falls as
-    ε^{vsa_coupled_slow.loop_convergence_rate|2} (coupled, slow),
-    ε^{vsa_uncoupled_slow.loop_convergence_rate|2} (uncoupled, slow),
-    ε^{vsa_coupled_fast.loop_convergence_rate|2} (coupled, fast) and
-    ε^{vsa_uncoupled_fast.loop_convergence_rate|2} (uncoupled, fast). At K_P = 100 N·m·s/rad the
+    ε^{vsa_coupled_slow.loop_convergence_rate|3} (coupled, slow),
+    ε^{vsa_uncoupled_slow.loop_convergence_rate|3} (uncoupled, slow),
+    ε^{vsa_coupled_fast.loop_convergence_rate|3} (coupled, fast) and
+    ε^{vsa_uncoupled_fast.loop_convergence_rate|3} (uncoupled, fast). At K_P = 100 N·m·s/rad the
     throws lose {vsa_coupled_slow.motor_speed_error|2}, {vsa_uncoupled_slow.motor_speed_error|2},
     {vsa_coupled_fast.motor_speed_error|2} and {vsa_uncoupled_fast.motor_speed_error|2} of their
-    speed; within 1 % needs K_P = {vsa_coupled_fast.loop_kp_speed_1pct|4} and a peak motor
-    torque of {vsa_coupled_fast.loop_tau_peak_1pct|4} N·m for the fast coupled design.
-  metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, loop_convergence_rate, loop_kp_speed_1pct, loop_tau_peak_1pct, vsa_s_min, vsa_s_max]
+    speed. Within 1 % of the ideal speed needs K_P = {vsa_coupled_slow.loop_kp_speed_1pct|4} and a
+    peak motor torque of {vsa_coupled_slow.loop_tau_peak_1pct|4} N·m for the slow coupled design;
+    the fast coupled one is still {vsa_coupled_fast.loop_speed_error_max_kp|2} short at
+    K_P = 3000: a fast stiffness needs a stiffer loop than a fixed spring does.
+  metrics: [ee_speed_final, motor_ee_speed_ideal, ee_speed_replay, motor_speed_error, motor_tau_peak, loop_convergence_rate, loop_kp_speed_1pct, loop_tau_peak_1pct, loop_speed_error_max_kp, vsa_s_min, vsa_s_max]
   claims:
     - text: A variable-stiffness throw through a finite velocity loop converges to its ideal-motor throw at first order in ε = 1/K_P, as a fixed spring's does.
       checks:

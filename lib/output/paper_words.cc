@@ -56,6 +56,15 @@ std::string VariantShortWords(const Scenario& s) {
 }
 
 std::string VariantWords(const Scenario& s, size_t joints) {
+  // a variable stiffness (issue 30): the family and its rate, not the K it starts from
+  if (s.optimal_control() && s.optimal_control()->vsa) {
+    const OcpVsaSpec& v = *s.optimal_control()->vsa;
+    char rate[32];
+    std::snprintf(rate, sizeof(rate), "%.3g", v.w_max);
+    if (v.kind == VsaKind::kCoupled) return "coupled VSA, K = λ(t)·M(q0), |λ̇| ≤ " + std::string(rate);
+    return std::string("uncoupled VSA, K = ") + (v.kind == VsaKind::kUncoupledCommon ? "k(t)·I" : "diag(k_i(t))") +
+           ", |k̇| ≤ " + rate;
+  }
   const size_t n = !s.stiffness.joints.empty() ? s.stiffness.joints.size() : !s.joints.empty() ? s.joints.size() : joints;
   return VariantShortWords(s) + ", " + StiffnessWords(s.stiffness, n);
 }
