@@ -60,10 +60,11 @@ std::string VariantWords(const Scenario& s, size_t joints) {
   if (s.optimal_control() && s.optimal_control()->vsa) {
     const OcpVsaSpec& v = *s.optimal_control()->vsa;
     char rate[32];
-    std::snprintf(rate, sizeof(rate), "%.3g", v.w_max);
-    if (v.kind == VsaKind::kCoupled) return "coupled VSA, K = λ(t)·M(q0), |λ̇| ≤ " + std::string(rate);
-    return std::string("uncoupled VSA, K = ") + (v.kind == VsaKind::kUncoupledCommon ? "k(t)·I" : "diag(k_i(t))") +
-           ", |k̇| ≤ " + rate;
+    std::snprintf(rate, sizeof(rate), "%.4g", v.w_max);
+    // d/dt in letters: the combining dot of k̇ is lost at 8 pt in the PNG legends (looked at)
+    if (v.kind == VsaKind::kCoupled) return "coupled VSA, λ(t)·M(q0), |dλ/dt| ≤ " + std::string(rate);
+    return std::string("uncoupled VSA, ") + (v.kind == VsaKind::kUncoupledCommon ? "k(t)·I" : "diag(k_i(t))") +
+           ", |dk/dt| ≤ " + rate;
   }
   const size_t n = !s.stiffness.joints.empty() ? s.stiffness.joints.size() : !s.joints.empty() ? s.joints.size() : joints;
   return VariantShortWords(s) + ", " + StiffnessWords(s.stiffness, n);
