@@ -42,7 +42,7 @@ set(ENV{PKG_CONFIG_PATH} "/usr/lib/pkgconfig:$ENV{PKG_CONFIG_PATH}")
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
-# the paper-layout figures (render/paper_plot.cc): PLplot with its cairo drivers
+# the paper-layout figures (plot/paper_plot.cc): PLplot with its cairo drivers
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # the text of video frames (render/frame_font.cc), painted on the CPU (Debian libfreetype-dev)
 find_package(Freetype REQUIRED)
@@ -76,10 +76,12 @@ xstiff_layer(stiffness xstiff_model xstiff_dynamics)
 # the plugin's public headers, <xstiff/stiffness.h> and <xstiff/stiffness_c.h> (include/)
 target_include_directories(xstiff_stiffness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 xstiff_layer(metrics xstiff_record xstiff_dynamics)
-xstiff_layer(render xstiff_model xstiff_record PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::PLPLOT Freetype::Freetype)
 xstiff_layer(adapt xstiff_model xstiff_record tinyxml2::tinyxml2)
+# the GL-free plot leaf: PLplot, no GL, OSMesa or MuJoCo rendering
+xstiff_layer(plot xstiff_record PkgConfig::PLPLOT)
 # layer 3
 xstiff_layer(scenario xstiff_stiffness xstiff_metrics yaml-cpp)
+xstiff_layer(render xstiff_model xstiff_record xstiff_plot PkgConfig::OSMESA PkgConfig::LIBPNG Freetype::Freetype)
 # layer 4
 xstiff_layer(sim xstiff_scenario xstiff_record)
 xstiff_layer(robot xstiff_scenario)
@@ -90,11 +92,13 @@ xstiff_layer(ocp xstiff_sim PkgConfig::IPOPT)
 # layer 6
 xstiff_layer(run xstiff_sim xstiff_virtual xstiff_ocp nlohmann_json::nlohmann_json)
 # layer 7
-xstiff_layer(output xstiff_run xstiff_render nlohmann_json::nlohmann_json)
+xstiff_layer(figures xstiff_run xstiff_render xstiff_plot)
 # layer 8
+xstiff_layer(output xstiff_figures nlohmann_json::nlohmann_json)
+# layer 9
 xstiff_layer(report xstiff_output)
 xstiff_layer(viewer xstiff_output PkgConfig::GLFW)
-# layer 9
+# layer 10
 xstiff_layer(batch xstiff_report)
 
 # the whole library, for the CLI, the tests, the benchmarks and the fuzzer

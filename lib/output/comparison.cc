@@ -10,7 +10,7 @@
 #include "output/metric_order.h"
 #include "output/outcome_json.h"
 #include "output/provenance.h"
-#include "output/sweep_table.h"
+#include "figures/sweep_table.h"
 #include "record/atomic_file.h"
 #include "record/csv_writer.h"
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "output/comparison_plots.h"
+#include "figures/comparison_plots.h"
 #include "output/loop_sweep_plot.h"
-#include "output/sweep_table.h"
-#include "render/paper_plot.h"
-#include "render/plot.h"
+#include "figures/sweep_table.h"
+#include "plot/paper_plot.h"
+#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {

@@ -12,7 +12,7 @@
 
 namespace xstiff {
 
-// Writes one plot per SweepMetrics(file) (output/comparison_plots.h SweepFigure); a metric without
+// Writes one plot per SweepMetrics(file) (figures/comparison_plots.h SweepFigure); a metric without
 // a value anywhere is left out, and a grid needing more lines than colours writes none (a
 // note on stderr says so: the tables in comparison.md hold the numbers).
 // Also the loop_sweep figure of a file whose throws sweep their motor loop (loop_sweep_plot.h).

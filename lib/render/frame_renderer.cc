@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "render/frame_canvas.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/state_trajectory.h"
 
 namespace xstiff {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "common/errors.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {

@@ -8,7 +8,7 @@
 #include "common/errors.h"
 #include "model/model.h"
 #include "render/phase_panels.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/principal_plane.h"
 
 namespace xstiff {

@@ -15,9 +15,9 @@
 #include "report/claims.h"
 #include "report/results_table.h"
 #include "output/metric_order.h"
-#include "output/paper_figures.h"
+#include "figures/paper_figures.h"
 #include "output/provenance.h"
-#include "output/sweep_table.h"
+#include "figures/sweep_table.h"
 
 namespace xstiff {
 namespace {
@@ -32,7 +32,7 @@ struct Section {
   std::vector<std::vector<ClaimAtPoint>> points;  // the same, per point
   Verdict verdict = Verdict::kUnknown;
   int passed = 0, failed = 0;        // expectations
-  std::string paper_png, paper_svg;  // the paper-layout figure (output/paper_figures.h), or empty
+  std::string paper_png, paper_svg;  // the paper-layout figure (figures/paper_figures.h), or empty
   std::string paper_caption;         // its caption (<stem>.caption.txt), shown under it
   std::vector<std::string> images;   // scenario-level figures (phase_compare, sweep plots)
   std::vector<std::string> run_images;  // each run's own figures: a click away, not shown inline

@@ -11,7 +11,7 @@
 
 #include "common/errors.h"
 #include "render/image.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/png_io.h"
 #include "viewer/panel_axes.h"
 

@@ -1,12 +1,12 @@
 // The paper-layout figures written to disk: all three formats, byte-deterministic across
-// threads (output/paper_figures.h). Ticks and layout: tests/unit/output/paper_figures_test.cc.
+// threads (figures/paper_figures.h). Ticks and layout: tests/unit/figures/paper_figures_test.cc.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <thread>
 
-#include "output/paper_figures.h"
-#include "render/paper_plot.h"
+#include "figures/paper_figures.h"
+#include "plot/paper_plot.h"
 #include "synthetic_paper_runs.h"
 
 namespace xstiff {

@@ -9,7 +9,7 @@
 
 #include "render/frame_sequence.h"
 #include "render/phase_panels.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/png_io.h"
 #include "render/principal_plane.h"
 #include "render_fixture.h"

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "model/model.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/still_figures.h"
 #include "test_support.h"
 

@@ -8,7 +8,7 @@
 #include <regex>
 
 #include "common/errors.h"
-#include "output/sweep_table.h"
+#include "figures/sweep_table.h"
 #include "scenario/scenario.h"
 #include "scenario_fixture.h"
 #include "stiffness/diagonal_law.h"

@@ -1,5 +1,5 @@
 // Synthetic recordings for the paper-layout figures of every shipped scenario, shared by
-// tests/unit/output/paper_figures_test.cc (layout) and tests/e2e/paper_figures_test.cc (files).
+// tests/unit/figures/paper_figures_test.cc (layout) and tests/e2e/paper_figures_test.cc (files).
 #pragma once
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "output/paper_figures.h"
+#include "figures/paper_figures.h"
 #include "record/recording.h"
 #include "scenario/scenario.h"
 #include "test_support.h"

@@ -9,7 +9,7 @@
 
 #include "render/frame_sequence.h"
 #include "render/phase_panels.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 #include "render/png_io.h"
 #include "render/principal_plane.h"
 #include "render_fixture.h"
@@ -19,17 +19,6 @@ namespace xstiff {
 namespace {
 
 using RenderFiguresTest = RenderTest;
-
-TEST(RenderNiceAxisTest, RoundsOutwardToOneTwoFiveSteps) {
-  const Axis a = NiceAxis(-0.83, 0.79, 6);
-  EXPECT_DOUBLE_EQ(a.lo, -1.0);
-  EXPECT_DOUBLE_EQ(a.hi, 1.0);
-  EXPECT_LE(a.ticks, 6);
-  EXPECT_EQ(a.decimals, 1);
-  const Axis still = NiceAxis(0.3, 0.3);  // a joint at rest still gets a drawable axis
-  EXPECT_LT(still.lo, 0.3);
-  EXPECT_GT(still.hi, 0.3);
-}
 
 TEST(RenderPrincipalPlaneTest, LineAtFortyFiveDegreesIsFoundWithTinySecondVariance) {
   std::vector<double> points;

@@ -12,7 +12,7 @@
 
 #include "render/frame_overlay.h"
 #include "render/phase_panels.h"
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {

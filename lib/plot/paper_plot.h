@@ -1,4 +1,4 @@
-// Draws a PaperFigure (render/paper_figure.h) with PLplot's cairo drivers into SVG, PDF or
+// Draws a PaperFigure (plot/paper_figure.h) with PLplot's cairo drivers into SVG, PDF or
 // PNG. All PLplot calls of xstiff are in paper_plot.cc; PLplot keeps global state and is not
 // thread-safe, so every figure is drawn under one process-wide mutex.
 //
@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "render/paper_figure.h"
+#include "plot/paper_figure.h"
 
 namespace xstiff {
 

@@ -6,8 +6,8 @@
 // angle to it shows as a slope. Equal scales, so the angle on the page is the true angle.
 #include <cmath>
 
-#include "output/paper_figures.h"
-#include "output/paper_words.h"
+#include "figures/paper_figures.h"
+#include "figures/paper_words.h"
 
 namespace xstiff {
 namespace {

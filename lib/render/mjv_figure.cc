@@ -1,4 +1,4 @@
-#include "render/plot.h"
+#include "render/mjv_figure.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,54 +8,6 @@
 #include <vector>
 
 namespace xstiff {
-
-Axis NiceAxis(double lo, double hi, int max_ticks) {
-  max_ticks = std::max(max_ticks, 3);
-  if (!Plottable(lo) || !Plottable(hi)) {
-    lo = -1;
-    hi = 1;
-  }
-  if (lo > hi) std::swap(lo, hi);
-  if (!(hi - lo > 1e-9)) {
-    const double half = std::max(0.1 * std::fabs(0.5 * (lo + hi)), 0.05);
-    lo -= half;
-    hi += half;
-  }
-  const double raw = (hi - lo) / (max_ticks - 1);
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double steps[] = {1, 2, 5, 10, 20};
-  Axis axis;
-  for (double s : steps) {
-    const double step = s * magnitude;
-    const double a = std::floor(lo / step + 1e-9) * step;
-    const double b = std::ceil(hi / step - 1e-9) * step;
-    const int ticks = static_cast<int>(std::lround((b - a) / step)) + 1;
-    if (ticks <= max_ticks) {
-      axis.lo = a;
-      axis.hi = b;
-      axis.ticks = ticks;
-      // at most 12: tick labels go through fixed-size buffers in mjr_figure
-      axis.decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
-      return axis;
-    }
-  }
-  axis.lo = lo;  // unreachable for finite input: 20x the raw step always fits
-  axis.hi = hi;
-  return axis;
-}
-
-Axis AxisOf(const double* v, size_t n, size_t stride, int max_ticks) {
-  double lo = 0, hi = 0;
-  bool seen = false;
-  for (size_t k = 0; k < n; ++k) {
-    const double x = v[k * stride];
-    if (!Plottable(x)) continue;  // a diverged sample must not blow up the axes
-    lo = seen ? std::min(lo, x) : x;
-    hi = seen ? std::max(hi, x) : x;
-    seen = true;
-  }
-  return NiceAxis(lo, hi, max_ticks);
-}
 
 std::unique_ptr<mjvFigure> NewFigure() {
   auto fig = std::make_unique<mjvFigure>();

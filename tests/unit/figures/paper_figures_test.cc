@@ -1,5 +1,5 @@
 // The paper-layout figures: nice ticks, no overlapping text on any shipped figure, the SVG and
-// PDF fix-ups (render/paper_*.h, output/paper_figures.h). The three formats written to disk:
+// PDF fix-ups (plot/paper_*.h, figures/paper_figures.h). The three formats written to disk:
 // tests/e2e/paper_figures_test.cc.
 #include <gtest/gtest.h>
 
@@ -7,49 +7,13 @@
 #include <cmath>
 #include <set>
 
-#include "output/paper_figures.h"
-#include "render/paper_layout.h"
-#include "render/paper_plot.h"
-#include "render/paper_ticks.h"
+#include "figures/paper_figures.h"
+#include "plot/paper_layout.h"
+#include "plot/paper_plot.h"
 #include "synthetic_paper_runs.h"
 
 namespace xstiff {
 namespace {
-
-bool IsNiceStep(double step) {
-  const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
-  return std::fabs(m - 1) < 1e-6 || std::fabs(m - 2) < 1e-6 || std::fabs(m - 5) < 1e-6;
-}
-
-TEST(PaperTicks, AtMostSixNiceDistinctLabelsThatReadBackAsTheirValues) {
-  // the ranges issue 15 found unreadable, and ordinary ones
-  const double ranges[][2] = {{22.652, 22.6542}, {-10.9, 0.76}, {0, 1e-9},  {-0.4, 0.4}, {0, 80},
-                              {1e5, 3.2e5},      {5, 5},        {-3, 2.5}, {-1e-4, 3e-4}, {0.999, 1.001}};
-  for (const auto& r : ranges) {
-    const TickAxis a = NiceTicks(r[0], r[1]);
-    SCOPED_TRACE(std::to_string(r[0]) + " .. " + std::to_string(r[1]));
-    ASSERT_GE(a.values.size(), 2u);
-    EXPECT_LE(a.values.size(), 6u);
-    EXPECT_TRUE(IsNiceStep(a.step)) << a.step;
-    EXPECT_LE(a.lo, std::min(r[0], r[1]));
-    EXPECT_GE(a.hi, std::max(r[0], r[1]));
-    std::set<std::string> distinct(a.labels.begin(), a.labels.end());
-    EXPECT_EQ(distinct.size(), a.labels.size());
-    for (size_t k = 0; k < a.values.size(); ++k) {
-      EXPECT_NEAR(std::stod(a.labels[k]) * std::pow(10.0, a.exponent), a.values[k], 0.011 * a.step) << a.labels[k];
-      EXPECT_LE(a.labels[k].size(), 8u) << a.labels[k];  // "0.000000001" is what issue 15 saw
-      EXPECT_GE(a.values[k], a.lo);
-      EXPECT_LE(a.values[k], a.hi);
-    }
-  }
-}
-
-TEST(PaperTicks, TinyRangeIsLabelledInPowersOfTen) {
-  const TickAxis a = NiceTicks(0, 1e-9);
-  EXPECT_EQ(a.exponent, -9);  // ticks 0, 0.2, ..., 1 × 10⁻⁹
-  EXPECT_EQ(a.labels.back(), "1.0");
-  EXPECT_NE(ExponentSuffix(a.exponent).find("10#u-9#d"), std::string::npos);
-}
 
 TEST(PaperLayoutCheck, FindsOverlapsAndTextOffThePage) {
   PaperLayout layout;

@@ -1,6 +1,6 @@
 // A figure in the paper's layout, as plain data: a grid of panels, each with its series,
 // axis labels (units included) and title, and one legend beside or below the panels.
-// render/paper_plot.h draws it with PLplot into SVG, PDF or PNG.
+// plot/paper_plot.h draws it with PLplot into SVG, PDF or PNG.
 #pragma once
 
 #include <limits>
@@ -11,7 +11,7 @@ namespace xstiff {
 
 constexpr double kNoRange = std::numeric_limits<double>::quiet_NaN();
 
-// A line's look: its colour says what it is (the variant, the joint: render/paper_plot.cc,
+// A line's look: its colour says what it is (the variant, the joint: plot/paper_plot.cc,
 // kColours; style 0 is always "coupled", 1 "uncoupled", the same in every figure of the
 // report). Every line has the same thin width. Dashes only where a curve is sparse (a
 // function of time): a dense orbit drawn dashed turns into a hatched blob (issue 28).

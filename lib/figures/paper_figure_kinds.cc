@@ -1,14 +1,14 @@
-// The paper-layout figures, one builder per kind (output/paper_figures.h). Variants sit side
+// The paper-layout figures, one builder per kind (figures/paper_figures.h). Variants sit side
 // by side in columns on shared axes; rows are what the paper's figure shows. Words, not ids
-// (output/paper_words.h): the legend names each variant by its law, the panels say which
+// (figures/paper_words.h): the legend names each variant by its law, the panels say which
 // joint; the caption, written beside the figure, says what the rows and the shading are.
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "output/paper_figures.h"
-#include "output/paper_words.h"
+#include "figures/paper_figures.h"
+#include "figures/paper_words.h"
 
 namespace xstiff {
 namespace {

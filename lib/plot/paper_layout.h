@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "render/paper_figure.h"
-#include "render/paper_ticks.h"
+#include "plot/paper_figure.h"
+#include "plot/nice_ticks.h"
 
 namespace xstiff {
 

@@ -1,11 +1,11 @@
-#include "output/comparison_plots.h"
+#include "figures/comparison_plots.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "output/paper_figures.h"
-#include "output/paper_words.h"
+#include "figures/paper_figures.h"
+#include "figures/paper_words.h"
 
 namespace xstiff {
 namespace {

@@ -1,11 +1,14 @@
 // Filling MuJoCo's mjvFigure in the paper's plotting style: white pane, black text, fixed
-// axis ranges rounded to readable ticks, curves decimated to what mjvFigure can hold.
+// axis ranges rounded to readable ticks (plot/nice_ticks.h NiceAxis: the one tick rule the
+// PLplot figures use too), curves decimated to what mjvFigure can hold.
 #pragma once
 
 #include <cstddef>
 #include <memory>
 
 #include <mujoco/mujoco.h>
+
+#include "plot/nice_ticks.h"
 
 namespace xstiff {
 
@@ -17,28 +20,6 @@ constexpr float kPalette[kPaletteSize][3] = {{0.85f, 0.45f, 0.10f}, {0.10f, 0.45
                                              {0.45f, 0.45f, 0.45f}, {0.80f, 0.65f, 0.05f},
                                              {0.00f, 0.60f, 0.60f}, {0.90f, 0.45f, 0.65f}};
 constexpr float kMarkerRgb[3] = {0.90f, 0.10f, 0.10f};
-
-// A value a figure can draw: finite and within float range with room to spare (mjvFigure holds
-// floats; a diverged run keeps its last rows, which may be NaN, Inf or 1e300). Everything
-// else is left out of curves and axis ranges.
-constexpr double kMaxPlotMagnitude = 1e12;
-inline bool Plottable(double v) { return v >= -kMaxPlotMagnitude && v <= kMaxPlotMagnitude; }  // false for NaN
-
-// An axis with `ticks` grid lines from lo to hi, at multiples of a 1-2-5 step.
-struct Axis {
-  double lo = 0;
-  double hi = 1;
-  int ticks = 2;
-  int decimals = 1;  // digits after the point that tell two ticks apart
-};
-
-// The smallest 1-2-5 axis holding [lo, hi] with at most max_ticks grid lines; a degenerate
-// range (a joint at rest) is widened so it still draws, an end that is not Plottable (NaN,
-// Inf, huge) makes it [-1, 1].
-Axis NiceAxis(double lo, double hi, int max_ticks = 6);
-
-// NiceAxis over the Plottable values among v[0], v[stride], ... (n values).
-Axis AxisOf(const double* v, size_t n, size_t stride, int max_ticks = 6);
 
 // mjvFigure is ~800 kB; keep it on the heap.
 std::unique_ptr<mjvFigure> NewFigure();

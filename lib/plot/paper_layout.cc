@@ -1,4 +1,4 @@
-#include "render/paper_layout.h"
+#include "plot/paper_layout.h"
 
 #include <algorithm>
 #include <cmath>

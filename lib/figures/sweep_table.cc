@@ -1,4 +1,4 @@
-#include "output/sweep_table.h"
+#include "figures/sweep_table.h"
 
 #include <cmath>
 #include <iomanip>

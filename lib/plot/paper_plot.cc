@@ -1,4 +1,4 @@
-#include "render/paper_plot.h"
+#include "plot/paper_plot.h"
 
 #include <plplot.h>
 
@@ -15,13 +15,13 @@
 
 #include "common/errors.h"
 #include "record/atomic_file.h"
-#include "render/paper_layout.h"
+#include "plot/paper_layout.h"
 
 namespace xstiff {
 namespace {
 
 // Okabe-Ito colours, each of its own grey level. Colour says what a line is: style 0 is
-// coupled, 1 uncoupled in every figure (render/paper_figure.h), the others joints and
+// coupled, 1 uncoupled in every figure (plot/paper_figure.h), the others joints and
 // quantities. Every line has one thin width, in points in every format (a PNG's pen width is
 // in pixels: scaled). Dashes are cut here, one plline per dash: PLplot's own (pllsty) emit
 // one SVG path per data segment, megabytes for a long run.

@@ -1,8 +1,9 @@
-#include "render/paper_ticks.h"
+#include "plot/nice_ticks.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace xstiff {
 namespace {
@@ -14,6 +15,12 @@ double NiceAtOrAbove(double x) {
     if (s * magnitude >= x * (1 - 1e-9)) return s * magnitude;
   }
   return 10 * magnitude;
+}
+
+// How many ticks a step of `step` puts over [lo, hi] (1e-9: a tick on an end counts once).
+double TickCount(double lo, double hi, double step, TickSpan span) {
+  if (span == TickSpan::kInside) return std::floor(hi / step + 1e-9) - std::ceil(lo / step - 1e-9) + 1;
+  return std::ceil(hi / step - 1e-9) - std::floor(lo / step + 1e-9) + 1;
 }
 
 std::string Fixed(double v, int decimals) {
@@ -28,6 +35,13 @@ std::string Fixed(double v, int decimals) {
 
 double NextNiceStep(double step) { return NiceAtOrAbove(step * 1.5); }
 
+double NiceStep(double lo, double hi, int max_ticks, TickSpan span, double min_step) {
+  // below (hi − lo) / max_ticks no step can fit (rounded out, none below (hi − lo) / (max − 1))
+  double step = NiceAtOrAbove(std::max((hi - lo) / max_ticks, min_step));
+  while (TickCount(lo, hi, step, span) > max_ticks) step = NextNiceStep(step);
+  return step;
+}
+
 TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
   max_ticks = std::max(max_ticks, 2);
   if (!std::isfinite(lo) || !std::isfinite(hi)) lo = -1, hi = 1;
@@ -41,10 +55,7 @@ TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
   const double pad = 0.04 * (hi - lo);
   axis.lo = lo - pad;
   axis.hi = hi + pad;
-  // the smallest 1-2-5 step leaving at most max_ticks multiples inside [lo, hi]
-  double step = NiceAtOrAbove(std::max((axis.hi - axis.lo) / max_ticks, min_step));
-  auto count = [&](double s) { return std::floor(axis.hi / s + 1e-9) - std::ceil(axis.lo / s - 1e-9) + 1; };
-  while (count(step) > max_ticks) step = NextNiceStep(step);
+  const double step = NiceStep(axis.lo, axis.hi, max_ticks, TickSpan::kInside, min_step);
   axis.step = step;
   for (double k = std::ceil(axis.lo / step - 1e-9); k <= std::floor(axis.hi / step + 1e-9); k += 1) {
     axis.values.push_back(std::fabs(k) < 0.5 ? 0.0 : k * step);
@@ -79,6 +90,41 @@ TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
 std::string ExponentSuffix(int exponent) {
   if (exponent == 0) return "";
   return " (×10#u" + std::to_string(exponent) + "#d)";
+}
+
+Axis NiceAxis(double lo, double hi, int max_ticks) {
+  max_ticks = std::max(max_ticks, 3);
+  if (!Plottable(lo) || !Plottable(hi)) {
+    lo = -1;
+    hi = 1;
+  }
+  if (lo > hi) std::swap(lo, hi);
+  if (!(hi - lo > 1e-9)) {
+    const double half = std::max(0.1 * std::fabs(0.5 * (lo + hi)), 0.05);
+    lo -= half;
+    hi += half;
+  }
+  const double step = NiceStep(lo, hi, max_ticks, TickSpan::kRoundedOut);
+  Axis axis;
+  axis.lo = std::floor(lo / step + 1e-9) * step;
+  axis.hi = std::ceil(hi / step - 1e-9) * step;
+  axis.ticks = static_cast<int>(std::lround((axis.hi - axis.lo) / step)) + 1;
+  // at most 12: tick labels go through fixed-size buffers in mjr_figure
+  axis.decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
+  return axis;
+}
+
+Axis AxisOf(const double* v, size_t n, size_t stride, int max_ticks) {
+  double lo = 0, hi = 0;
+  bool seen = false;
+  for (size_t k = 0; k < n; ++k) {
+    const double x = v[k * stride];
+    if (!Plottable(x)) continue;  // a diverged sample must not blow up the axes
+    lo = seen ? std::min(lo, x) : x;
+    hi = seen ? std::max(hi, x) : x;
+    seen = true;
+  }
+  return NiceAxis(lo, hi, max_ticks);
 }
 
 }  // namespace xstiff

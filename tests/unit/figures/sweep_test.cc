@@ -1,10 +1,10 @@
-// The sweep table (output/sweep_table.h): a metric laid out along a sweep's grid, a column per
+// The sweep table (figures/sweep_table.h): a metric laid out along a sweep's grid, a column per
 // variant as written. Loading `sweep:` grids and the tables a batch writes: tests/e2e/sweep_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "output/sweep_table.h"
+#include "figures/sweep_table.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {

@@ -1,6 +1,6 @@
-#include "output/paper_words.h"
+#include "figures/paper_words.h"
 
-#include "render/paper_figure.h"
+#include "plot/paper_figure.h"
 
 #include <cctype>
 #include <cstdio>
@@ -63,7 +63,7 @@ std::string VariantWords(const Scenario& s, size_t joints) {
 std::vector<int> VariantStyles(const std::vector<const Scenario*>& variants) {
   std::vector<int> styles;
   bool coupled_taken = false, uncoupled_taken = false;
-  // further sides: green, purple, sky blue, orange, black, grey (render/paper_plot.cc kColours)
+  // further sides: green, purple, sky blue, orange, black, grey (plot/paper_plot.cc kColours)
   const int others[] = {4, 5, 7, 3, 2, 6};
   size_t next = 0;
   for (const Scenario* s : variants) {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "output/variant_outputs.h"
+#include "run/variant_outcome.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {

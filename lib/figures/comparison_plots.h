@@ -1,4 +1,4 @@
-// The report's plots beside the paper figures, drawn by the same stack (render/paper_plot.h)
+// The report's plots beside the paper figures, drawn by the same stack (plot/paper_plot.h)
 // so they read alike: the same colour for coupled and for uncoupled, words for the variants,
 // units on the axes, the legend below the panels, never on the data.
 //   phase_compare.png: every variant's q against q̇, a panel per joint
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "output/sweep_table.h"
-#include "render/paper_figure.h"
+#include "figures/sweep_table.h"
+#include "plot/paper_figure.h"
 #include "render/state_trajectory.h"
 #include "scenario/scenario.h"
 

@@ -1,7 +1,6 @@
-// The paper-layout figures (docs/figures.md): one per paper figure, in the paper's layout,
-// beside the scenario's outputs as DIR/<scenario>/<stem>.svg, .pdf and .png, e.g.
-// fig03_04_push/fig03_04.svg. Drawn after all runs from the variants' CSVs read back, so the
-// bytes are the same whatever the thread, process or shard split (render/paper_plot.h).
+// The paper-layout figures (docs/figures.md) composed from the runs' recordings: one per
+// paper figure, in the paper's layout, as a PaperFigure (plot/paper_figure.h) in memory.
+// Which runs they read, and where the files go, is output/'s (output/paper_figure_files.h).
 #pragma once
 
 #include <map>
@@ -9,9 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "output/output_layout.h"
 #include "record/recording.h"
-#include "render/paper_figure.h"
+#include "plot/paper_figure.h"
 #include "scenario/scenario.h"
 
 namespace xstiff {
@@ -49,7 +47,7 @@ using RecordingsByRun = std::map<std::string, Recording>;
 PaperFigure BuildPaperFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs,
                              int part = 0);
 
-// The slingshot's figure (output/slingshot_figure.cc), which BuildPaperFigure calls.
+// The slingshot's figure (figures/slingshot_figure.cc), which BuildPaperFigure calls.
 PaperFigure SlingshotFigure(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs);
 
 // The page width the scenario's `report: figure_width:` asks for, pt.
@@ -57,13 +55,5 @@ double PaperWidthPt(const ScenarioFile& file);
 
 // The variant `name` of the figure (a sweep: its run at the first grid point), or nullptr.
 const Scenario* PaperVariant(const ScenarioFile& file, const std::string& name);
-
-// Writes the file's figures (spec.stem and each of spec.parts) in all three formats, with
-// the caption beside each (<stem>.caption.txt), when it has one, every variant the figure
-// shows is in `file` (`run --variant` may leave one out) and all their runs' CSVs are in
-// `out`; returns the paths written (empty: none).
-// `notes`: where a figure whose labels still crowd is reported, for the console
-std::vector<std::string> WritePaperFigures(const OutputLayout& out, const ScenarioFile& file,
-                                           std::vector<std::string>* notes = nullptr);
 
 }  // namespace xstiff

@@ -26,7 +26,7 @@ std::string VariantWords(const Scenario& s, size_t joints = 0);
 // "coupled" / "uncoupled": the short form for a panel too narrow for the formula.
 std::string VariantShortWords(const Scenario& s);
 
-// The colour (render/paper_figure.h style) of each of `variants` in order: the first coupled
+// The colour (plot/paper_figure.h style) of each of `variants` in order: the first coupled
 // law gets kCoupledStyle, the first uncoupled kUncoupledStyle, any further one its own.
 std::vector<int> VariantStyles(const std::vector<const Scenario*>& variants);
 
