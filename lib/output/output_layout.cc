@@ -33,6 +33,11 @@ std::string ScenarioFolder::PictureSeries(int figure, const std::string& variant
   std::snprintf(stem, sizeof stem, "fig%02d_series_", figure);
   return (fs::path(dir_) / Component(dir_, "figure name", stem + variant + ".png")).string();
 }
+std::string ScenarioFolder::PictureOverlay(int figure, const std::string& variant) const {
+  char stem[16];
+  std::snprintf(stem, sizeof stem, "fig%02d_overlay_", figure);
+  return (fs::path(dir_) / Component(dir_, "figure name", stem + variant + ".png")).string();
+}
 std::string ScenarioFolder::PhaseCompare() const { return (fs::path(dir_) / "phase_compare.png").string(); }
 std::string ScenarioFolder::CompareFrames() const { return (fs::path(dir_) / "compare" / "frames").string(); }
 std::string ScenarioFolder::CompareVideo() const { return (fs::path(dir_) / "compare" / "video.mp4").string(); }

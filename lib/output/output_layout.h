@@ -5,6 +5,7 @@
 //                                                 phase_compare.png, sweep_<metric>.png, compare/,
 //                                                 the paper-layout figure figNN_MM.svg/.pdf/.png,
 //                                                 picture series figNN_series_<variant>.png
+//                                                 and figNN_overlay_<variant>.png
 //   DIR/<scenario>/<variant>/                     VariantFolder: timeseries.csv (or
 //                                                 timeseries.diverged.csv), metrics.json,
 //                                                 scenario.yaml, the figures, frames/, video.mp4,
@@ -66,6 +67,9 @@ class ScenarioFolder {
   // a paper picture series (Figs. 7, 11, 13: render/picture_series.h), one strip per variant:
   // fig07_series_<variant>.png
   std::string PictureSeries(int figure, const std::string& variant) const;
+  // the same instants overlaid, earlier ones fainter (render/picture_overlay.h):
+  // fig07_overlay_<variant>.png
+  std::string PictureOverlay(int figure, const std::string& variant) const;
   std::string CompareFrames() const;   // compare/frames/ (layout: compare, --render)
   std::string CompareVideo() const;    // compare/video.mp4
 

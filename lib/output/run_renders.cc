@@ -22,6 +22,7 @@
 #include "render/gl_context.h"
 #include "plot/paper_plot.h"
 #include "render/phase_panels.h"
+#include "render/picture_overlay.h"
 #include "render/picture_series.h"
 #include "render/mjv_figure.h"
 #include "render/png_io.h"
@@ -249,7 +250,7 @@ std::string WriteCompareFrames(const OutputLayout& out, const ScenarioFolder& fo
   }
 }
 
-// The picture series of paper figure `figure` for one variant: kSeriesInstants snapshots evenly
+// The picture series of paper figure `figure` for one variant, as a strip and overlaid: kSeriesInstants snapshots evenly
 // over its first kSeriesSpan seconds, from the trajectory kept for phase_compare.png (the same samples whether the
 // run is in memory or read back from its CSV, so the same bytes either way).
 void WritePictureSeries(const ScenarioFolder& folder, const Scenario& s, const RenderKeep& keep, int figure) {
@@ -261,9 +262,9 @@ void WritePictureSeries(const ScenarioFolder& folder, const Scenario& s, const R
   for (double t : times) labels.push_back(SeriesLabel(t));
   // a throw's run ends at T, the release its end-effector speed is maximised at (Eq. 13)
   if (s.optimal_control() && t1 == traj.time.back()) labels.back() += " (release)";
-  WritePng(folder.PictureSeries(figure, s.variant),
-           ComposeStrip(SnapshotSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times), labels),
-           PngOptions::Figures());
+  const std::vector<Image> shots = SnapshotSeries(model->get(), traj, ViewOf(SpecOf(s), s, {}), times);
+  WritePng(folder.PictureSeries(figure, s.variant), ComposeStrip(shots, labels), PngOptions::Figures());
+  WritePng(folder.PictureOverlay(figure, s.variant), ComposeOverlay(shots, OverlayLabel(t0, t1)), PngOptions::Figures());
 }
 
 // A variant this batch did not run (resumed, or another shard's): its CSV read back, which

@@ -3,6 +3,7 @@
 //   DIR/<scenario>/<variant>/frames/frame_00000.png …, video.mp4     --render / --video
 //   DIR/<scenario>/phase_compare.png                                   after all runs
 //   DIR/<scenario>/figNN_series_<variant>.png                          after all runs: Figs. 7, 11, 13
+//   DIR/<scenario>/figNN_overlay_<variant>.png                         the same instants overlaid
 //   DIR/<scenario>/compare/frames/…, compare/video.mp4      layout: compare with --render
 //
 // Each worker thread keeps one GL context and one figure renderer (thread_local) for all its

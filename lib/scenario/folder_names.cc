@@ -30,10 +30,10 @@ std::string FolderNameProblem(const std::string& name) {
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   const std::vector<std::string>& reserved = ReservedOutputNames();
   static const std::regex patterns(
-      "sweep_.*\\.png|fig[0-9]+_[0-9]+\\.(svg|pdf|png)|fig[0-9]+_series_.*\\.png|hand[0-9]*\\.csv|.*\\.tmp\\..*");
+      "sweep_.*\\.png|fig[0-9]+_[0-9]+\\.(svg|pdf|png)|fig[0-9]+_(series|overlay)_.*\\.png|hand[0-9]*\\.csv|.*\\.tmp\\..*");
   if (std::find(reserved.begin(), reserved.end(), lower) != reserved.end() || std::regex_match(lower, patterns)) {
     return "'" + name + "' is the name of a file xstiff writes in its output folders (" + Join(reserved, ", ") +
-           ", sweep_<metric>.png, figNN_MM.svg|pdf|png, figNN_series_<variant>.png, hand.csv, handN.csv, *.tmp.*); "
+           ", sweep_<metric>.png, figNN_MM.svg|pdf|png, figNN_series|overlay_<variant>.png, hand.csv, handN.csv, *.tmp.*); "
            "choose another name";
   }
   return "";

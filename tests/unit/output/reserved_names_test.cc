@@ -21,7 +21,7 @@ TEST(ReservedNames, EveryNameTheLayoutBuildsIsReserved) {
   const std::vector<std::string> built = {
       out.SummaryJson(), out.SummaryMd(), out.ShardJson(), out.ReportMd(), out.ReportHtml(),
       scenario.ComparisonJson(), scenario.ComparisonMd(), scenario.PhaseCompare(), scenario.SweepPlot("fit_min"),
-      scenario.PaperFigure("fig03_04", "svg"), scenario.PaperFigure("fig10_11", "pdf"), scenario.PictureSeries(7, "v"),
+      scenario.PaperFigure("fig03_04", "svg"), scenario.PaperFigure("fig10_11", "pdf"), scenario.PictureSeries(7, "v"), scenario.PictureOverlay(7, "v"),
       (std::filesystem::path(run.dir()) / ReplayFileName(0)).string(), (std::filesystem::path(run.dir()) / ReplayFileName(1)).string(),
       std::filesystem::path(scenario.CompareFrames()).parent_path().string(),  // compare/
       run.Timeseries(false), run.Timeseries(true), run.Metrics(), run.CompletionMarker(), run.ScenarioYaml(),
