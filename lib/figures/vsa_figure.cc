@@ -5,8 +5,8 @@
 // beside it in grey, so the gain over a fixed spring is read off the last column.
 #include <cmath>
 
-#include "output/paper_figures.h"
-#include "output/paper_words.h"
+#include "figures/paper_figures.h"
+#include "figures/paper_words.h"
 
 namespace xstiff {
 namespace {
@@ -102,7 +102,7 @@ PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioF
     const auto found = runs.find(s.variant);
     const Recording* r = found == runs.end() ? nullptr : &found->second;
     // the coupled and the uncoupled design keep their colours in every row (one mapping
-    // across the report: output/paper_words.h)
+    // across the report: figures/paper_words.h)
     const int style = CoupledLaw(s.stiffness) ? kCoupledStyle : kUncoupledStyle;
     const std::string row = std::string(1, static_cast<char>('a' + d)) + ") ";
     rows_words += (d ? "; " : "") + row + DesignWords(s);
