@@ -112,11 +112,8 @@ PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioF
     PaperPanel stiffness = TimePanel(coupled ? "λ (1/s²)" : "k (N·m/rad)", row + side + ": " + sym + "(t)", row + sym + "(t)");
     stiffness.y_bounds = {v.min, v.max};
     stiffness.y_min = v.min, stiffness.y_max = v.max;  // the whole range the design may use
-    for (int j = 0; j < 16; ++j) {
-      const std::string name = "vsa:s" + std::to_string(j);
-      if (!r || r->Find(name) < 0) break;
-      Add(stiffness, r, name, "", style, j);
-    }
+    // every s_j the replay recorded (one for coupled and uncoupled_common, n for uncoupled_each)
+    for (int j = 0; r && r->Find("vsa:s" + std::to_string(j)) >= 0; ++j) Add(stiffness, r, "vsa:s" + std::to_string(j), "", style, j);
     fig.panels.push_back(std::move(stiffness));
 
     PaperPanel u = TimePanel("u (rad/s)", row + "control u", row + "u");
@@ -140,7 +137,7 @@ PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioF
       if (CoupledLaw(fixed[f]->stiffness) != CoupledLaw(s.stiffness)) continue;
       const auto ff = runs.find(fixed[f]->variant);
       if (ff == runs.end()) continue;
-      // grey (render/paper_plot.cc kColours 6), dashed: the fixed spring the design varies
+      // grey (plot/paper_plot.cc kColours 6), dashed: the fixed spring the design varies
       Add(speed, &ff->second, "ee:speed", fixed_named ? "" : "fixed spring, same side", 6, 1);
       fixed_named = true;
     }
