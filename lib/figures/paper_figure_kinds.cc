@@ -15,14 +15,6 @@ namespace {
 
 using Series = std::vector<double>;
 
-Series Column(const Recording* r, const std::string& name) {
-  if (!r) return {};
-  const int c = r->Find(name);
-  if (c < 0) return {};
-  Series v(r->rows());
-  for (size_t k = 0; k < v.size(); ++k) v[k] = r->at(k, c);
-  return v;
-}
 
 Series Scaled(Series v, double factor, double offset = 0) {
   for (double& x : v) x = factor * (x - offset);
@@ -32,17 +24,6 @@ Series Scaled(Series v, double factor, double offset = 0) {
 const Recording* Find(const RecordingsByRun& runs, const std::string& run) {
   auto it = runs.find(run);
   return it == runs.end() ? nullptr : &it->second;
-}
-
-// The joints that take part: the scenario's, else every joint recorded as q:<name>.
-std::vector<std::string> Joints(const ScenarioFile& file, const RecordingsByRun& runs) {
-  if (!file.variants.empty() && !file.variants.front().joints.empty()) return file.variants.front().joints;
-  std::vector<std::string> joints;
-  if (runs.empty()) return joints;
-  for (const std::string& c : runs.begin()->second.columns()) {
-    if (c.rfind("q:", 0) == 0) joints.push_back(c.substr(2));
-  }
-  return joints;
 }
 
 // What the figure says about each variant it shows: the legend's words, the short panel
@@ -120,9 +101,9 @@ PaperPanel TimePanel(const std::string& y_label) {
 
 void AddOverTime(PaperPanel& p, const Recording* r, const std::string& column, const std::string& label, int style,
                  int dash, double factor = 1, bool from_start = false) {
-  Series y = Column(r, column);
+  Series y = RecordedColumn(r, column);
   const double start = from_start && !y.empty() ? y.front() : 0;
-  p.series.push_back({Column(r, "time"), Scaled(std::move(y), factor, start), label, style, false, dash});
+  p.series.push_back({RecordedColumn(r, "time"), Scaled(std::move(y), factor, start), label, style, false, dash});
 }
 
 PaperFigure Grid(const ScenarioFile& file, int rows, int columns) {
@@ -163,7 +144,7 @@ std::vector<PaperInterval> EventHolds(const Scenario* s, const Recording* r) {
   for (const InteractionSpec& i : s->virtual_coupling()->interactions) {
     const auto* h = std::get_if<HoldSpec>(&i);
     if (!h || h->trigger.event == TriggerEvent::kTime) continue;
-    const Series t = Column(r, "time"), q = Column(r, "q:" + h->trigger.joint), qd = Column(r, "qd:" + h->trigger.joint);
+    const Series t = RecordedColumn(r, "time"), q = RecordedColumn(r, "q:" + h->trigger.joint), qd = RecordedColumn(r, "qd:" + h->trigger.joint);
     if (t.empty() || q.size() != t.size() || qd.size() != t.size()) continue;
     double q0 = q.front();
     const std::vector<std::string>& joints = s->stiffness.joints.empty() ? s->joints : s->stiffness.joints;
@@ -226,7 +207,7 @@ std::string LegendWords(const std::vector<Side>& sides) {
 // Fig. 2: one panel per variant, each joint's q against q̇ (the paper's two phase plots),
 // colour for the joint, thin and solid: the orbits are dense.
 PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
-  const std::vector<std::string> joints = Joints(file, runs);
+  const std::vector<std::string> joints = FigureJoints(file, runs);
   const std::vector<Side> sides = Sides(spec, file, joints.size());
   const int n = static_cast<int>(sides.size());
   const int columns = std::min(n, PaperWidthPt(file) < kTextWidthPt ? 2 : 3);
@@ -244,7 +225,7 @@ PaperFigure PhasePlots(const PaperFigureSpec& spec, const ScenarioFile& file, co
     const Side& side = sides[order[k]];
     PaperPanel p = Titled(AxesPanel("q (rad)", "q̇ (rad/s)"), side, "");
     for (size_t j = 0; j < joints.size(); ++j) {
-      p.series.push_back({Column(Find(runs, side.run), "q:" + joints[j]), Column(Find(runs, side.run), "qd:" + joints[j]),
+      p.series.push_back({RecordedColumn(Find(runs, side.run), "q:" + joints[j]), RecordedColumn(Find(runs, side.run), "qd:" + joints[j]),
                           JointWords(joints[j]), 2 + static_cast<int>(j), false, 0});
     }
     fig.panels.push_back(std::move(p));
@@ -268,7 +249,7 @@ void AddPhaseRows(PaperFigure& fig, const std::vector<Side>& sides, const Record
     for (const Side& side : sides) {
       PaperPanel p = Titled(AxesPanel("q (rad)", "q̇ (rad/s)"), side, JointWords(j));
       const Recording* r = Find(runs, side.run);
-      p.series.push_back({Column(r, "q:" + j), Column(r, "qd:" + j), side.words, side.style, false, 0});
+      p.series.push_back({RecordedColumn(r, "q:" + j), RecordedColumn(r, "qd:" + j), side.words, side.style, false, 0});
       fig.panels.push_back(std::move(p));
     }
   }
@@ -277,7 +258,7 @@ void AddPhaseRows(PaperFigure& fig, const std::vector<Side>& sides, const Record
 // Figs. 3|4 and 5|6: per variant a column; a row per joint (q against q̇: Fig. 3, 5), then the
 // end effector's path in the x-z plane and its displacement from its start over time (4, 6).
 PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs, int part) {
-  const std::vector<std::string> joints = Joints(file, runs);
+  const std::vector<std::string> joints = FigureJoints(file, runs);
   const std::vector<Side> sides = Sides(spec, file, joints.size());
   const bool phases = part != 2, end_effector = part != 1;
   PaperFigure fig = Grid(file, (phases ? joints.size() : 0) + (end_effector ? 2 : 0), sides.size());
@@ -287,7 +268,7 @@ PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, c
     // the path in the x-z plane (the push's line, the guided ellipse), equal scales
     for (const Side& side : sides) {
       const Recording* r = Find(runs, side.run);
-      Series x = Column(r, "ee:x"), z = Column(r, "ee:z");
+      Series x = RecordedColumn(r, "ee:x"), z = RecordedColumn(r, "ee:z");
       const double x0 = x.empty() ? 0 : x.front(), z0 = z.empty() ? 0 : z.front();
       PaperPanel p = Titled(AxesPanel("x − x(0) (mm)", "z − z(0) (mm)", true), side, "path");
       p.series.push_back({Scaled(std::move(x), 1000, x0), Scaled(std::move(z), 1000, z0), side.words, side.style, false, 0});
@@ -326,7 +307,7 @@ PaperFigure JointPhases(const PaperFigureSpec& spec, const ScenarioFile& file, c
 
 // Figs. 7-8: q2 and q4 phase plots, then each joint's energy E_i over time (the transfer).
 PaperFigure EnergyTransfer(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
-  const std::vector<std::string> joints = Joints(file, runs);
+  const std::vector<std::string> joints = FigureJoints(file, runs);
   const std::vector<Side> sides = Sides(spec, file, joints.size());
   PaperFigure fig = Grid(file, joints.size() + 1, sides.size());
   fig.intervals = Intervals(file);
@@ -349,7 +330,7 @@ PaperFigure EnergyTransfer(const PaperFigureSpec& spec, const ScenarioFile& file
 // |v_EE| from the recorded positions (central differences): the runs record ee:x|y|z, not the
 // velocity, so the speed is the derivative of what the other panels show.
 Series EndEffectorSpeed(const Recording* r) {
-  const Series t = Column(r, "time"), x = Column(r, "ee:x"), y = Column(r, "ee:y"), z = Column(r, "ee:z");
+  const Series t = RecordedColumn(r, "time"), x = RecordedColumn(r, "ee:x"), y = RecordedColumn(r, "ee:y"), z = RecordedColumn(r, "ee:z");
   const size_t n = std::min({t.size(), x.size(), y.size(), z.size()});
   Series v(n, 0.0);
   for (size_t k = 0; k < n && n >= 2; ++k) {
@@ -364,7 +345,7 @@ Series EndEffectorSpeed(const Recording* r) {
 // the end effector's speed, link energies (kinetic per link and the springs' total) and the
 // cross-coupling energies E_cross,i (Eq. 16-17) over time.
 PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const RecordingsByRun& runs) {
-  const std::vector<std::string> joints = Joints(file, runs);
+  const std::vector<std::string> joints = FigureJoints(file, runs);
   const std::vector<Side> sides = Sides(spec, file, joints.size());
   PaperFigure fig = Grid(file, 6, sides.size());
   for (const char* row : {"theta", "u", "qd", "speed", "link", "cross"}) {
@@ -397,7 +378,7 @@ PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const R
         const double b = s->optimal_control()->theta_dot_max;
         p.y_bounds = {-b, b};
       }
-      if (name == "speed") p.series.push_back({Column(r, "time"), EndEffectorSpeed(r), side.words, side.style, false, 0});
+      if (name == "speed") p.series.push_back({RecordedColumn(r, "time"), EndEffectorSpeed(r), side.words, side.style, false, 0});
       if (name == "link") AddOverTime(p, r, "E:spring", "spring energy, all joints", 6, 0);
       if (name == "cross") {
         // a diagonal K has no coupling terms: say so, or the flat line reads as a missing one

@@ -28,6 +28,25 @@ std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const 
   return runs;
 }
 
+std::vector<double> RecordedColumn(const Recording* r, const std::string& name) {
+  if (!r) return {};
+  const int c = r->Find(name);
+  if (c < 0) return {};
+  std::vector<double> v(r->rows());
+  for (size_t k = 0; k < v.size(); ++k) v[k] = r->at(k, c);
+  return v;
+}
+
+std::vector<std::string> FigureJoints(const ScenarioFile& file, const std::map<std::string, Recording>& runs) {
+  if (!file.variants.empty() && !file.variants.front().joints.empty()) return file.variants.front().joints;
+  std::vector<std::string> joints;
+  if (runs.empty()) return joints;
+  for (const std::string& c : runs.begin()->second.columns()) {
+    if (c.rfind("q:", 0) == 0) joints.push_back(c.substr(2));
+  }
+  return joints;
+}
+
 double PaperWidthPt(const ScenarioFile& file) {
   return file.report.figure_width == FigureWidth::kText ? kTextWidthPt : kColumnWidthPt;
 }

@@ -37,6 +37,12 @@ struct PaperFigureSpec {
 // or none. What a file gets is its own declaration, never a rule on its name.
 std::optional<PaperFigureSpec> PaperFigureFor(const ScenarioFile& file);
 
+// A recorded column as a series; empty when the run or the column is missing.
+std::vector<double> RecordedColumn(const Recording* r, const std::string& name);
+
+// The joints a figure shows: the scenario's, else every joint recorded as q:<name>.
+std::vector<std::string> FigureJoints(const ScenarioFile& file, const std::map<std::string, Recording>& runs);
+
 // The runs (variant names as in file.variants) the figure reads.
 std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file);
 

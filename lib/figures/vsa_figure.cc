@@ -13,14 +13,6 @@ namespace {
 
 using Series = std::vector<double>;
 
-Series Column(const Recording* r, const std::string& name) {
-  if (!r) return {};
-  const int c = r->Find(name);
-  if (c < 0) return {};
-  Series v(r->rows());
-  for (size_t k = 0; k < v.size(); ++k) v[k] = r->at(k, c);
-  return v;
-}
 
 std::string Number(double v) {
   char buffer[32];
@@ -39,16 +31,6 @@ std::string DesignWords(const Scenario& s) {
   return what + ", " + sym + " ∈ [" + Number(v.min) + ", " + Number(v.max) + "], |" + sym + "̇| ≤ " + Number(v.w_max);
 }
 
-// The joints of a run: the scenario's, else every joint recorded as q:<name>.
-std::vector<std::string> Joints(const Scenario& s, const Recording* r) {
-  if (!s.joints.empty() || !r) return s.joints;
-  std::vector<std::string> joints;
-  for (const std::string& c : r->columns()) {
-    if (c.rfind("q:", 0) == 0) joints.push_back(c.substr(2));
-  }
-  return joints;
-}
-
 PaperPanel TimePanel(const std::string& y_label, const std::string& title, const std::string& short_title) {
   PaperPanel p = AxesPanel("t (s)", y_label);
   p.time_axis = true;
@@ -58,9 +40,9 @@ PaperPanel TimePanel(const std::string& y_label, const std::string& title, const
 }
 
 void Add(PaperPanel& p, const Recording* r, const std::string& column, const std::string& label, int style, int dash) {
-  Series y = Column(r, column);
+  Series y = RecordedColumn(r, column);
   if (y.empty()) return;
-  p.series.push_back({Column(r, "time"), std::move(y), label, style, false, dash});
+  p.series.push_back({RecordedColumn(r, "time"), std::move(y), label, style, false, dash});
 }
 
 // Panels in column c share their y range, so the designs compare by eye down a column (the
@@ -119,7 +101,7 @@ PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioF
     PaperPanel u = TimePanel("u (rad/s)", row + "control u", row + "u");
     PaperPanel qd = TimePanel("q̇ (rad/s)", row + "link q̇", row + "q̇");
     u.y_bounds = {-s.optimal_control()->theta_dot_max, s.optimal_control()->theta_dot_max};
-    const std::vector<std::string> joints = Joints(s, r);
+    const std::vector<std::string> joints = FigureJoints(file, runs);
     for (size_t j = 0; j < joints.size(); ++j) {
       // joints by dash, as in the throw figure: colour stays the design's side
       const std::string label = d == 0 ? JointWords(joints[j]) : "";
