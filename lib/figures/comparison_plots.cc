@@ -24,6 +24,16 @@ std::string MetricUnit(const std::string& metric) {
   return "—";
 }
 
+std::vector<std::string> AlikeSeries(const PaperPanel& panel) {
+  std::vector<std::string> alike;
+  std::map<std::pair<int, int>, std::string> first;  // (colour, dash) → the series drawn so
+  for (const PaperSeries& s : panel.series) {
+    const auto [it, added] = first.emplace(std::make_pair(s.style, s.dash), s.label);
+    if (!added) alike.push_back("'" + s.label + "' looks like '" + it->second + "'");
+  }
+  return alike;
+}
+
 bool SpansDecades(const std::vector<double>& values) {
   double lo = INFINITY, hi = -INFINITY;
   for (double v : values) {
@@ -35,7 +45,7 @@ bool SpansDecades(const std::vector<double>& values) {
 }
 
 PaperFigure PhaseCompareFigure(const std::vector<PhaseRun>& runs, const std::vector<std::string>& joints,
-                               const std::vector<int>& qposadr, const std::vector<int>& dofadr) {
+                               const std::vector<int>& qposadr, const std::vector<int>& dofadr, size_t left_out) {
   PaperFigure fig;
   fig.width_pt = kTextWidthPt;  // the report's, not a journal's: room for a panel per joint
   fig.columns = std::min<int>(3, std::max<size_t>(1, joints.size()));
@@ -65,6 +75,11 @@ PaperFigure PhaseCompareFigure(const std::vector<PhaseRun>& runs, const std::vec
     fig.panels.push_back(std::move(p));
   }
   fig.caption = "Every variant's phase plot, q against q̇, a panel per joint.";
+  if (left_out > 0) {  // solid orbits are told apart by colour alone: no more runs than colours
+    fig.caption = "The phase plots of " + std::to_string(runs.size()) + " of the " + std::to_string(runs.size() + left_out) +
+                  " variants (one colour each; `report: variants:` chooses which), q against q̇, a panel per joint. "
+                  "Each run's own phase_portrait.png shows the others.";
+  }
   return fig;
 }
 
@@ -122,19 +137,20 @@ PaperFigure SweepFigure(const ScenarioFile& file, const SweepTable& t, size_t x_
       p.series[it->second].y.push_back(log ? std::log10(y) : y);
     }
   }
-  // colours by law, as everywhere in the report; lines of one law by their dash
+  // colours by law, as everywhere in the report (one per variant as written); a variant's
+  // several lines (other axes' values) its colour, one dash each
+  std::vector<std::string> distinct;
+  for (const std::string& n : names) {
+    if (std::find(distinct.begin(), distinct.end(), n) == distinct.end()) distinct.push_back(n);
+  }
   std::vector<const Scenario*> scenarios;
-  for (const std::string& n : names) scenarios.push_back(PaperVariant(file, n));
-  std::vector<int> styles = VariantStyles(scenarios);
+  for (const std::string& n : distinct) scenarios.push_back(PaperVariant(file, n));
+  const std::vector<int> styles = VariantStyles(scenarios);
   std::map<int, int> dashes_of;
   for (size_t i = 0; i < p.series.size(); ++i) {
-    // a variant's several lines (other axes' values): its colour, one dash each
-    const Scenario* first = scenarios[i];
-    for (size_t k = 0; k < i; ++k) {
-      if (scenarios[k] == first) styles[i] = styles[k];
-    }
-    p.series[i].style = styles[i];
-    p.series[i].dash = dashes_of[styles[i]]++ % 4;
+    const int style = styles[std::find(distinct.begin(), distinct.end(), names[i]) - distinct.begin()];
+    p.series[i].style = style;
+    p.series[i].dash = dashes_of[style]++ % kPaperDashes;
   }
   fig.panels.push_back(std::move(p));
   return fig;

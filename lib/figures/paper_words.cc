@@ -83,7 +83,7 @@ std::vector<int> VariantStyles(const std::vector<const Scenario*>& variants) {
     } else if (!coupled && !uncoupled_taken) {
       styles.push_back(kUncoupledStyle), uncoupled_taken = true;
     } else {
-      styles.push_back(others[next % 6]);
+      styles.push_back(others[next % (kVariantColours - 2)]);
       ++next;
     }
   }

@@ -5,6 +5,7 @@
 // One colour per kind of law across the report: coupled blue, uncoupled vermillion.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ std::string VariantWords(const Scenario& s, size_t joints = 0);
 
 // "coupled" / "uncoupled": the short form for a panel too narrow for the formula.
 std::string VariantShortWords(const Scenario& s);
+
+// How many variants VariantStyles gives a colour of their own (coupled, uncoupled, six others).
+constexpr size_t kVariantColours = 8;
 
 // The colour (plot/paper_figure.h style) of each of `variants` in order: the first coupled
 // law gets kCoupledStyle, the first uncoupled kUncoupledStyle, any further one its own.

@@ -17,6 +17,7 @@
 #include "figures/comparison_plots.h"
 #include "output/outcome_json.h"
 #include "figures/paper_figures.h"
+#include "figures/paper_words.h"
 #include "output/paper_figure_files.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
@@ -209,11 +210,17 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
   // the report's variants when it names them (its table's columns), else all; one colour each
   const std::vector<std::string>& chosen = file.report.variants;
   std::vector<PhaseRun> runs;
+  size_t left_out = 0;  // beyond the colours: solid orbits of one colour cannot be told apart
   for (const RenderKeep* k : keeps) {
     const bool wanted = chosen.empty() || std::find(chosen.begin(), chosen.end(), k->variant) != chosen.end();
     const Scenario* s = nullptr;
     for (const Scenario& v : file.variants) s = v.variant == k->variant ? &v : s;
-    if (wanted && s && static_cast<int>(runs.size()) < kPaletteSize) runs.push_back({s, &k->phase});
+    if (!wanted || !s) continue;
+    if (runs.size() < kVariantColours) {
+      runs.push_back({s, &k->phase});
+    } else {
+      ++left_out;
+    }
   }
   if (runs.empty()) return;
   // the same joints as the runs' own phase portraits (the scenario's, else the first few)
@@ -223,7 +230,7 @@ void WritePhaseCompare(const ScenarioFolder& folder, const ScenarioFile& file,
     names.push_back(j.name), qposadr.push_back(j.qposadr), dofadr.push_back(j.dofadr);
   }
   if (names.empty()) return;
-  WritePaperFigure(folder.PhaseCompare(), PhaseCompareFigure(runs, names, qposadr, dofadr), FigureFormat::kPng);
+  WritePaperFigure(folder.PhaseCompare(), PhaseCompareFigure(runs, names, qposadr, dofadr, left_out), FigureFormat::kPng);
 }
 
 // The compare layout's frames of two runs; when they fail, both runs' metrics.json say so.

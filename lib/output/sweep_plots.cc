@@ -7,7 +7,6 @@
 #include "output/loop_sweep_plot.h"
 #include "figures/sweep_table.h"
 #include "plot/paper_plot.h"
-#include "render/mjv_figure.h"
 
 namespace xstiff {
 namespace {
@@ -35,9 +34,12 @@ std::vector<std::string> WriteSweepPlots(const ScenarioFolder& folder, const Sce
     const PaperFigure fig = SweepFigure(file, MakeSweepTable(file, outcomes, metric), x_axis);
     const size_t lines = fig.panels.front().series.size();
     if (lines == 0) continue;
-    if (static_cast<int>(lines) > kPaletteSize) {
-      notes.push_back(file.name + ": sweep plot of " + metric + " not drawn: " + std::to_string(lines) +
-                      " lines exceed the " + std::to_string(kPaletteSize) + " colours (the numbers are in comparison.md)");
+    // colours by law and a dash per line of one law: a line beyond those looks like another
+    const std::vector<std::string> alike = AlikeSeries(fig.panels.front());
+    if (!alike.empty()) {
+      notes.push_back(file.name + ": sweep plot of " + metric + " not drawn: of its " + std::to_string(lines) +
+                      " lines, " + alike.front() + " (" + std::to_string(alike.size()) +
+                      " such; the numbers are in comparison.md)");
       continue;
     }
     WritePaperFigure(folder.SweepPlot(metric), fig, FigureFormat::kPng);

@@ -61,18 +61,26 @@ TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
     axis.values.push_back(std::fabs(k) < 0.5 ? 0.0 : k * step);
   }
 
+  const TickLabels labels = LabelTicks(axis.values, step);
+  axis.labels = labels.labels;
+  axis.exponent = labels.exponent;
+  return axis;
+}
+
+TickLabels LabelTicks(const std::vector<double>& values, double step) {
+  TickLabels out;
   // labels in units of 10^exponent when the numbers are tiny or huge
   double largest = 0;
-  for (double v : axis.values) largest = std::max(largest, std::fabs(v));
+  for (double v : values) largest = std::max(largest, std::fabs(v));
   if (largest > 0 && (largest < 1e-3 || largest >= 1e5)) {
-    axis.exponent = static_cast<int>(std::floor(std::log10(largest)));
+    out.exponent = static_cast<int>(std::floor(std::log10(largest)));
   }
-  const double unit = std::pow(10.0, axis.exponent);
+  const double unit = std::pow(10.0, out.exponent);
   // fewest decimals that make every label distinct and within step/100 of its value
   for (int decimals = 0; decimals <= 12; ++decimals) {
     std::vector<std::string> labels;
     bool exact = true;
-    for (double v : axis.values) {
+    for (double v : values) {
       labels.push_back(Fixed(v / unit, decimals));
       exact = exact && std::fabs(std::stod(labels.back()) * unit - v) <= 0.01 * step;
     }
@@ -80,11 +88,18 @@ TickAxis NiceTicks(double lo, double hi, int max_ticks, double min_step) {
     std::sort(sorted.begin(), sorted.end());
     const bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
     if ((exact && distinct) || decimals == 12) {
-      axis.labels = labels;
+      out.labels = labels;
       break;
     }
   }
-  return axis;
+  return out;
+}
+
+bool LabelsClear(const std::vector<double>& centres, const std::vector<double>& extents, double text_height) {
+  for (size_t k = 1; k < centres.size(); ++k) {
+    if (centres[k] - centres[k - 1] < 0.5 * (extents[k] + extents[k - 1]) + 0.5 * text_height) return false;
+  }
+  return true;
 }
 
 std::string ExponentSuffix(int exponent) {

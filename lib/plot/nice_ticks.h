@@ -40,6 +40,23 @@ struct TickAxis {
   int exponent = 0;                 // labels are in units of 10^exponent (0: none)
 };
 
+// The one label rule of every axis xstiff draws (the PLplot figures and the video frames'
+// panels alike): the ticks `values` (multiples of `step`) written with the fewest decimals
+// that keep every label distinct and within step/100 of its value, in units of
+// 10^exponent when the largest |tick| is below 10⁻³ or from 10⁵ up (exponent =
+// floor(log10 of it); 0 otherwise). How 10^exponent is written is the medium's: " (×10^k)" in
+// a PLplot label (ExponentSuffix), "×10ᵏ" in a frame's unit.
+struct TickLabels {
+  std::vector<std::string> labels;  // one per value, already divided by 10^exponent
+  int exponent = 0;
+};
+TickLabels LabelTicks(const std::vector<double>& values, double step);
+
+// The one spacing rule of tick labels: neighbouring labels keep half a text height apart.
+// `centres` (rising) and `extents` (each label's size along the axis: its width on x, one
+// text height on y) are in the same unit as `text_height`.
+bool LabelsClear(const std::vector<double>& centres, const std::vector<double>& extents, double text_height);
+
 // At most `max_ticks` ticks over [lo, hi] (a degenerate range is widened; a non-finite one
 // becomes [-1, 1]). `min_step` > 0 forces steps at least that large (the caller's way to
 // thin labels that would overlap).

@@ -16,6 +16,8 @@ constexpr double kNoRange = std::numeric_limits<double>::quiet_NaN();
 // report). Every line has the same thin width. Dashes only where a curve is sparse (a
 // function of time): a dense orbit drawn dashed turns into a hatched blob (issue 28).
 constexpr int kCoupledStyle = 0, kUncoupledStyle = 1;
+// The dash patterns a series can have (PaperSeries::dash 0 .. kPaperDashes-1; 0 solid).
+constexpr int kPaperDashes = 4;
 
 struct PaperSeries {
   std::vector<double> x, y;

@@ -72,7 +72,7 @@ PlacedText Text(const Page& page, double x, double y, double just, bool vertical
   return t;
 }
 
-// x ticks thinned until neighbouring labels keep half a character height apart.
+// x ticks thinned until neighbouring labels keep half a character height apart (LabelsClear).
 TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bool log) {
   // a log axis (values are log10), as YTicks: whole powers of ten, labelled 10^k
   auto ticks = [&](double step) {
@@ -85,13 +85,12 @@ TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bo
   };
   TickAxis a = ticks(log ? 1 : 0);
   for (int guard = 0; guard < 20; ++guard) {
-    bool clear = true;
-    for (size_t k = 1; k < a.values.size(); ++k) {
-      const double gap = (a.values[k] - a.values[k - 1]) / (a.hi - a.lo) * (x1 - x0);
-      const double need = page.fx(page.h * 0.5 * (TickWidth(a.labels[k]) + TickWidth(a.labels[k - 1])) + 0.5 * page.h);
-      clear = clear && gap >= need;
+    std::vector<double> centres, widths;
+    for (size_t k = 0; k < a.values.size(); ++k) {
+      centres.push_back((a.values[k] - a.lo) / (a.hi - a.lo) * (x1 - x0));
+      widths.push_back(page.fx(page.h * TickWidth(a.labels[k])));
     }
-    if (clear) break;
+    if (LabelsClear(centres, widths, page.fx(page.h))) break;
     a = ticks(NextNiceStep(a.step));
   }
   return a;
@@ -102,8 +101,10 @@ TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bo
 TickAxis YTicks(const Page& page, double lo, double hi, double y0, double y1, bool log) {
   TickAxis a = NiceTicks(lo, hi, 6, log ? 1 : 0);
   for (int guard = 0; guard < 20; ++guard) {
-    const double gap = a.step / (a.hi - a.lo) * (y1 - y0);
-    if (a.values.size() < 2 || gap >= page.fy((2 * kHalfHeight + 0.5) * page.h)) break;
+    std::vector<double> centres;
+    for (double v : a.values) centres.push_back((v - a.lo) / (a.hi - a.lo) * (y1 - y0));
+    const std::vector<double> heights(a.values.size(), page.fy(2 * kHalfHeight * page.h));
+    if (LabelsClear(centres, heights, page.fy(page.h))) break;
     a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
   }
   if (log) {

@@ -42,6 +42,7 @@ constexpr Rgb kColours[kPaperStyles] = {
 // mm on, off, on, off; all zero: solid (PaperSeries::dash indexes this)
 constexpr double kDashes[][4] = {{0, 0, 0, 0}, {3.0, 1.5, 3.0, 1.5}, {1.0, 1.0, 1.0, 1.0}, {4.0, 1.2, 1.0, 1.2}};
 constexpr int kDashKinds = sizeof(kDashes) / sizeof(kDashes[0]);
+static_assert(kDashKinds == kPaperDashes, "plot/paper_figure.h names the dash patterns drawn here");
 constexpr double kLinePt = 0.75;   // every data line (print keeps lines from about 0.5 pt)
 constexpr double kFramePt = 0.5, kGridPt = 0.3, kBoundPt = 0.6;
 constexpr int kText = 1, kGrid = 2, kShade = 3, kFirstStyle = 4;  // colour map 0 entries

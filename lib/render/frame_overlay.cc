@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plot/nice_ticks.h"
 #include "render/frame_canvas.h"
 #include "render/mjv_figure.h"
 
@@ -25,14 +26,6 @@ struct Writer {
   }
 };
 
-// The power of ten e (a multiple of 3) in which an axis' labels are written: 0 for values
-// from 10⁻³ to 10⁵, so only very small or large ranges get a factor.
-int PowerOf(const Axis& a) {
-  const double amax = std::max(std::fabs(a.lo), std::fabs(a.hi));
-  if (!(amax > 0) || (amax >= 1e-3 && amax < 1e5)) return 0;
-  return 3 * static_cast<int>(std::floor(std::log10(amax) / 3));
-}
-
 // "×10⁻⁹ rad/s" for e = -9; the unit alone for e = 0.
 std::string UnitText(int e, const std::string& unit) {
   if (e == 0) return unit;
@@ -42,12 +35,16 @@ std::string UnitText(int e, const std::string& unit) {
   return "×10" + power + " " + unit;
 }
 
-// Label of tick i of `a` in units of 10^e, with the digits that tell the ticks apart.
-std::string ScaledTick(const Axis& a, int i, int e) {
+// The labels of `a`'s ticks by the one label rule of every figure (plot/nice_ticks.h
+// LabelTicks): the digits that tell them apart, in units of 10^e for tiny or huge ranges.
+TickLabels LabelsOf(const Axis& a) {
   const double step = (a.hi - a.lo) / (a.ticks - 1);
-  const double v = (a.lo + i * step) / std::pow(10.0, e);
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step / std::pow(10.0, e)) + 1e-9)), 0, 12);
-  return TickLabel(v, decimals);
+  std::vector<double> values;
+  for (int i = 0; i < a.ticks; ++i) {
+    const double k = std::round(a.lo / step) + i;  // the ends are multiples of the step
+    values.push_back(k == 0 ? 0.0 : k * step);
+  }
+  return LabelTicks(values, step);
 }
 
 // Pixel of tick i of `ticks` evenly from `from` to `to`.
@@ -70,9 +67,59 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   FillBox(w.image, {b.x0, b.y0, b.x0 + 1, b.y1}, kSeparator);
 
   const int kline = w.font.Measure("", kpx).Height();
+  // rows from the top: the title, the plot, the x tick labels, the x label (bottom right)
+  const int title_y = b.y0 + m, xlabel_y = b.y1 - m / 2 - kline, xtick_y = xlabel_y - kline;
+  const int top = title_y + w.font.Measure("", tpx).Height() + m / 2 + kline / 2;
+  const int bottom = xtick_y - kline / 2 - 1;  // half a tick line above them (the lowest y label)
+  if (bottom - top < 2 * kline) return;        // too small a panel to hold a plot (tiny frames)
+  // the axis ends sit `pad` pixels inside the plot's frame, so an orbit at its extreme (and
+  // the current-point cross there) is not cut by the frame
+  const int pad = static_cast<int>(std::max(4.0, tpx / 2.5)) + 1;
+
+  // Both axes: the most ticks (6 down to 3) whose labels keep half a text height apart, the
+  // spacing rule of every figure (plot/nice_ticks.h LabelsClear); else the two ends alone.
+  // vertical axis: a label is one line high
+  Axis ya;
+  TickLabels ylabels;
+  bool y_ends_only = true;
+  for (int k = 6; k >= 3 && y_ends_only; --k) {
+    ya = NiceAxis(j.qdot_min, j.qdot_max, k);
+    ylabels = LabelsOf(ya);
+    std::vector<double> centres;
+    for (int i = 0; i < ya.ticks; ++i) centres.push_back(TickAt(0, bottom - top - 2 * pad, i, ya.ticks));
+    y_ends_only = !LabelsClear(centres, std::vector<double>(ya.ticks, kline), kline);
+  }
+  int yw = 0;
+  for (const std::string& l : ylabels.labels) yw = std::max(yw, w.font.Measure(l, kpx).Width());
+  const int left = b.x0 + m + yw + m / 2;
+
+  // horizontal axis: a label is as wide as its text; the last may reach past the plot by half
+  Axis xa;
+  TickLabels xlabels;
+  std::vector<int> xcentres;
+  int right = b.x1 - m;
+  bool x_ends_only = true;
+  for (int k = 6; k >= 3 && x_ends_only; --k) {
+    xa = NiceAxis(j.q_min, j.q_max, k);
+    xlabels = LabelsOf(xa);
+    right = b.x1 - m - w.font.Measure(xlabels.labels.back(), kpx).Width() / 2;
+    if (right - left - 2 * pad <= 2 * kline) continue;  // a narrower last label may leave room
+    std::vector<double> centres, widths;
+    xcentres.clear();
+    for (int i = 0; i < xa.ticks; ++i) {
+      const int lw = w.font.Measure(xlabels.labels[i], kpx).Width();
+      const int x0 = Centred(TickAt(left + pad, right - pad, i, xa.ticks), lw, b.x0 + m, b.x1 - m);
+      xcentres.push_back(x0);
+      centres.push_back(x0 + 0.5 * lw);
+      widths.push_back(lw);
+    }
+    x_ends_only = !LabelsClear(centres, widths, kpx);
+  }
+  if (right - left - 2 * pad <= 2 * kline) return;
+
   // values below 10⁻³ or from 10⁵ up are labelled in units of 10^e, stated with the unit
-  const int eq = PowerOf(NiceAxis(j.q_min, j.q_max)), eqd = PowerOf(NiceAxis(j.qdot_min, j.qdot_max));
-  const std::string rate_unit = UnitText(eqd, j.angular ? "rad/s" : "m/s"), unit = UnitText(eq, j.angular ? "rad" : "m");
+  const std::string rate_unit = UnitText(ylabels.exponent, j.angular ? "rad/s" : "m/s");
+  const std::string unit = UnitText(xlabels.exponent, j.angular ? "rad" : "m");
   // title: the joint and the vertical axis' quantity, shortened until it fits
   std::string title;
   for (const std::string& t : {j.name + "   dq/dt [" + rate_unit + "]", j.name + " dq/dt [" + rate_unit + "]",
@@ -80,59 +127,11 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
     title = t;
     if (w.font.Measure(t, tpx).Width() <= b.Width() - 2 * m) break;
   }
-  const PixelBox title_box = w.Put(title, tpx, b.x0 + m, b.y0 + m, kBlack);
+  w.Put(title, tpx, b.x0 + m, title_y, kBlack);
   // the horizontal axis' quantity, bottom right
   const std::string xlabel = "q [" + unit + "]";
-  const int xlabel_w = w.font.Measure(xlabel, kpx).Width();
-  const int xlabel_y = b.y1 - m / 2 - kline;
-  w.Put(xlabel, kpx, b.x1 - m - xlabel_w, xlabel_y, kBlack);
-  // x tick labels above it; the plot ends half a tick line above them (the lowest y label)
-  const int xtick_y = xlabel_y - kline;
-  const int top = title_box.y1 + m / 2 + kline / 2;
-  const int bottom = xtick_y - kline / 2 - 1;
-  if (bottom - top < 2 * kline) return;  // too small a panel to hold a plot (tiny frames)
+  w.Put(xlabel, kpx, b.x1 - m - w.font.Measure(xlabel, kpx).Width(), xlabel_y, kBlack);
 
-  // the axis ends sit `pad` pixels inside the plot's frame, so an orbit at its extreme (and
-  // the current-point cross there) is not cut by the frame
-  const int pad = static_cast<int>(std::max(4.0, tpx / 2.5)) + 1;
-  // vertical axis: ticks at least 1.5 label lines apart
-  const Axis ya = NiceAxis(j.qdot_min, j.qdot_max, std::clamp(2 * (bottom - top - 2 * pad) / (3 * kline) + 1, 3, 6));
-  std::vector<std::string> ylabels;
-  int yw = 0;
-  for (int i = 0; i < ya.ticks; ++i) {
-    ylabels.push_back(ScaledTick(ya, i, eqd));
-    yw = std::max(yw, w.font.Measure(ylabels.back(), kpx).Width());
-  }
-  const int left = b.x0 + m + yw + m / 2;
-
-  // horizontal axis: the most ticks (up to 6) whose labels keep a gap of half a text height
-  const int gap = std::max(4, kpx / 2);
-  Axis xa;
-  std::vector<PixelBox> xboxes;
-  std::vector<std::string> xlabels;
-  int right = b.x1 - m;
-  for (int k = 6; k >= 3; --k) {
-    xa = NiceAxis(j.q_min, j.q_max, k);
-    xlabels.clear();
-    xboxes.clear();
-    const std::string last = ScaledTick(xa, xa.ticks - 1, eq);
-    right = b.x1 - m - w.font.Measure(last, kpx).Width() / 2;
-    bool fits = right - left - 2 * pad > 2 * kline;
-    for (int i = 0; i < xa.ticks && fits; ++i) {
-      xlabels.push_back(ScaledTick(xa, i, eq));
-      const int lw = w.font.Measure(xlabels.back(), kpx).Width();
-      const int cx = TickAt(left + pad, right - pad, i, xa.ticks);
-      const int x0 = Centred(cx, lw, b.x0 + m, b.x1 - m);
-      xboxes.push_back({x0, xtick_y, x0 + lw, xtick_y + kline});
-      if (i > 0 && xboxes[i - 1].x1 + gap > x0) fits = false;
-    }
-    if (fits) break;
-    if (k == 3) {  // keep only the end labels when even three do not fit
-      xlabels = {ScaledTick(xa, 0, eq), ScaledTick(xa, xa.ticks - 1, eq)};
-      xboxes.clear();
-    }
-  }
-  if (right - left - 2 * pad <= 2 * kline) return;
   // data area inside the frame: [x0, x1] x [y1, y0] pixels (y down)
   const int x0 = left + pad, x1 = right - pad, y0 = bottom - pad, y1 = top + pad;
   auto px_x = [&](double q) { return x0 + (q - xa.lo) / (xa.hi - xa.lo) * (x1 - x0); };
@@ -152,20 +151,18 @@ void PaintPanel(const PanelPaint& p, int frame_height, Writer& w) {
   FillBox(w.image, {left, top, left + 1, bottom + 1}, kFrameLine);
   FillBox(w.image, {right, top, right + 1, bottom + 1}, kFrameLine);
 
-  // tick labels: y right-aligned left of the plot, every other one if the lines crowd
-  const double ystep = static_cast<double>(y0 - y1) / (ya.ticks - 1);
-  const int yevery = ystep >= kline + 2 ? 1 : ya.ticks - 1;
-  for (int i = 0; i < ya.ticks; i += yevery) {
-    const int lw = w.font.Measure(ylabels[i], kpx).Width();
-    const int cy = TickAt(y0, y1, i, ya.ticks);
-    w.Put(ylabels[i], kpx, left - m / 2 - lw, cy - kline / 2, kBlack);
+  // tick labels: y right-aligned left of the plot, x centred under their ticks (kept inside
+  // the panel); only the ends where even three crowd
+  for (int i = 0; i < ya.ticks; i += y_ends_only ? ya.ticks - 1 : 1) {
+    const int lw = w.font.Measure(ylabels.labels[i], kpx).Width();
+    w.Put(ylabels.labels[i], kpx, left - m / 2 - lw, TickAt(y0, y1, i, ya.ticks) - kline / 2, kBlack);
   }
-  if (xboxes.size() == xlabels.size()) {
-    for (size_t i = 0; i < xlabels.size(); ++i) w.Put(xlabels[i], kpx, xboxes[i].x0, xtick_y, kBlack);
-  } else {  // only the ends
-    w.Put(xlabels[0], kpx, b.x0 + m, xtick_y, kBlack);
-    const int lw = w.font.Measure(xlabels[1], kpx).Width();
-    w.Put(xlabels[1], kpx, b.x1 - m - lw, xtick_y, kBlack);
+  if (!x_ends_only) {
+    for (int i = 0; i < xa.ticks; ++i) w.Put(xlabels.labels[i], kpx, xcentres[i], xtick_y, kBlack);
+  } else {
+    w.Put(xlabels.labels.front(), kpx, b.x0 + m, xtick_y, kBlack);
+    const int lw = w.font.Measure(xlabels.labels.back(), kpx).Width();
+    w.Put(xlabels.labels.back(), kpx, b.x1 - m - lw, xtick_y, kBlack);
   }
 
   // the orbit from the first sample to the current one, evenly decimated (first and last kept)

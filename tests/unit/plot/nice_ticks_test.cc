@@ -50,6 +50,28 @@ TEST(PaperTicks, TinyRangeIsLabelledInPowersOfTen) {
   EXPECT_NE(ExponentSuffix(a.exponent).find("10#u-9#d"), std::string::npos);
 }
 
+// The one label rule (issue 28): the frames' panels and the PLplot figures write a tick the
+// same way. 10⁻⁴ is below 10⁻³, so its labels get a factor; 2·10⁻⁴ → exponent −4, not the
+// multiple of three the frames once used.
+TEST(TickLabels, FewestDigitsThatTellTicksApartAndAFactorForTinyValues) {
+  EXPECT_EQ(LabelTicks({-0.5, 0, 0.5, 1.0}, 0.5).labels, (std::vector<std::string>{"-0.5", "0.0", "0.5", "1.0"}));
+  EXPECT_EQ(LabelTicks({0, 2, 4}, 2).labels, (std::vector<std::string>{"0", "2", "4"}));
+  const TickLabels tiny = LabelTicks({-2e-4, 0, 2e-4}, 2e-4);
+  EXPECT_EQ(tiny.exponent, -4);
+  EXPECT_EQ(tiny.labels, (std::vector<std::string>{"-2", "0", "2"}));
+  EXPECT_EQ(LabelTicks({0, 1e5, 2e5}, 1e5).exponent, 5);
+  EXPECT_EQ(LabelTicks({0, 500, 1000}, 500).exponent, 0);
+}
+
+// The one spacing rule: half a text height between neighbouring labels, no less.
+TEST(TickLabels, NeighboursKeepHalfATextHeightApart) {
+  // labels 10 wide, text 4 high: centres 15 apart leave a gap of 5 ≥ 2; 11.9 leave 1.9
+  EXPECT_TRUE(LabelsClear({0, 15, 30}, {10, 10, 10}, 4));
+  EXPECT_TRUE(LabelsClear({0, 12}, {10, 10}, 4));
+  EXPECT_FALSE(LabelsClear({0, 15, 26.9}, {10, 10, 10}, 4));
+  EXPECT_TRUE(LabelsClear({5}, {10}, 4));  // one label has no neighbour
+}
+
 TEST(NiceAxisTest, RoundsOutwardToOneTwoFiveSteps) {
   const Axis a = NiceAxis(-0.83, 0.79, 6);
   EXPECT_DOUBLE_EQ(a.lo, -1.0);
