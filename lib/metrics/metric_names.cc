@@ -19,7 +19,7 @@ std::vector<std::string> ThrowMetricNames(const std::vector<std::string>& joints
   std::vector<std::string> names = {
       "ipopt_status",      "ipopt_iterations",       "objective",          "constraint_violation",
       "multistart_successes", "multistart_speed_min", "multistart_speed_spread", "multistart_at_best", "exact_derivatives", "ee_speed_final",      "ee_speed_replay",    "replay_speed_error",
-      "replay_state_error", "replay_q_error_max",    "ee_speed_rigid_bound", "ee_speed_ratio",
+      "replay_state_error", "replay_q_error_max", "replay_constraint_steps",    "ee_speed_rigid_bound", "ee_speed_ratio",
       "control_at_bound_fraction", "control_switches", "proximo_distal",   "kinetic_fraction_final"};
   for (const char* prefix : {"u_at_bound:", "u_switches:", "qd_peak_time:", "link_speed_peak_time:",
                              "e_cross_last_quarter:", "e_cross_last_quarter_mean:", "e_cross_last_quarter_ratio:"}) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/errors.h"
+#include "record/constraint_activity.h"
 #include "ocp/throw_analysis.h"
 
 namespace xstiff {
@@ -79,6 +80,11 @@ std::map<std::string, double> ComputeThrowMetrics(const ThrowProblem& p, const T
     q_error = std::max(q_error, (rec.Column("q:" + j) - rec.Column("ocp:q:" + j)).cwiseAbs().maxCoeff());
   }
   v["replay_q_error_max"] = q_error;
+  // steps of the replay in which a joint limit or a contact acted: the grid points are kept in
+  // the model's ranges, the motion between them is not; 0 says it stayed inside at every step
+  long hit_steps = 0;
+  for (const ConstraintActivity& a : replay.constraints) hit_steps += IsHit(a) ? a.steps : 0;
+  v["replay_constraint_steps"] = static_cast<double>(hit_steps);
   const double rigid = RigidArmBound(p, model, data);
   v["ee_speed_rigid_bound"] = rigid;
   v["ee_speed_ratio"] = speed / rigid;

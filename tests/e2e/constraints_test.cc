@@ -66,6 +66,27 @@ TEST(Constraints, ALimitReachedInAFreeRunIsListedAndItsClaimIsNotDecidable) {
   EXPECT_TRUE(warned) << j["warnings"];
 }
 
+// A throw's q box holds at the collocation points; replay_constraint_steps says whether the
+// model's own limit acted between them in the MuJoCo replay. With the box lifted (±1e20) the
+// optimum swings far beyond the ±0.3 rad range (θ̇_max = 2 rad/s for 1 s moves θ up to 2 rad),
+// so the replay runs into the limit: the metric counts those steps, as "constraints" lists them.
+TEST(Constraints, AThrowsReplayCountsTheStepsALimitActed) {
+  const fs::path dir = test::TempDir("constraints_throw");
+  test::WriteText(dir / "arm.xml", LimitedArm());
+  test::WriteText(dir / "throw.yaml",
+                  "model: arm.xml\ntimestep: 0.001\nintegrator: RK4\ngravity: false\ninitial: {q: [0]}\n"
+                  "record: {site: ee}\nstiffness: {law: diagonal, k: [10]}\n"
+                  "optimal_control: {T: 1.0, N: 20, theta_dot_max: 2.0, guess: random, seed: 1, q_min: [-1.0e20], q_max: [1.0e20]}\n");
+  const test::CliResult r = test::RunCli("run " + (dir / "throw.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = Metrics(dir / "out", "throw");
+  ASSERT_EQ(j["constraints"].size(), 1u) << j["constraints"];
+  EXPECT_EQ(j["constraints"][0]["kind"], "joint_limit");
+  const long steps = j["constraints"][0]["steps"].get<long>();
+  EXPECT_GT(steps, 0);
+  EXPECT_EQ(j["metrics"]["replay_constraint_steps"].get<double>(), static_cast<double>(steps));
+}
+
 TEST(Constraints, AContactAndAnEqualityAreListedByName) {
   const fs::path dir = test::TempDir("constraints_contact");
   // a link that swings into a floor box, and a second joint tied to the first by an equality
