@@ -31,6 +31,7 @@ const Recording* Find(const RecordingsByRun& runs, const std::string& run) {
 struct Side {
   std::string run, words, short_words;
   int style;
+  std::string letter;  // "(a)": on its panels' titles, and in the caption that names its law
 };
 
 std::vector<Side> Sides(const PaperFigureSpec& spec, const ScenarioFile& file, size_t joints) {
@@ -41,7 +42,7 @@ std::vector<Side> Sides(const PaperFigureSpec& spec, const ScenarioFile& file, s
   for (size_t i = 0; i < spec.variants.size(); ++i) {
     const Scenario* s = scenarios[i];
     sides.push_back({spec.variants[i], s ? VariantWords(*s, joints) : spec.variants[i], s ? VariantShortWords(*s) : spec.variants[i],
-                     styles[i]});
+                     styles[i], "(" + std::string(1, static_cast<char>('a' + i)) + ")"});
   }
   return sides;
 }
@@ -86,10 +87,13 @@ void ShareRowRanges(PaperFigure& fig) {
   }
 }
 
-// "(a) coupled, joint 1": the long title names the law, the short one fits a column's panel
+// "(a) coupled, K = 50·M(q0), joint 1": the long title names the law, the short one ("(a)
+// coupled, joint 1") fits a column's panel
 PaperPanel Titled(PaperPanel p, const Side& side, const std::string& what) {
-  p.title = side.words + (what.empty() ? "" : ", " + what);
-  p.short_title = side.short_words + (what.empty() ? "" : ", " + what);
+  // the letter too: two laws may shorten to the same word (fig02_gravity: K = 50·M(q0) and
+  // 50·M(q0) − G(q0) are both "coupled"), the caption tells them apart by it
+  p.title = side.letter + " " + side.words + (what.empty() ? "" : ", " + what);
+  p.short_title = side.letter + " " + side.short_words + (what.empty() ? "" : ", " + what);
   return p;
 }
 
@@ -200,7 +204,7 @@ std::string FigureWord(const std::vector<int>& paper, size_t k) {
 
 std::string LegendWords(const std::vector<Side>& sides) {
   std::string out;
-  for (size_t i = 0; i < sides.size(); ++i) out += (i ? "; " : "") + std::string(1, static_cast<char>('a' + i)) + ") " + sides[i].words;
+  for (size_t i = 0; i < sides.size(); ++i) out += (i ? "; " : "") + sides[i].letter + " " + sides[i].words;
   return out;
 }
 
@@ -384,7 +388,10 @@ PaperFigure Throw(const PaperFigureSpec& spec, const ScenarioFile& file, const R
         // a diagonal K has no coupling terms: say so, or the flat line reads as a missing one
         bool zero = true;
         for (const PaperSeries& ps : p.series) for (double e : ps.y) zero = zero && std::fabs(e) < 1e-12;
-        if (zero && !p.series.empty()) p.title = p.short_title = side.short_words + ", E_cross,i = 0";
+        if (zero && !p.series.empty()) {
+          p.title = side.letter + " " + side.short_words + ", E_cross,i = 0";
+          p.short_title = side.letter + " E_cross,i = 0";
+        }
       }
       fig.panels.push_back(std::move(p));
     }

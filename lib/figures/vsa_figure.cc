@@ -86,7 +86,7 @@ PaperFigure VariableStiffnessFigure(const PaperFigureSpec& spec, const ScenarioF
     // the coupled and the uncoupled design keep their colours in every row (one mapping
     // across the report: figures/paper_words.h)
     const int style = CoupledLaw(s.stiffness) ? kCoupledStyle : kUncoupledStyle;
-    const std::string row = std::string(1, static_cast<char>('a' + d)) + ") ";
+    const std::string row = "(" + std::string(1, static_cast<char>('a' + d)) + ") ";
     rows_words += (d ? "; " : "") + row + DesignWords(s);
     const std::string sym = coupled ? "λ" : "k";
     const std::string side = VariantShortWords(s) + " VSA, |" + sym + "̇| ≤ " + Number(v.w_max);

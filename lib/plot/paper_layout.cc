@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace xstiff {
@@ -72,6 +73,40 @@ PlacedText Text(const Page& page, double x, double y, double just, bool vertical
   return t;
 }
 
+// Every other tick label of `a` (those of the zero tick's parity, else of the first's); the two
+// ends where that would leave fewer than two. The step stays: the grid and tick marks are still
+// drawn at every multiple of it (plbox), only the labels thin.
+TickAxis EveryOtherTick(const TickAxis& a) {
+  size_t parity = 0;
+  for (size_t k = 0; k < a.values.size(); ++k) parity = a.values[k] == 0 ? k % 2 : parity;
+  TickAxis out = a;
+  out.values.clear();
+  out.labels.clear();
+  std::vector<size_t> kept;
+  for (size_t k = parity; k < a.values.size(); k += 2) kept.push_back(k);
+  if (kept.size() < 2) kept = {0, a.values.size() - 1};
+  for (size_t k : kept) out.values.push_back(a.values[k]), out.labels.push_back(a.labels[k]);
+  return out;
+}
+
+// The one thinning of an axis: from `ticks(first_step)`, coarser 1-2-5 steps until `clear`
+// holds. Never to a single tick: where the next step would leave one (a small range in a
+// narrow panel: fig02_gravity's ±0.04 rad), every other tick of the last step is kept instead,
+// down to the two ends.
+TickAxis Thinned(const std::function<TickAxis(double)>& ticks, const std::function<bool(const TickAxis&)>& clear,
+                 double first_step) {
+  TickAxis a = ticks(first_step);
+  for (int guard = 0; guard < 20 && !clear(a); ++guard) {
+    const TickAxis coarser = ticks(NextNiceStep(a.step));
+    if (a.values.size() >= 2 && coarser.values.size() < 2) {
+      while (a.values.size() > 2 && !clear(a)) a = EveryOtherTick(a);
+      break;
+    }
+    a = coarser;
+  }
+  return a;
+}
+
 // x ticks thinned until neighbouring labels keep half a character height apart (LabelsClear).
 TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bool log) {
   // a log axis (values are log10), as YTicks: whole powers of ten, labelled 10^k
@@ -83,30 +118,27 @@ TickAxis XTicks(const Page& page, double lo, double hi, double x0, double x1, bo
     }
     return a;
   };
-  TickAxis a = ticks(log ? 1 : 0);
-  for (int guard = 0; guard < 20; ++guard) {
+  auto clear = [&](const TickAxis& a) {
     std::vector<double> centres, widths;
     for (size_t k = 0; k < a.values.size(); ++k) {
       centres.push_back((a.values[k] - a.lo) / (a.hi - a.lo) * (x1 - x0));
       widths.push_back(page.fx(page.h * TickWidth(a.labels[k])));
     }
-    if (LabelsClear(centres, widths, page.fx(page.h))) break;
-    a = ticks(NextNiceStep(a.step));
-  }
-  return a;
+    return LabelsClear(centres, widths, page.fx(page.h));
+  };
+  return Thinned(ticks, clear, log ? 1 : 0);
 }
 
 // y ticks thinned until neighbouring labels keep half a character height apart. A log axis
 // (values are log10): whole powers of ten, labelled 10^k.
 TickAxis YTicks(const Page& page, double lo, double hi, double y0, double y1, bool log) {
-  TickAxis a = NiceTicks(lo, hi, 6, log ? 1 : 0);
-  for (int guard = 0; guard < 20; ++guard) {
+  auto clear = [&](const TickAxis& a) {
     std::vector<double> centres;
     for (double v : a.values) centres.push_back((v - a.lo) / (a.hi - a.lo) * (y1 - y0));
     const std::vector<double> heights(a.values.size(), page.fy(2 * kHalfHeight * page.h));
-    if (LabelsClear(centres, heights, page.fy(page.h))) break;
-    a = NiceTicks(lo, hi, 6, NextNiceStep(a.step));
-  }
+    return LabelsClear(centres, heights, page.fy(page.h));
+  };
+  TickAxis a = Thinned([&](double step) { return NiceTicks(lo, hi, 6, step); }, clear, log ? 1 : 0);
   if (log) {
     for (size_t k = 0; k < a.values.size(); ++k) a.labels[k] = "10#u" + std::to_string(std::lround(a.values[k])) + "#d";
     a.exponent = 0;

@@ -39,7 +39,7 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
       EXPECT_TRUE(found) << v;
     }
     for (const auto& [offset, amplitude] : {std::pair{0.0, 1.0}, std::pair{22.652, 0.002}, std::pair{0.0, 1e-9},
-                                            std::pair{-80.0, 3e5}, std::pair{0.0, 0.0}}) {
+                                            std::pair{-80.0, 3e5}, std::pair{0.0, 0.0}, std::pair{0.0, 0.044}}) {
      for (int part = 0; part <= static_cast<int>(s.spec->parts.size()); ++part) {
       SCOPED_TRACE(std::to_string(offset) + " ± " + std::to_string(amplitude) + ", part " + std::to_string(part));
       const PaperFigure fig = BuildPaperFigure(*s.spec, s.file, test::SyntheticRuns(s, offset, amplitude), part);
@@ -51,9 +51,13 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
         EXPECT_NE(p.y_label.find('('), std::string::npos) << "units on " << p.y_label;
       }
       const PaperLayout layout = LayOutPaperFigure(fig);
-      int ticks = 0;
-      for (const TextBox& b : layout.boxes) ticks += b.kind == "xtick" || b.kind == "ytick";
-      EXPECT_GE(ticks, 4 * static_cast<int>(fig.panels.size()));
+      // at least two labelled ticks on every axis: one tick gives no scale (fig02_gravity's
+      // ±0.04 rad in a half-column panel once thinned to a lone "0")
+      const FigurePlacement placed = PlaceFigure(fig);
+      for (size_t k = 0; k < placed.panels.size(); ++k) {
+        EXPECT_GE(placed.panels[k].x.labels.size(), 2u) << fig.panels[k].title << ": x";
+        EXPECT_GE(placed.panels[k].y.labels.size(), 2u) << fig.panels[k].title << ": y";
+      }
       for (const std::string& problem : LayoutProblems(layout)) ADD_FAILURE() << problem;
      }
     }
@@ -95,8 +99,10 @@ TEST(PaperFigures, EveryFigureIsItsDeclaredWidthWithEightPointText) {
 TEST(PaperFigures, LegendsNameTheLawAndKeepOneColourPerSide) {
   const std::vector<test::Shipped> shipped = test::ShippedFigures();
   const PaperFigure fig02 = BuildPaperFigure(*shipped[0].spec, shipped[0].file, test::SyntheticRuns(shipped[0], 0, 1));
-  EXPECT_EQ(fig02.panels[0].title, "coupled, K(q) = 50·M(q)");
-  EXPECT_EQ(fig02.panels[1].title, "uncoupled, K = diag(50, 50)");
+  // with the panel's letter, which the caption names the law by
+  EXPECT_EQ(fig02.panels[0].title, "(a) coupled, K(q) = 50·M(q)");
+  EXPECT_EQ(fig02.panels[1].title, "(b) uncoupled, K = diag(50, 50)");
+  EXPECT_NE(fig02.caption.find("(a) coupled, K(q) = 50·M(q); (b) uncoupled"), std::string::npos) << fig02.caption;
   EXPECT_EQ(fig02.panels[0].series[0].label, "joint 1");
   for (const test::Shipped& s : shipped) {
     if (s.spec->kind != PaperKind::kJointPhases) continue;
@@ -151,7 +157,7 @@ TEST(PaperFigures, VariableStiffnessRowsShowEachDesignsStiffnessWithinItsBounds)
       EXPECT_EQ(speed.series[1].style, 6);                  // the fixed spring in grey
       EXPECT_NE(speed.series[0].style, 6);
     }
-    EXPECT_NE(fig.caption.find("Rows: a) coupled VSA"), std::string::npos) << fig.caption;
+    EXPECT_NE(fig.caption.find("Rows: (a) coupled VSA"), std::string::npos) << fig.caption;
   }
   EXPECT_EQ(figures, 2);  // Fig. 10's and Fig. 12's four ways
 }
