@@ -23,6 +23,12 @@ optimal_control:
   guess: random
   seed: 1
   multistart: 4
+  # s and w in units of their bounds (docs/optimal_control.md, "Variable stiffness": scaling).
+  # Measured 2026-12-25 against Ipopt's own scaling: every design here ends at the same optimum
+  # (within 1e-6) but the fast uncoupled one, which finds a better resolved optimum, 29.57 m/s
+  # (replayed 29.51) against 25.03, in 1477 iterations over its 4 starts instead of 8291.
+  # The fixed springs have no stiffness columns: the key leaves them as they were.
+  scaling: bounds
 expect:
   ipopt_status: {max: 1}
   # 1e-5, not the 1e-6 of the fixed throws: the fast coupled VSA's optimum ends at 1.1e-6
@@ -48,7 +54,7 @@ variants:
     optimal_control: {vsa: {kind: uncoupled_common, min: 22.498, max: 89.993, w_max: 899.93}}
   # uncoupled_each (a k_i(t) per joint) is Fig. 10's (scenarios/vsa_fig10_four_way.yaml): here it
   # costs 74 s (slow) and over 10 min (fast: 1400-2600 iterations a start, 40.8-46.3 m/s, not
-  # resolved by the grid), measured 2026-12-25; docs/optimal_control.md
+  # resolved by the grid), measured 2026-12-25 with Ipopt's own scaling; docs/optimal_control.md
 
 report:
   figure_width: text

@@ -57,6 +57,7 @@ ThrowProblem MakeThrowProblem(const Scenario& s, const mjModel* m, const Eigen::
   p.direction = Eigen::Vector3d(spec.direction[0], spec.direction[1], spec.direction[2]);
   p.hessian = spec.hessian == OcpHessian::kLbfgs ? HessianKind::kLimitedMemory : HessianKind::kFiniteDifference;
   p.linear_solver = spec.linear_solver == OcpLinearSolver::kMumps ? LinearSolverKind::kMumps : LinearSolverKind::kLdlt;
+  p.bound_scaling = spec.scaling == OcpScaling::kBounds;
   p.initial_guess = spec.guess == OcpGuess::kRest ? InitialGuessKind::kRest : InitialGuessKind::kRandom;
   p.seed = spec.seed;
   p.multistart = spec.multistart;

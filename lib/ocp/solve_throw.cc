@@ -99,6 +99,8 @@ SolveStats SolveOnce(const ThrowProblem& problem, ThrowTranscription& transcript
   app->Options()->SetStringValue("hessian_approximation",
                                  problem.hessian == HessianKind::kLimitedMemory
                                      ? "limited-memory" : "exact");
+  // s and w in units of their bounds (bound_scaling.h): ThrowNlp::get_scaling_parameters
+  if (problem.bound_scaling && problem.vsa) app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
   SolveStats stats;
   // no options file: a stray ipopt.opt in the working directory must not change results
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {

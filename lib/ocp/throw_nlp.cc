@@ -1,8 +1,12 @@
 // Forwarding of Ipopt's TNLP calls to ThrowTranscription, with the sizes checked.
 #include "ocp/throw_nlp.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "common/cancellation.h"
 #include "common/errors.h"
+#include "ocp/bound_scaling.h"
 #include "ocp/control_shape.h"
 #include "ocp/motor_rate_shape.h"
 #include "ocp/stiffness_shape.h"
@@ -80,6 +84,28 @@ bool ThrowNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
   }
   StiffnessShapeValues(layout, transcription_.h(), x,
                        g + layout.NumConstraints() + ControlShapeRows(layout) + MotorRateShapeRows(layout));
+  return true;
+}
+
+bool ThrowNlp::get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                                      bool& use_g_scaling, Index m, Number* g_scaling) {
+  const VsaOcp* vsa = transcription_.vsa();
+  if (!vsa) return false;  // nothing to scale: Ipopt then scales nothing
+  Index n_info = 0, m_info = 0, nonzeros = 0, hessian_nonzeros = 0;
+  IndexStyleEnum style;
+  get_nlp_info(n_info, m_info, nonzeros, hessian_nonzeros, style);
+  XSTIFF_CHECK(n_info == n && m_info == m);
+  std::vector<Index> rows(nonzeros), cols(nonzeros);
+  std::vector<double> values(nonzeros);
+  eval_jac_g(n, z0_.data(), true, m, nonzeros, rows.data(), cols.data(), nullptr);
+  eval_jac_g(n, z0_.data(), true, m, nonzeros, nullptr, nullptr, values.data());
+  const NlpScaling scaling = BoundScaling(transcription_.layout(), *vsa, m, std::vector<int>(rows.begin(), rows.end()),
+                                          std::vector<int>(cols.begin(), cols.end()), values);
+  obj_scaling = 1;
+  use_x_scaling = true;
+  use_g_scaling = true;
+  std::copy(scaling.x.begin(), scaling.x.end(), x_scaling);
+  std::copy(scaling.g.begin(), scaling.g.end(), g_scaling);
   return true;
 }
 

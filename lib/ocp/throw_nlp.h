@@ -47,6 +47,11 @@ class ThrowNlp : public Ipopt::TNLP {
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  // called by Ipopt only with nlp_scaling_method user-scaling (optimal_control.scaling: bounds
+  // with a variable stiffness, solve_throw.cc): bound_scaling.h
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override;
   // false once SIGINT/SIGTERM arrived (common/cancellation.h): Ipopt stops with User_Requested_Stop
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
                              Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,

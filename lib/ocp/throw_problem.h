@@ -94,6 +94,9 @@ struct ThrowProblem {
   // (exact_derivatives.h), else finite differences on MuJoCo; false: finite differences always
   bool exact_derivatives = true;
   LinearSolverKind linear_solver = LinearSolverKind::kLdlt;
+  // with vsa: s and w in units of their bounds, Ipopt's user scaling (bound_scaling.h); without
+  // vsa it changes nothing (Ipopt's own gradient-based scaling)
+  bool bound_scaling = false;
   InitialGuessKind initial_guess = InitialGuessKind::kRandom;
   std::uint64_t seed = 1;       // random guesses: start s uses seed + s
   Trajectory guess;             // for kGiven (same grid)

@@ -11,7 +11,7 @@ namespace {
 
 const std::vector<std::string> kKeys = {"T",     "N",          "theta_dot_max", "objective", "direction",
                                         "hessian", "guess",    "seed",          "multistart", "q_min",
-                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver", "vsa", "refine"};
+                                        "q_max", "link_velocity_max", "tol",    "max_iter", "linear_solver", "vsa", "refine", "scaling"};
 const std::vector<std::string> kVsaKeys = {"kind", "min", "max", "w_max"};
 constexpr double kNoBound = 1e20;  // Ipopt reads |bound| ≥ 1e19 as none
 
@@ -55,6 +55,7 @@ class SectionParser {
     if (node["linear_solver"]) {
       spec.linear_solver = r_.Enum(node["linear_solver"], Path("linear_solver"), kOcpLinearSolverNames);
     }
+    if (node["scaling"]) spec.scaling = r_.Enum(node["scaling"], Path("scaling"), kOcpScalingNames);
     if (node["guess"]) spec.guess = r_.Enum(node["guess"], Path("guess"), kOcpGuessNames);
     if (node["seed"]) spec.seed = static_cast<std::uint64_t>(Integer(r_, node["seed"], Path("seed"), 0, 9007199254740992.0));
     if (node["multistart"]) spec.multistart = static_cast<int>(Integer(r_, node["multistart"], Path("multistart"), 1, 1000));
@@ -213,6 +214,8 @@ void WriteOptimalControl(YAML::Emitter& out, const OptimalControlSpec& spec) {
   out << YAML::Key << "tol" << YAML::Value << spec.tol;
   out << YAML::Key << "max_iter" << YAML::Value << spec.max_iter;
   if (spec.refine > 0) out << YAML::Key << "refine" << YAML::Value << spec.refine;
+  // written when asked for: a scenario without it resolves to what it did before the key
+  if (spec.scaling != OcpScaling::kNone) out << YAML::Key << "scaling" << YAML::Value << NameOf(kOcpScalingNames, spec.scaling);
   if (spec.vsa) {
     out << YAML::Key << "vsa" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "kind" << YAML::Value << NameOf(kVsaKindNames, spec.vsa->kind);

@@ -25,6 +25,10 @@ inline constexpr EnumName<OcpHessian> kOcpHessianNames[] = {{OcpHessian::kExact,
 enum class OcpLinearSolver { kLdlt, kMumps };
 inline constexpr EnumName<OcpLinearSolver> kOcpLinearSolverNames[] = {{OcpLinearSolver::kLdlt, "ldlt"},
                                                                       {OcpLinearSolver::kMumps, "mumps"}};
+// none (Ipopt's gradient-based scaling) | bounds (a variable stiffness's s and w in units of
+// their bounds: ocp/bound_scaling.h)
+enum class OcpScaling { kNone, kBounds };
+inline constexpr EnumName<OcpScaling> kOcpScalingNames[] = {{OcpScaling::kNone, "none"}, {OcpScaling::kBounds, "bounds"}};
 // rest (stays at the trivial stationary point) | random
 enum class OcpGuess { kRest, kRandom };
 inline constexpr EnumName<OcpGuess> kOcpGuessNames[] = {{OcpGuess::kRest, "rest"}, {OcpGuess::kRandom, "random"}};
@@ -49,6 +53,7 @@ struct OptimalControlSpec {
 
   OcpHessian hessian = OcpHessian::kExact;
   OcpLinearSolver linear_solver = OcpLinearSolver::kLdlt;
+  OcpScaling scaling = OcpScaling::kNone;  // bounds: only a throw with `vsa` has columns to scale
   OcpGuess guess = OcpGuess::kRandom;
   std::uint64_t seed = 1;         // random guesses: start s uses seed + s
   int multistart = 1;             // Ipopt runs; the best successful local optimum is kept

@@ -183,6 +183,7 @@ const std::map<std::string, std::string> kExpected = {
     {"vsa_stiffness_outside_range", R"(:5:8: optimal_control\.vsa: the scenario's stiffness \(50\) lies outside \[min, max\] = \[60, 100\])"},
     {"vsa_w_max_negative", R"(:5:50: optimal_control\.vsa\.w_max: must be zero or positive)"},
     {"refine_not_finer", R"(:5:11: optimal_control\.refine: must be more intervals than N = 50)"},
+    {"ocp_scaling_unknown", R"(:5:12: optimal_control\.scaling: .*none \| bounds)"},
     {"vsa_with_torque_motors", R"(:3:19: motors\.control: optimal_control\.vsa is optimised with ideal motors: control ideal, or velocity_loop)"},
     {"vsa_without_throw", R"(:3:1: vsa: unknown key; expected one of: name, variants)"},
     {"unknown_top_key", R"(:3:1: colour: unknown key; expected one of: name, variants)"},

@@ -68,6 +68,7 @@ TEST(OcpScenario, BadSectionsFailWithFileLineColumn) {
   EXPECT_TRUE(std::regex_search(LoadError("N", Yaml("  N: 2.5\n")), std::regex(R"(optimal_control\.N: expected a whole)")));
   EXPECT_TRUE(std::regex_search(LoadError("hess", Yaml("  hessian: newton\n")), std::regex("exact \\| lbfgs")));
   EXPECT_TRUE(std::regex_search(LoadError("solver", Yaml("  linear_solver: ma57\n")), std::regex("ldlt \\| mumps")));
+  EXPECT_TRUE(std::regex_search(LoadError("scaling", Yaml("  scaling: equilibration\n")), std::regex("none \\| bounds")));
   EXPECT_TRUE(std::regex_search(LoadError("steps", Yaml("  T: 0.0005\n")), std::regex("whole number of timesteps")));
   EXPECT_TRUE(std::regex_search(LoadError("dir", Yaml("  objective: direction\n  direction: [0, 0]\n")),
                                 std::regex("three numbers")));

@@ -48,7 +48,7 @@ TEST(ResolvedScenario, EveryLawAndSectionTheShippedFilesLeaveOutLoadsBackToTheSa
                  "optimal_control: {T: 0.5, N: 20, objective: direction, direction: [1, 0, 1], hessian: lbfgs,\n"
                  "                  guess: rest, multistart: 2, seed: 7, q_min: [-1, -2], q_max: {joint2: 2},\n"
                  "                  link_velocity_max: [5, 6], tol: 1.0e-6, max_iter: 50,\n"
-                 "                  linear_solver: mumps}\n",
+                 "                  linear_solver: mumps, scaling: bounds}\n",
       panda + "duration: 3\nstiffness: {law: diagonal, k: [10, 20, 30], joints: [joint1, joint2, joint4]}\n"
               "robot: {control_rate: 500, filter_cutoff: 50, damping_ratio: 0.8, abort_on_limit: false}\n"
               "virtual: {tau_ext_filter: 20, tau_ext_noise: 0.1, seed: 3, free_from: 1.5}\n"

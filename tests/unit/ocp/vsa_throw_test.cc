@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "ocp/bound_scaling.h"
 #include "ocp/refine_throw.h"
 #include "ocp/solve_throw.h"
 #include "ocp/stiffness_power.h"
@@ -224,6 +225,60 @@ TEST_F(VsaTest, ZeroRateGivesTheFixedStiffnessOptimum) {
   const ThrowResult e = SolveThrow(WithVsa(uncoupled, VsaKind::kUncoupledEach, 0.5, 2, 0));
   ASSERT_TRUE(e.success()) << e.stats.status_name;
   EXPECT_NEAR(e.stats.ee_speed, c.stats.ee_speed, 1e-6 * c.stats.ee_speed);
+}
+
+// optimal_control.scaling: bounds (bound_scaling.h): s in units of s_max, w of w_max, the rest
+// as it is; a row by Ipopt's gradient rule in the scaled variables.
+TEST(BoundScaling, StiffnessColumnsInUnitsOfTheirBoundsAndRowsByTheGradientRule) {
+  HermiteSimpsonLayout layout;
+  layout.n = 2;
+  layout.N = 1;
+  layout.ns = 1;
+  VsaOcp v;
+  v.basis = {Eigen::Matrix2d::Identity()};
+  v.s0 = Eigen::VectorXd::Constant(1, 50);
+  v.s_min = Eigen::VectorXd::Constant(1, 25);
+  v.s_max = Eigen::VectorXd::Constant(1, 100);
+  v.w_max = 1000;
+  const int s_col = layout.Var(1, layout.sx()), w_col = layout.Var(2, layout.wx()), q_col = layout.Var(0, 2);
+  // row 0: ∂/∂q = 250 → 0.4; row 1: ∂/∂s = 0.5, i.e. 50 in units of s_max → 1; row 2: ∂/∂s = 2
+  // → 200 → 0.5; row 3: ∂/∂w = 0.2 → 200 → 0.5
+  const NlpScaling sc = BoundScaling(layout, v, 4, {0, 1, 2, 3}, {q_col, s_col, s_col, w_col}, {250, 0.5, 2, 0.2});
+  ASSERT_EQ(static_cast<int>(sc.x.size()), layout.NumVariables());
+  for (int j = 0; j < layout.NumPoints(); ++j) {
+    for (int c = 0; c < layout.nw(); ++c) {
+      const double want = c == layout.sx() ? 0.01 : c == layout.wx() ? 0.001 : 1.0;
+      EXPECT_DOUBLE_EQ(sc.x[layout.Var(j, c)], want) << "point " << j << ", column " << c;
+    }
+  }
+  EXPECT_DOUBLE_EQ(sc.g[0], 0.4);
+  EXPECT_DOUBLE_EQ(sc.g[1], 1.0);
+  EXPECT_DOUBLE_EQ(sc.g[2], 0.5);
+  EXPECT_DOUBLE_EQ(sc.g[3], 0.5);
+  v.w_max = 0;  // a pinned rate keeps its own unit (no division by zero)
+  EXPECT_DOUBLE_EQ(BoundScaling(layout, v, 4, {}, {}, {}).x[w_col], 1.0);
+}
+
+// The scaling changes the path, not the problem: where the optimum is resolved and found from
+// the same start, both scalings end at it. w_max = 0 is the fixed-spring optimum; the slow coupled
+// design (|λ̇| ≤ 50) was measured at the same 10.20012 m/s both ways on Fig. 10 at N = 100.
+TEST_F(VsaTest, BoundScalingEndsAtTheSameResolvedOptimum) {
+  const ThrowProblem fixed = Fig10Coarse(model_.get(), 30);
+  const ThrowResult a = SolveThrow(fixed);
+  ASSERT_TRUE(a.success()) << a.stats.status_name;
+  ThrowProblem pinned = WithVsa(fixed, VsaKind::kCoupled, 0.5, 2, 0);
+  pinned.bound_scaling = true;
+  const ThrowResult b = SolveThrow(pinned);
+  ASSERT_TRUE(b.success()) << b.stats.status_name;
+  EXPECT_NEAR(b.stats.ee_speed, a.stats.ee_speed, 1e-6 * a.stats.ee_speed);
+
+  ThrowProblem slow = WithVsa(fixed, VsaKind::kCoupled, 0.5, 2, 50);
+  const ThrowResult own = SolveThrow(slow);
+  slow.bound_scaling = true;
+  const ThrowResult bounds = SolveThrow(slow);
+  ASSERT_TRUE(own.success() && bounds.success()) << own.stats.status_name << ", " << bounds.stats.status_name;
+  EXPECT_NEAR(bounds.stats.ee_speed, own.stats.ee_speed, 1e-6 * own.stats.ee_speed);
+  EXPECT_NE(bounds.stats.iterations, own.stats.iterations);  // it did take another path
 }
 
 // E = ½ q̇ᵀM q̇ + V_g(q) + ½ δᵀK(s)δ at grid point j
