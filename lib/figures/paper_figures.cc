@@ -37,14 +37,27 @@ std::vector<double> RecordedColumn(const Recording* r, const std::string& name) 
   return v;
 }
 
-std::vector<std::string> FigureJoints(const ScenarioFile& file, const std::map<std::string, Recording>& runs) {
-  if (!file.variants.empty() && !file.variants.front().joints.empty()) return file.variants.front().joints;
+namespace {
+
+// Every joint recorded as q:<name>, in column order.
+std::vector<std::string> RecordedJoints(const Recording& run) {
   std::vector<std::string> joints;
-  if (runs.empty()) return joints;
-  for (const std::string& c : runs.begin()->second.columns()) {
+  for (const std::string& c : run.columns()) {
     if (c.rfind("q:", 0) == 0) joints.push_back(c.substr(2));
   }
   return joints;
+}
+
+}  // namespace
+
+std::vector<std::string> FigureJoints(const ScenarioFile& file, const std::map<std::string, Recording>& runs) {
+  if (!file.variants.empty() && !file.variants.front().joints.empty()) return file.variants.front().joints;
+  if (runs.empty()) return {};
+  return RecordedJoints(runs.begin()->second);
+}
+
+std::vector<std::string> FigureJoints(const Scenario& s, const Recording& run) {
+  return s.joints.empty() ? RecordedJoints(run) : s.joints;
 }
 
 double PaperWidthPt(const ScenarioFile& file) {

@@ -42,6 +42,8 @@ std::vector<double> RecordedColumn(const Recording* r, const std::string& name);
 
 // The joints a figure shows: the scenario's, else every joint recorded as q:<name>.
 std::vector<std::string> FigureJoints(const ScenarioFile& file, const std::map<std::string, Recording>& runs);
+// The same for one run (figures/run_pictures.h): its scenario's joints, else its recording's.
+std::vector<std::string> FigureJoints(const Scenario& s, const Recording& run);
 
 // The runs (variant names as in file.variants) the figure reads.
 std::vector<const Scenario*> PaperFigureRuns(const PaperFigureSpec& spec, const ScenarioFile& file);

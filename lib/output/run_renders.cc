@@ -17,6 +17,7 @@
 #include "figures/comparison_plots.h"
 #include "output/outcome_json.h"
 #include "figures/paper_figures.h"
+#include "figures/run_pictures.h"
 #include "output/paper_figure_files.h"
 #include "render/frame_sequence.h"
 #include "render/gl_context.h"
@@ -27,7 +28,6 @@
 #include "render/mjv_figure.h"
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
-#include "render/still_figures.h"
 #include "render/video.h"
 #include "record/atomic_file.h"
 #include "scenario/scenario_model.h"
@@ -36,24 +36,6 @@ namespace xstiff {
 namespace {
 
 namespace fs = std::filesystem;
-
-// One figure renderer per thread, reused by all the runs the thread draws (see gl_context.h
-// for why thread storage is destroyed in time).
-thread_local std::unique_ptr<FigureRenderer> thread_figures;
-
-FigureRenderer& ThreadFigures() {
-  if (!thread_figures) thread_figures = std::make_unique<FigureRenderer>(kFigureWidth, kFigureHeight);
-  return *thread_figures;
-}
-
-// A figure always has axes and text on white; one flat colour means the context drew nothing.
-void WriteFigure(const std::string& path, const Image& image) {
-  if (IsUniform(image)) {
-    throw RunError(path + ": the figure came out a single flat colour, so the GL context (" +
-                   GlContext::ForThread()->Description() + ") does not draw; try the other backend with XSTIFF_GL.");
-  }
-  WritePng(path, image, PngOptions::Figures());
-}
 
 // A run whose pictures failed is not "ok": its metrics.json (written before the pictures, by
 // variant_outputs.h) gets status "error", passed false and the failure as its reason. No
@@ -71,6 +53,15 @@ void RecordRenderFailure(const VariantFolder& folder, const std::string& what) {
   j["passed"] = false;
   j["reason"] = "the run's pictures failed: " + what;
   WriteFileAtomic(folder.Metrics(), j.dump(2) + "\n");
+}
+
+// The model's slide joints: their pictures are in m and m/s, every other joint's in rad.
+std::vector<std::string> SlideJoints(const mjModel* m) {
+  std::vector<std::string> slides;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_SLIDE) slides.push_back(mj_id2name(m, mjOBJ_JOINT, j));
+  }
+  return slides;
 }
 
 RenderSpec SpecOf(const Scenario& s) {
@@ -142,46 +133,6 @@ ViewOptions ViewOf(const RenderSpec& spec, const Scenario& s, const std::vector<
   options.force = force;
   if (!force.empty()) SetForcePoint(s, options);
   return options;
-}
-
-// Curves split into plots of at most kPaletteSize (one colour each).
-void AddPlots(std::vector<TimeSeriesPlot>& plots, const std::string& quantity, const std::string& unit,
-              const std::vector<Curve>& curves) {
-  for (size_t first = 0; first < curves.size(); first += kPaletteSize) {
-    TimeSeriesPlot plot{quantity, unit, {}, false, 0, 1};
-    for (size_t c = first; c < std::min(curves.size(), first + kPaletteSize); ++c) plot.curves.push_back(curves[c]);
-    plots.push_back(std::move(plot));
-  }
-}
-
-// Joint velocities (of the joints that take part), energies and, for a throw, the controls
-// u = θ̇ (Fig. 8, 10, 12).
-std::vector<TimeSeriesPlot> RunPlots(const mjModel* m, const Recording& rec, const std::vector<std::string>& joints) {
-  bool slide = false;
-  for (int j = 0; j < m->njnt; ++j) slide = slide || m->jnt_type[j] == mjJNT_SLIDE;
-  const std::string rate = slide ? "rad/s or m/s" : "rad/s";
-  std::vector<TimeSeriesPlot> plots;
-  std::vector<std::string> qd_columns, qd_labels;
-  for (const std::string& j : joints) {
-    qd_columns.push_back("qd:" + j);
-    qd_labels.push_back(j);
-  }
-  AddPlots(plots, "joint velocity qd", rate,
-           joints.empty() ? CurvesWithPrefix(rec, "qd:") : CurvesOf(rec, qd_columns, qd_labels));
-  // gravity and total as changes from t = 0: their absolute values (80 J of a Panda's links
-  // above the floor) would squash kinetic and spring energy, the exchange the figure is about
-  std::vector<Curve> energies =
-      CurvesOf(rec, {"E:kin", "E:spring", "E:gravity", "E:total"}, {"kinetic", "spring", "gravity - E_g(0)", "total - E(0)"});
-  for (Curve& c : energies) {
-    if (c.name.find("(0)") == std::string::npos || c.y.empty()) continue;
-    const double start = c.y.front();
-    for (double& y : c.y) y -= start;
-  }
-  AddPlots(plots, "energy E", "J", energies);
-  // a virtual-coupling run: each active joint's energy (Fig. 8: the transfer from q2 to q4)
-  AddPlots(plots, "joint energy E_i = M_ii qd_i^2/2 + K_ii (q_i - q0_i)^2/2", "J", CurvesWithPrefix(rec, "E_joint:"));
-  AddPlots(plots, "control u = motor velocity", rate, CurvesWithPrefix(rec, "u:"));
-  return plots;
 }
 
 // Frames into `folder` (emptied first: a shorter run must not leave the old tail behind),
@@ -301,12 +252,12 @@ RenderKeep DrawRunRenders(const VariantFolder& folder, const VariantOutcome& out
   StateTrajectory traj = TrajectoryFromRecording(m, outcome.run.recording);
   CheckWritableFolder(folder.dir());
 
-  // still figures, always: what the reproduction report shows
-  FigureRenderer& figures = ThreadFigures();
-  const std::vector<NamedTrajectory> self = {{s.variant, &traj}};
-  WriteFigure(folder.PhasePortrait(), figures.PhasePortrait(m, self, s.joints));
-  WriteFigure(folder.EePath(), figures.SitePathFigure(m, self, spec.trace_site));
-  WriteFigure(folder.TimeseriesFigure(), figures.TimeSeries(RunPlots(m, outcome.run.recording, s.joints)));
+  // the run's own pictures, always: what the reproduction report links
+  const Recording& rec = outcome.run.recording;
+  const std::vector<std::string> slides = SlideJoints(m);
+  WritePaperFigure(folder.PhasePortrait(), RunPhasePortrait(rec, s, slides), FigureFormat::kPng);
+  WritePaperFigure(folder.EePath(), RunEePath(rec, s), FigureFormat::kPng);
+  WritePaperFigure(folder.TimeseriesFigure(), RunTimeSeries(rec, s, slides), FigureFormat::kPng);
 
   if ((request.frames || request.video) && spec.layout == RenderLayout::kSingle) {
     FrameRenderer renderer(m, SettingsOf(spec));
@@ -428,7 +379,6 @@ std::vector<std::string> WriteScenarioRendersFromOutputs(const OutputLayout& out
 }
 
 void ReleaseThreadRenderers() {
-  thread_figures.reset();
   GlContext::ReleaseThread();
 }
 

@@ -6,8 +6,9 @@
 //   DIR/<scenario>/figNN_overlay_<variant>.png                         the same instants overlaid
 //   DIR/<scenario>/compare/frames/…, compare/video.mp4      layout: compare with --render
 //
-// Each worker thread keeps one GL context and one figure renderer (thread_local) for all its
-// runs; they are destroyed when the thread ends, before the process exits. A run hands back
+// The three pictures of every run are composed by figures/run_pictures.h and drawn by the plot
+// leaf (PLplot, no GL); frames and picture series use the thread's GL context (thread_local),
+// kept for all its runs and destroyed when the thread ends, before the process exits. A run hands back
 // what the scenario-level pictures need (RenderKeep), so its recording can be dropped.
 #pragma once
 
@@ -31,9 +32,7 @@ struct RenderRequest {
   FrameProgress progress;  // empty: nothing told (no TTY, a worker process, tests)
 };
 
-constexpr int kFigureWidth = 800;   // pixels of every still figure
-constexpr int kFigureHeight = 600;
-constexpr size_t kKeptSamples = 4000;  // per variant for phase_compare.png (figures draw 1000)
+constexpr size_t kKeptSamples = 4000;  // per variant for phase_compare.png
 
 // What a finished run leaves for the pictures drawn after all runs.
 struct RenderKeep {
@@ -45,7 +44,7 @@ struct RenderKeep {
   std::vector<std::string> notes;  // for the console (a video ffmpeg could not make); the library prints nothing
 };
 
-// Writes the run's still figures (always) and frames (request.frames, layout single), and
+// Writes the run's three pictures (always) and frames (request.frames, layout single), and
 // returns what WriteScenarioRenders needs. Throws InputError/RunError with a how-to-fix
 // message for a model with nothing to see (render/visibility.h), a broken GL context, a frame
 // too large for it or an unwritable folder; the run's metrics.json then says status "error",
@@ -68,8 +67,7 @@ std::vector<std::string> WriteScenarioRenders(const OutputLayout& out, const std
 std::vector<std::string> WriteScenarioRendersFromOutputs(const OutputLayout& out, const std::vector<ScenarioFile>& files,
                                                          int jobs);
 
-// Destroys the calling thread's cached figure renderer and drops its GL context now (they
-// otherwise go when the thread ends).
+// Drops the calling thread's GL context now (it otherwise goes when the thread ends).
 void ReleaseThreadRenderers();
 
 }  // namespace xstiff

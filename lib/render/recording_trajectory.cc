@@ -81,36 +81,4 @@ StateTrajectory Decimate(const StateTrajectory& traj, size_t max_samples) {
   return out;
 }
 
-std::vector<Curve> CurvesOf(const Recording& rec, const std::vector<std::string>& columns,
-                            const std::vector<std::string>& names) {
-  XSTIFF_CHECK(columns.size() == names.size());
-  std::vector<Curve> curves;
-  const int time = rec.Find("time");
-  if (time < 0) return curves;
-  for (size_t c = 0; c < columns.size(); ++c) {
-    const int col = rec.Find(columns[c]);
-    if (col < 0) continue;
-    Curve curve{names[c], {}, {}};
-    curve.t.reserve(rec.rows());
-    curve.y.reserve(rec.rows());
-    for (size_t k = 0; k < rec.rows(); ++k) {
-      curve.t.push_back(rec.at(k, time));
-      curve.y.push_back(rec.at(k, col));
-    }
-    curves.push_back(std::move(curve));
-  }
-  return curves;
-}
-
-std::vector<Curve> CurvesWithPrefix(const Recording& rec, const std::string& prefix) {
-  std::vector<std::string> columns, names;
-  for (const std::string& column : rec.columns()) {
-    if (column.rfind(prefix, 0) == 0) {
-      columns.push_back(column);
-      names.push_back(column.substr(prefix.size()));
-    }
-  }
-  return CurvesOf(rec, columns, names);
-}
-
 }  // namespace xstiff

@@ -1,6 +1,6 @@
 // From a run's Recording to what the renderer draws: the q:<joint> and qd:<joint> columns
-// become a StateTrajectory of the scenario's model, and named columns become time-series
-// curves. The renderer itself never sees a Recording.
+// become a StateTrajectory of the scenario's model. The renderer itself never sees a Recording
+// (a run's own pictures read it through figures/run_pictures.h).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -11,7 +11,6 @@
 
 #include "record/recording.h"
 #include "render/state_trajectory.h"
-#include "render/still_figures.h"
 
 namespace xstiff {
 
@@ -28,13 +27,5 @@ Recording ReadRecordingCsv(const std::string& path);
 // At most max_samples samples, evenly spaced by index, first and last kept; deterministic,
 // so what is drawn from it does not depend on when or where it was made.
 StateTrajectory Decimate(const StateTrajectory& traj, size_t max_samples);
-
-// One curve per column whose name starts with `prefix` (legend: the rest of the name), in
-// column order; e.g. prefix "qd:" gives the joint velocities. Time from `time`.
-std::vector<Curve> CurvesWithPrefix(const Recording& rec, const std::string& prefix);
-
-// Named columns as curves, legend `names[i]` for column `columns[i]`; absent columns skipped.
-std::vector<Curve> CurvesOf(const Recording& rec, const std::vector<std::string>& columns,
-                            const std::vector<std::string>& names);
 
 }  // namespace xstiff

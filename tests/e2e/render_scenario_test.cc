@@ -2,6 +2,7 @@
 // every run, frames with --render, the compare layout, byte-identical output whatever --jobs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <regex>
@@ -12,6 +13,7 @@
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
 #include "output/run_renders.h"
+#include "plot/paper_figure.h"
 #include "render/video.h"
 #include "scenario/scenario.h"
 #include "test_support.h"
@@ -151,8 +153,6 @@ TEST(RenderAdapter, RecordingColumnsBecomeTheModelsState) {
   ASSERT_EQ(few.Size(), 3u);
   EXPECT_EQ(few.time.front(), 0.0);
   EXPECT_EQ(few.time.back(), traj.time.back());
-  EXPECT_EQ(CurvesWithPrefix(rec, "qd:").size(), 2u);
-  EXPECT_EQ(CurvesWithPrefix(rec, "u:").size(), 0u);
 
   Recording other({"time", "q:shoulder", "qd:shoulder"});
   EXPECT_THROW(TrajectoryFromRecording(m.get(), other), InputError);
@@ -181,8 +181,8 @@ TEST(RenderBatch, FiguresAndCompareFramesAreByteIdenticalWhateverTheJobs) {
   for (const char* variant : {"coupled", "uncoupled"}) {
     for (const char* figure : {"phase_portrait.png", "ee_path.png", "timeseries.png"}) {
       const Image image = ReadPng((scenario / variant / figure).string());
-      EXPECT_EQ(image.width, kFigureWidth) << figure;
-      EXPECT_EQ(image.height, kFigureHeight) << figure;
+      // the text width at the plot leaf's 2 PNG pixels a point (plot/paper_plot.cc kPngScale)
+      EXPECT_EQ(image.width, std::lround(2 * kTextWidthPt)) << figure;
       EXPECT_FALSE(IsUniform(image)) << figure;
     }
     EXPECT_FALSE(fs::exists(scenario / variant / "frames")) << "compare layout draws no single frames";

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "figures/paper_figures.h"
+#include "figures/run_pictures.h"
 #include "plot/paper_layout.h"
 #include "plot/paper_plot.h"
 #include "synthetic_paper_runs.h"
@@ -63,7 +64,7 @@ TEST(PaperFigures, EveryShippedFigureHasItsRunsAndNoOverlappingText) {
 // Issue 28: at one column's width (3.5 in) the text came out at 3.5 pt. Every kind, every
 // part, at both widths: the page is the declared width, the text 8 pt, no title baked in,
 // a caption that names the figure, and a page no taller than a journal's (9.5 in; the
-// combined figures excepted, whose parts are files of their own).
+// combined figures excepted, whose parts are files of their own). A run's own pictures too.
 TEST(PaperFigures, EveryFigureIsItsDeclaredWidthWithEightPointText) {
   for (const test::Shipped& shipped : test::ShippedFigures()) {
     for (const FigureWidth width : {FigureWidth::kColumn, FigureWidth::kText}) {
@@ -85,6 +86,38 @@ TEST(PaperFigures, EveryFigureIsItsDeclaredWidthWithEightPointText) {
           EXPECT_DOUBLE_EQ(t.scale, 1.0) << t.text;  // every text at the one size
           EXPECT_EQ(t.text.find("coupled_"), std::string::npos) << t.text;  // words, not variant ids
         }
+      }
+    }
+  }
+
+  // A run's own pictures (figures/run_pictures.h) are screen figures of the same text: the
+  // text width, 8 pt, no text over other text or off the page; for every shipped figure's
+  // first run, and for seven joints (a Panda: more curves than colours, two legend rows).
+  for (const test::Shipped& shipped : test::ShippedFigures()) {
+    for (const size_t many : {size_t{0}, size_t{7}}) {
+      Scenario s = shipped.file.variants.front();
+      std::vector<std::string> joints = s.joints.empty() ? std::vector<std::string>{"joint1", "joint2"} : s.joints;
+      if (many > 0) {
+        joints.clear();
+        for (size_t j = 1; j <= many; ++j) joints.push_back("joint" + std::to_string(j));
+        s.joints = joints;
+      }
+      const Recording rec = test::Synthetic(joints, 0, 1, 0.7);
+      for (const auto& [name, fig] : {std::pair{"phase_portrait", RunPhasePortrait(rec, s, {})},
+                                      std::pair{"ee_path", RunEePath(rec, s)}, std::pair{"timeseries", RunTimeSeries(rec, s, {})}}) {
+        SCOPED_TRACE(shipped.file.name + ", " + name + ", " + std::to_string(joints.size()) + " joints");
+        ASSERT_FALSE(fig.panels.empty());
+        const FigurePlacement place = PlaceFigure(fig);
+        EXPECT_DOUBLE_EQ(place.width_pt, 7.16 * 72);
+        EXPECT_NEAR(place.font_pt, 8.0, 0.05);
+        EXPECT_LE(place.height_pt, 9.5 * 72);
+        for (const PlacedText& t : place.texts) EXPECT_DOUBLE_EQ(t.scale, 1.0) << t.text;
+        for (const PaperPanel& p : fig.panels) {
+          EXPECT_FALSE(p.series.empty()) << p.title;
+          EXPECT_NE(p.x_label.find('('), std::string::npos) << "units on " << p.x_label;
+          EXPECT_NE(p.y_label.find('('), std::string::npos) << "units on " << p.y_label;
+        }
+        for (const std::string& problem : LayoutProblems(LayOutPaperFigure(fig))) ADD_FAILURE() << problem;
       }
     }
   }

@@ -1,7 +1,6 @@
-// Axes, the principal plane, the scene panels' layout, and a frame sequence refused before
-// rendering. The figures, sequences and video written to disk: tests/e2e/render_figures_test.cc.
-#include "render/still_figures.h"
-
+// The scene panels' layout, and a frame sequence refused before rendering. The run's pictures,
+// sequences and video written to disk: tests/e2e/render_figures_test.cc; the principal plane:
+// tests/unit/metrics/principal_plane_test.cc.
 #include <unistd.h>
 
 #include <algorithm>
@@ -11,7 +10,6 @@
 #include "render/phase_panels.h"
 #include "render/mjv_figure.h"
 #include "render/png_io.h"
-#include "render/principal_plane.h"
 #include "render_fixture.h"
 #include "render/video.h"
 
@@ -19,20 +17,6 @@ namespace xstiff {
 namespace {
 
 using RenderFiguresTest = RenderTest;
-
-TEST(RenderPrincipalPlaneTest, LineAtFortyFiveDegreesIsFoundWithTinySecondVariance) {
-  std::vector<double> points;
-  for (int k = 0; k < 200; ++k) {
-    const double s = 0.01 * (k - 100), wobble = 1e-3 * std::sin(0.7 * k);
-    points.insert(points.end(), {0.5 + s / std::sqrt(2.0), wobble, 0.2 + s / std::sqrt(2.0)});
-  }
-  const PrincipalPlane plane = FitPrincipalPlane(points.data(), points.size() / 3);
-  EXPECT_NEAR(plane.axis[0][0], 1 / std::sqrt(2.0), 1e-4);
-  EXPECT_NEAR(plane.axis[0][1], 0, 1e-4);
-  EXPECT_NEAR(plane.axis[0][2], 1 / std::sqrt(2.0), 1e-4);
-  EXPECT_LT(plane.variance[1] / plane.variance[0], 1e-4);
-  EXPECT_NEAR(plane.mean[0], 0.5 - 0.01 / std::sqrt(2.0) / 2, 1e-3);
-}
 
 TEST_F(RenderFiguresTest, SequenceIntoUnwritableFolderFailsBeforeRendering) {
   RenderView view(model_, Swing(0.2), PendulumView());

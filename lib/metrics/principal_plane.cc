@@ -1,4 +1,4 @@
-#include "render/principal_plane.h"
+#include "metrics/principal_plane.h"
 
 #include <algorithm>
 #include <cmath>
