@@ -62,7 +62,7 @@ class CurveLooks {
   }
 
  private:
-  static constexpr int kColours = 6, kDashKinds = 4;  // plot/paper_plot.cc kDashes
+  static constexpr int kColours = 6, kDashKinds = kPaperDashes;
   static constexpr int kStyles[kColours] = {2, 3, 4, 5, 7, 6};
   std::map<std::string, int> index_;
 };
@@ -192,6 +192,7 @@ PaperFigure RunTimeSeries(const Recording& rec, const Scenario& s, const std::ve
   // a time panel is a strip, wide and low, as the paper's Figs. 10 and 12: four of them and
   // the legend fit 9 in, a journal page's text height
   fig.row_height_pt = 150;
+  fig.align_columns = true;
   return fig;
 }
 

@@ -26,7 +26,6 @@
 #include "render/phase_panels.h"
 #include "render/picture_overlay.h"
 #include "render/picture_series.h"
-#include "render/mjv_figure.h"
 #include "render/png_io.h"
 #include "render/recording_trajectory.h"
 #include "render/video.h"

@@ -79,6 +79,9 @@ struct PaperFigure {
   LegendPlace legend = LegendPlace::kRight;
   double width_pt = kColumnWidthPt, height_pt = 0;  // page size; height 0: from the rows
   double row_height_pt = 0;         // with height 0: a row's height (0: from the panels' width)
+  // the panels of a column share their left and right edges, the widest labels' margins:
+  // stacked time panels then show one instant at one x
+  bool align_columns = false;
 };
 
 enum class FigureFormat { kSvg, kPdf, kPng };

@@ -89,6 +89,14 @@ TEST(RenderFigures, RunPicturesShowEveryJointAndACurvePerColumn) {
     EXPECT_EQ(control.series[j].dash, velocity.series[j].dash);
   }
 
+  // stacked on one time axis: an instant at one x in every panel, though the panels' y
+  // labels differ in width (q̇ to ±60 rad/s, energies 0-2 J)
+  const FigurePlacement stacked = PlaceFigure(series);
+  for (const PanelPlacement& pane : stacked.panels) {
+    EXPECT_DOUBLE_EQ(pane.x0, stacked.panels[0].x0);
+    EXPECT_DOUBLE_EQ(pane.x1, stacked.panels[0].x1);
+  }
+
   // the circle in its own plane: var₂/var₁ = 1, and equal scales on the page
   const PaperFigure path = RunEePath(rec, s);
   ASSERT_EQ(path.panels.size(), 1u);
