@@ -245,8 +245,9 @@ TEST(RenderCli, BrokenBackendOrUnwritableFolderIsAClearNonZeroExit) {
   test::WriteText(dir / "one.yaml", TwoVariants(kSmallRender));
   const std::string file = (dir / "one.yaml").string();
 
+  // frames (--render): a run's own three pictures need no GL (figures/run_pictures.h)
   setenv("XSTIFF_GL", "vulkan", 1);
-  const test::CliResult gl = test::RunCli("run " + file + " --variant coupled --out " + (dir / "gl").string());
+  const test::CliResult gl = test::RunCli("run " + file + " --variant coupled --render --out " + (dir / "gl").string());
   unsetenv("XSTIFF_GL");
   EXPECT_NE(gl.exit_code, 0) << gl.output;
   EXPECT_TRUE(std::regex_search(gl.output, std::regex("XSTIFF_GL='vulkan'.*osmesa"))) << gl.output;

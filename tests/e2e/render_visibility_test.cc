@@ -46,12 +46,11 @@ struct Rendered {
   fs::path out;
 };
 
-Rendered RunWithFrames(const std::string& name, const std::string& model_xml, const std::string& camera = "",
-                       const std::string& flags = " --render") {
+Rendered RunWithFrames(const std::string& name, const std::string& model_xml, const std::string& camera = "") {
   const fs::path dir = test::TempDir("render_visibility_" + name);
   test::WriteText(dir / "model.xml", model_xml);
   test::WriteText(dir / "one.yaml", Scenario(dir / "model.xml", camera));
-  return {test::RunCli("run " + (dir / "one.yaml").string() + flags + " --out " + (dir / "out").string()), dir / "out"};
+  return {test::RunCli("run " + (dir / "one.yaml").string() + " --render --out " + (dir / "out").string()), dir / "out"};
 }
 
 void ExpectErrorStatus(const Rendered& r, const std::string& reason) {
@@ -95,8 +94,9 @@ TEST(RenderVisibility, ACameraThatSeesNothingIsNamed) {
 
 // The real GL failure keeps its own message, and also makes the run "error".
 TEST(RenderVisibility, ABrokenGlBackendStillNamesXstiffGlAndTheRunIsAnError) {
+  // with frames: a run's own three pictures need no GL (figures/run_pictures.h)
   setenv("XSTIFF_GL", "vulkan", 1);
-  const Rendered r = RunWithFrames("gl", Pendulum(""), "", "");
+  const Rendered r = RunWithFrames("gl", Pendulum(""));
   unsetenv("XSTIFF_GL");
   EXPECT_NE(r.cli.output.find("XSTIFF_GL"), std::string::npos) << r.cli.output;
   ExpectErrorStatus(r, "XSTIFF_GL");
