@@ -2,6 +2,7 @@
 #include "ocp/throw_nlp.h"
 
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "common/cancellation.h"
@@ -99,8 +100,8 @@ bool ThrowNlp::get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, 
   std::vector<double> values(nonzeros);
   eval_jac_g(n, z0_.data(), true, m, nonzeros, rows.data(), cols.data(), nullptr);
   eval_jac_g(n, z0_.data(), true, m, nonzeros, nullptr, nullptr, values.data());
-  const NlpScaling scaling = BoundScaling(transcription_.layout(), *vsa, m, std::vector<int>(rows.begin(), rows.end()),
-                                          std::vector<int>(cols.begin(), cols.end()), values);
+  static_assert(std::is_same_v<Index, int>, "BoundScaling takes Ipopt's triplets as they are");
+  const NlpScaling scaling = BoundScaling(transcription_.layout(), *vsa, m, rows, cols, values);
   obj_scaling = 1;
   use_x_scaling = true;
   use_g_scaling = true;

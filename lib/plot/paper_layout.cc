@@ -1,6 +1,7 @@
 #include "plot/paper_layout.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -237,6 +238,83 @@ std::vector<std::vector<const Entry*>> LegendRows(const std::vector<Entry>& entr
 
 }  // namespace
 
+// A panel's cell on the page (fractions): its column's and row's share of the panel area.
+struct Cell {
+  double x0, x1, y0, y1;
+};
+
+// The panel's viewport and ticks within its cell. The margins come from the labels the ticks
+// need, and the ticks from the viewport, so two passes; `pinned_x` (an aligned column's edges,
+// x0 and x1) replaces the second pass's left and right edges with the column's, and its ticks
+// are fitted between those.
+PanelPlacement FitPanel(const Page& page, const PaperPanel& p, const Cell& cell, const double* pinned_x) {
+  const double h = page.h;
+  double xlo, xhi, ylo, yhi;
+  Range(p, true, xlo, xhi);
+  Range(p, false, ylo, yhi);
+  PanelPlacement placed{};
+  double vx0 = cell.x0 + page.fx(8 * h), vx1 = cell.x1 - page.fx(2 * h);
+  const double vy0 = cell.y0 + page.fy(4.6 * h), vy1 = cell.y1 - page.fy(p.title.empty() ? 0.8 * h : 2.6 * h);
+  const int passes = pinned_x ? 3 : 2;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass == 2) vx0 = pinned_x[0], vx1 = pinned_x[1];
+    double axlo = xlo, axhi = xhi, aylo = ylo, ayhi = yhi;
+    if (p.equal_aspect) {
+      // the same mm per unit on both axes: widen the range that is too narrow for its side
+      const double w_mm = (vx1 - vx0) * page.w_mm, h_mm = (vy1 - vy0) * page.h_mm;
+      const double sx = std::max(axhi - axlo, 1e-9) / w_mm, sy = std::max(ayhi - aylo, 1e-9) / h_mm;
+      if (sx > sy && p.y_magnitude) {
+        ayhi = std::max(aylo, 0.0) + sx * h_mm;
+        aylo = std::max(aylo, 0.0);
+      } else if (sx > sy) {
+        const double mid = 0.5 * (aylo + ayhi), half = 0.5 * sx * h_mm;
+        aylo = mid - half, ayhi = mid + half;
+      } else {
+        const double mid = 0.5 * (axlo + axhi), half = 0.5 * sy * w_mm;
+        axlo = mid - half, axhi = mid + half;
+      }
+    }
+    placed.y = YTicks(page, aylo, ayhi, vy0, vy1, p.y_log);
+    placed.x = p.x_categories.empty() ? XTicks(page, axlo, axhi, vx0, vx1, p.x_log) : CategoryTicks(p.x_categories);
+    if (pass == 2) break;
+    // y label, gap, tick labels, gap; the last x label may reach half its width past the axis
+    vx0 = cell.x0 + page.fx(0.6 * h + 1.4 * h + 0.6 * h + LongestLabel(placed.y) * kCharWidth * h + 0.6 * h);
+    const double last = placed.x.labels.empty() ? 0 : TickWidth(placed.x.labels.back()) / kCharWidth;
+    vx1 = cell.x1 - page.fx(std::max(1.0 * h, 0.5 * last * kCharWidth * h + 0.6 * h));
+  }
+  placed.x0 = vx0, placed.x1 = vx1, placed.y0 = vy0, placed.y1 = vy1;
+  return placed;
+}
+
+// The panel's texts: tick labels, axis labels (with their ticks' power of ten) and the title.
+void PlacePanelTexts(const Page& page, const PaperPanel& p, const Cell& cell, const PanelPlacement& placed,
+                     std::vector<PlacedText>& texts) {
+  const double h = page.h;
+  const double vx0 = placed.x0, vx1 = placed.x1, vy0 = placed.y0, vy1 = placed.y1;
+  for (size_t k = 0; k < placed.x.values.size(); ++k) {
+    const double x = vx0 + (placed.x.values[k] - placed.x.lo) / (placed.x.hi - placed.x.lo) * (vx1 - vx0);
+    texts.push_back(Text(page, x, vy0 - page.fy(1.45 * h), 0.5, false, 1, placed.x.labels[k], "xtick"));
+  }
+  for (size_t k = 0; k < placed.y.values.size(); ++k) {
+    const double y = vy0 + (placed.y.values[k] - placed.y.lo) / (placed.y.hi - placed.y.lo) * (vy1 - vy0);
+    texts.push_back(Text(page, vx0 - page.fx(0.6 * h), y, 1, false, 1, placed.y.labels[k], "ytick"));
+  }
+  // under the data, kept inside the panel's cell when it is wider than the data
+  const std::string x_label = WithExponent(p.x_label, placed.x.exponent);
+  const double half = 0.5 * page.fx(VisibleLength(x_label) * kCharWidth * h);
+  const double centre = 0.5 * (cell.x0 + cell.x1);
+  const double x_mid = std::clamp(0.5 * (vx0 + vx1), std::min(cell.x0 + half, centre), std::max(cell.x1 - half, centre));
+  texts.push_back(Text(page, x_mid, vy0 - page.fy(3.4 * h), 0.5, false, 1, x_label, "xlabel"));
+  texts.push_back(Text(page, cell.x0 + page.fx(1.3 * h), 0.5 * (vy0 + vy1), 0.5, true, 1,
+                       WithExponent(p.y_label, placed.y.exponent), "ylabel"));
+  if (!p.title.empty()) {
+    // the long title where it fits over the panel's cell, else the short one
+    const bool wide = page.fx(VisibleLength(p.title) * kCharWidth * h) > cell.x1 - cell.x0 - page.fx(0.8 * h);
+    const std::string& fits = !p.short_title.empty() && wide ? p.short_title : p.title;
+    texts.push_back(Text(page, centre, vy1 + page.fy(1.6 * h), 0.5, false, 1, fits, "title"));
+  }
+}
+
 FigurePlacement PlaceFigure(const PaperFigure& fig) {
   FigurePlacement out;
   out.char_mm = kPaperCharMm;
@@ -288,83 +366,27 @@ FigurePlacement PlaceFigure(const PaperFigure& fig) {
 
   const int rows = std::max(fig.rows, 1), columns = std::max(fig.columns, 1);
   const double cell_w = right / columns, cell_h = (top - bottom) / rows;
-  // aligned columns: a first round finds each column's innermost edges, the second places
-  // every panel between them
-  std::vector<double> column_x0(columns, 0.0), column_x1(columns, 1.0);
-  for (int round = fig.align_columns ? 0 : 1; round < 2; ++round) {
-    const bool aligned = fig.align_columns && round == 1;
+  auto cell_of = [&](size_t i) {
+    const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
+    const double x0 = c * cell_w, y1 = top - r * cell_h;
+    return Cell{x0, x0 + cell_w, y1 - cell_h, y1};
+  };
+  // aligned columns: each column's innermost edges over its panels, then every panel of the
+  // column fitted between them (stacked time axes line up)
+  std::vector<std::array<double, 2>> column_x(columns, {0.0, 1.0});
+  if (fig.align_columns) {
     for (size_t i = 0; i < fig.panels.size(); ++i) {
-      const PaperPanel& p = fig.panels[i];
-      const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
-      const double cx0 = c * cell_w, cx1 = cx0 + cell_w;
-      const double cy1 = top - r * cell_h, cy0 = cy1 - cell_h;
-      double xlo, xhi, ylo, yhi;
-      Range(p, true, xlo, xhi);
-      Range(p, false, ylo, yhi);
-
-      // margins from the labels the ticks need; twice, as the ticks depend on the viewport
-      PanelPlacement placed{};
-      double vx0 = cx0 + page.fx(8 * h), vx1 = cx1 - page.fx(2 * h);
-      const double vy0 = cy0 + page.fy(4.6 * h), vy1 = cy1 - page.fy(p.title.empty() ? 0.8 * h : 2.6 * h);
-      for (int pass = 0; pass < 3; ++pass) {
-        // a third pass only for an aligned column: its ticks between the column's edges
-        if (pass == 2 && !aligned) break;
-        if (pass == 2) vx0 = column_x0[c], vx1 = column_x1[c];
-        double axlo = xlo, axhi = xhi, aylo = ylo, ayhi = yhi;
-        if (p.equal_aspect) {
-          // the same mm per unit on both axes: widen the range that is too narrow for its side
-          const double w_mm = (vx1 - vx0) * page.w_mm, h_mm = (vy1 - vy0) * page.h_mm;
-          const double sx = std::max(axhi - axlo, 1e-9) / w_mm, sy = std::max(ayhi - aylo, 1e-9) / h_mm;
-          if (sx > sy && p.y_magnitude) {
-            ayhi = std::max(aylo, 0.0) + sx * h_mm;
-            aylo = std::max(aylo, 0.0);
-          } else if (sx > sy) {
-            const double mid = 0.5 * (aylo + ayhi), half = 0.5 * sx * h_mm;
-            aylo = mid - half, ayhi = mid + half;
-          } else {
-            const double mid = 0.5 * (axlo + axhi), half = 0.5 * sy * w_mm;
-            axlo = mid - half, axhi = mid + half;
-          }
-        }
-        placed.y = YTicks(page, aylo, ayhi, vy0, vy1, p.y_log);
-        placed.x = p.x_categories.empty() ? XTicks(page, axlo, axhi, vx0, vx1, p.x_log) : CategoryTicks(p.x_categories);
-        if (pass == 2) break;
-        // y label, gap, tick labels, gap; the last x label may reach half its width past the axis
-        vx0 = cx0 + page.fx(0.6 * h + 1.4 * h + 0.6 * h + LongestLabel(placed.y) * kCharWidth * h + 0.6 * h);
-        const double last = placed.x.labels.empty() ? 0 : TickWidth(placed.x.labels.back()) / kCharWidth;
-        vx1 = cx1 - page.fx(std::max(1.0 * h, 0.5 * last * kCharWidth * h + 0.6 * h));
-      }
-      if (round == 0) {
-        column_x0[c] = std::max(column_x0[c], vx0), column_x1[c] = std::min(column_x1[c], vx1);
-        continue;
-      }
-      placed.x0 = vx0, placed.x1 = vx1, placed.y0 = vy0, placed.y1 = vy1;
-
-      for (size_t k = 0; k < placed.x.values.size(); ++k) {
-        const double x = vx0 + (placed.x.values[k] - placed.x.lo) / (placed.x.hi - placed.x.lo) * (vx1 - vx0);
-        out.texts.push_back(Text(page, x, vy0 - page.fy(1.45 * h), 0.5, false, 1, placed.x.labels[k], "xtick"));
-      }
-      for (size_t k = 0; k < placed.y.values.size(); ++k) {
-        const double y = vy0 + (placed.y.values[k] - placed.y.lo) / (placed.y.hi - placed.y.lo) * (vy1 - vy0);
-        out.texts.push_back(Text(page, vx0 - page.fx(0.6 * h), y, 1, false, 1, placed.y.labels[k], "ytick"));
-      }
-      // under the data, kept inside the panel's cell when it is wider than the data
-      const std::string x_label = WithExponent(p.x_label, placed.x.exponent);
-      const double half = 0.5 * page.fx(VisibleLength(x_label) * kCharWidth * h);
-      const double x_mid = std::clamp(0.5 * (vx0 + vx1), std::min(cx0 + half, 0.5 * (cx0 + cx1)), std::max(cx1 - half, 0.5 * (cx0 + cx1)));
-      out.texts.push_back(Text(page, x_mid, vy0 - page.fy(3.4 * h), 0.5, false, 1, x_label, "xlabel"));
-      out.texts.push_back(Text(page, cx0 + page.fx(1.3 * h), 0.5 * (vy0 + vy1), 0.5, true, 1,
-                               WithExponent(p.y_label, placed.y.exponent), "ylabel"));
-      if (!p.title.empty()) {
-        // the long title where it fits over the panel's cell, else the short one
-        const std::string& fits = !p.short_title.empty() &&
-                                          page.fx(VisibleLength(p.title) * kCharWidth * h) > cx1 - cx0 - page.fx(0.8 * h)
-                                      ? p.short_title
-                                      : p.title;
-        out.texts.push_back(Text(page, 0.5 * (cx0 + cx1), vy1 + page.fy(1.6 * h), 0.5, false, 1, fits, "title"));
-      }
-      out.panels.push_back(placed);
+      const PanelPlacement free = FitPanel(page, fig.panels[i], cell_of(i), nullptr);
+      std::array<double, 2>& edges = column_x[i % columns];
+      edges[0] = std::max(edges[0], free.x0), edges[1] = std::min(edges[1], free.x1);
     }
+  }
+  for (size_t i = 0; i < fig.panels.size(); ++i) {
+    const Cell cell = cell_of(i);
+    const PanelPlacement placed =
+        FitPanel(page, fig.panels[i], cell, fig.align_columns ? column_x[i % columns].data() : nullptr);
+    PlacePanelTexts(page, fig.panels[i], cell, placed, out.texts);
+    out.panels.push_back(placed);
   }
   return out;
 }
